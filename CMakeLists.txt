@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.22)
+project(hovcov VERSION 0.1.0 DESCRIPTION "Higher-order Voronoi coverage control" LANGUAGES CXX)
+
+# Tests, apps and install are on when hovcov is the top-level project, off as a subproject.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(HOVCOV_TOP_LEVEL ON)
+else()
+  set(HOVCOV_TOP_LEVEL OFF)
+endif()
+option(HOVCOV_BUILD_TESTS "Build the tests" ${HOVCOV_TOP_LEVEL})
+option(HOVCOV_BUILD_APPS "Build hovcov-sim" ${HOVCOV_TOP_LEVEL})
+option(HOVCOV_BUILD_BENCH "Build hovcov-bench" ${HOVCOV_TOP_LEVEL})
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(HovcovCompilerSettings)
+include(HovcovDependencies)
+
+add_subdirectory(src)
+if(HOVCOV_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(HOVCOV_BUILD_TESTS OR HOVCOV_BUILD_BENCH)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,16 @@
+# Warnings, ccache and sanitizer switches shared by every hovcov target.
+find_program(HOVCOV_CCACHE ccache)
+if(HOVCOV_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${HOVCOV_CCACHE})
+endif()
+
+set(HOVCOV_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
+
+add_library(hovcov_warnings INTERFACE)
+target_compile_options(hovcov_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Wunused
+  -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2)
+if(HOVCOV_SANITIZE)
+  add_compile_options(-fsanitize=${HOVCOV_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${HOVCOV_SANITIZE})
+endif()

@@ -1,0 +1,19 @@
+#pragma once
+/// @file
+/// Tolerances and limits in one place (no magic numbers in the algorithms).
+#include <cstddef>
+
+namespace hovcov::config {
+
+/// Library version, also printed by `hovcov-sim --version`.
+inline constexpr const char* version = "0.1.0";
+
+/// Relative tolerance of `OrderKDiagram::is_valid()` for sums of areas (a check of the
+/// double-precision output, not of the exact combinatorics).
+inline constexpr double validity_area_rel_tol = 1e-9;
+
+/// Relative precision requested when the exact cell vertices are rounded to double: the
+/// rounded vertex is within this relative distance of the exact one (about 4 ulp).
+inline constexpr double vertex_rounding_rel_precision = 1e-15;
+
+}  // namespace hovcov::config

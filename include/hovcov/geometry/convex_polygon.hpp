@@ -1,0 +1,46 @@
+#pragma once
+/// @file
+/// ConvexPolygon: the region Q, validated once and stored counter-clockwise.
+#include "hovcov/geometry/vec2.hpp"
+
+namespace hovcov {
+
+/// A convex polygon with positive area, vertices counter-clockwise, no repeated or collinear
+/// consecutive vertices.
+///
+/// Construction validates exactly (CGAL's exact predicates on the given doubles) and throws
+/// `InvalidInput` naming the offending vertex for: fewer than 3 distinct vertices, NaN or
+/// infinite coordinates, a non-convex or self-intersecting outline, zero area. Either orientation
+/// is accepted. Consecutive duplicate vertices (e.g. a repeated closing vertex) and vertices in
+/// the middle of a straight edge are dropped; `vertices()` returns the cleaned outline.
+class ConvexPolygon {
+ public:
+  /// @param[in] vertices  #m by 2 outline, clockwise or counter-clockwise, m >= 3.
+  /// @throws InvalidInput  as described above.
+  explicit ConvexPolygon(const Points& vertices);
+
+  /// Counter-clockwise corners, without a closing repeat.
+  const Points& vertices() const { return vertices_; }
+  std::size_t size() const { return vertices_.size(); }
+  /// Area |Q| (> 0).
+  double area() const { return area_; }
+  /// Centroid of the uniform area density.
+  const Vec2& centroid() const { return centroid_; }
+  /// True if `q` lies in the closed polygon (exact predicate on the doubles).
+  bool contains(const Vec2& q) const;
+
+ private:
+  Points vertices_;
+  double area_ = 0.0;
+  Vec2 centroid_ = Vec2::Zero();
+};
+
+/// Area and centroid of a simple polygon given counter-clockwise (shoelace, about the first
+/// vertex for accuracy). Returns {0, vertex average} for a degenerate polygon.
+struct AreaCentroid {
+  double area;
+  Vec2 centroid;
+};
+AreaCentroid polygon_area_centroid(const Points& ccw);
+
+}  // namespace hovcov

@@ -1,0 +1,91 @@
+#pragma once
+/// @file
+/// OrderKDiagram: the exact order-k Voronoi partition of a convex region.
+///
+/// In: n >= 2 sites (agents) p_0..p_{n-1}, a convex region Q, an order 1 <= k <= n-1.
+/// Out: the cells V(T) of positive area (MATH.md, "Order-k cells"), each with its sorted k-subset
+/// T, its convex polygon (counter-clockwise), area and centroid; the adjacency of cells (closed
+/// cells that share at least one point); P_i (`cells_of`) and the neighbour sets N_i.
+///
+/// Construction (MATH.md, "k-set construction"): level 1 is the Delaunay triangulation of the
+/// distinct site locations; level j inserts the candidate j-sets (a level-(j-1) cell plus one
+/// Delaunay neighbour of a member, or one more copy of a coincident member) as weighted points
+/// (s_T = sum p_t, w_T = |s_T|^2 - j sum |p_t|^2) into a CGAL Regular_triangulation_2 and clips
+/// each power cell to Q.
+///
+/// Exactness. Everything that decides combinatorics is exact for the given doubles: sums,
+/// weights, power centres and clipping are CGAL Epeck (lazy exact rationals behind interval
+/// filters), so which k-sets have cells, which cells are adjacent, and zero-area rejection are
+/// exact also for co-circular (grid), collinear and coincident sites. Only the outputs are
+/// rounded: each polygon vertex is the exact vertex rounded to double within
+/// `config::vertex_rounding_rel_precision` (relative); area and centroid are computed from the
+/// rounded vertices. Limits: |coordinates| must be finite; squares of coordinates must not
+/// overflow (|x| < 1e150) since exact values are formed from them; the build is single-threaded.
+///
+/// Ties (coincident sites) follow MATH.md: the lower index is closer, so a cell's T contains the
+/// lowest-indexed copies of a coincident group. Sites on Q's boundary or outside Q are legal.
+///
+/// Thread-safety: a constructed diagram is immutable; concurrent const calls are safe.
+#include <string>
+#include <vector>
+
+#include "hovcov/geometry/convex_polygon.hpp"
+#include "hovcov/geometry/vec2.hpp"
+
+namespace hovcov {
+
+/// One order-k cell V(T) ∩ Q of positive area.
+struct OrderKCell {
+  std::vector<int> sites;  ///< T: k agent indices, ascending
+  Points polygon;          ///< convex, counter-clockwise, no closing repeat, no collinear vertices
+  double area = 0.0;       ///< |V(T) ∩ Q| > 0
+  Vec2 centroid = Vec2::Zero();
+};
+
+/// Result of `OrderKDiagram::check()`: empty `problems` means valid.
+struct ValidityReport {
+  std::vector<std::string> problems;
+  bool ok() const { return problems.empty(); }
+};
+
+class OrderKDiagram {
+ public:
+  /// @param[in] sites   #n by 2 agent positions, n >= 2, finite.
+  /// @param[in] region  the convex region Q.
+  /// @param[in] order   k, 1 <= k <= n-1.
+  /// @throws InvalidInput for n < 2, k out of range, NaN/infinite or overflowing coordinates.
+  OrderKDiagram(Points sites, ConvexPolygon region, int order);
+
+  int order() const { return order_; }
+  int num_sites() const { return static_cast<int>(sites_.size()); }
+  const Points& sites() const { return sites_; }
+  const ConvexPolygon& region() const { return region_; }
+
+  /// The cells, sorted lexicographically by T.
+  const std::vector<OrderKCell>& cells() const { return cells_; }
+  /// adjacency()[c]: indices of the cells whose closure shares a point with cell c, ascending.
+  const std::vector<std::vector<int>>& adjacency() const { return adjacency_; }
+  /// P_i as cell indices, ascending: the cells whose T contains agent i.
+  const std::vector<int>& cells_of(int agent) const;
+  /// N_i (MATH.md, "Neighbours"), ascending, without i itself.
+  const std::vector<int>& neighbors(int agent) const;
+  /// |W_i| = sum of the areas of the cells of P_i.
+  double area_W(int agent) const;
+
+  /// Checks the invariants: areas sum to |Q|, sum_i |W_i| = k|Q|, every polygon convex and
+  /// counter-clockwise with the stated area, |T| = k ascending and distinct, adjacency symmetric
+  /// and irreflexive, cells_of consistent with T.
+  ValidityReport check() const;
+  bool is_valid() const { return check().ok(); }
+
+ private:
+  Points sites_;
+  ConvexPolygon region_;
+  int order_;
+  std::vector<OrderKCell> cells_;
+  std::vector<std::vector<int>> adjacency_;
+  std::vector<std::vector<int>> cells_of_;
+  std::vector<std::vector<int>> neighbors_;
+};
+
+}  // namespace hovcov

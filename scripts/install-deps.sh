@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs, from Debian 12's packages, everything hovcov needs to build, test and render.
+# Idempotent: packages already present are left alone. Run as root (or with sudo).
+set -euo pipefail
+packages=(
+  g++ cmake ninja-build ccache pkg-config
+  libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-dev libboost-math-dev libtbb-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}" >&2
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi

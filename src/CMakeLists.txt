@@ -1,0 +1,29 @@
+# hovcov::core: geometry .. control (CGAL, Eigen, Boost, TBB). Each module's .cpp files are picked
+# up from its folder, so adding a file needs no edit here.
+file(GLOB_RECURSE hovcov_core_sources CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/voronoi/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/density/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cost/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/quadrature/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/coverage/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/control/*.cpp)
+add_library(hovcov_core ${hovcov_core_sources})
+add_library(hovcov::core ALIAS hovcov_core)
+set_target_properties(hovcov_core PROPERTIES OUTPUT_NAME hovcov_core EXPORT_NAME core)
+target_include_directories(hovcov_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+# Eigen is in the public headers (Vec2); CGAL, Boost and TBB stay inside the .cpp files.
+target_link_libraries(hovcov_core PUBLIC Eigen3::Eigen
+  PRIVATE CGAL::CGAL TBB::tbb Boost::boost hovcov_warnings)
+target_compile_definitions(hovcov_core PRIVATE CGAL_DISABLE_ROUNDING_MATH_CHECK=1)
+
+# hovcov::io: scenario model, YAML loader, JSON/CSV writers (+ yaml-cpp, nlohmann_json).
+file(GLOB_RECURSE hovcov_io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+if(hovcov_io_sources)
+  add_library(hovcov_io ${hovcov_io_sources})
+  add_library(hovcov::io ALIAS hovcov_io)
+  set_target_properties(hovcov_io PROPERTIES OUTPUT_NAME hovcov_io EXPORT_NAME io)
+  target_link_libraries(hovcov_io PUBLIC hovcov_core
+    PRIVATE yaml-cpp nlohmann_json::nlohmann_json hovcov_warnings)
+endif()
