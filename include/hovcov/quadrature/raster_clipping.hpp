@@ -1,0 +1,37 @@
+#pragma once
+/// @file
+/// Exact pixel-by-pixel clipping of a convex polygon against a raster grid.
+///
+/// In: a convex polygon (#m by 2, either orientation) and a `RasterGrid`.
+/// Out: for every pixel that meets the polygon in positive area, the convex polygon
+/// pixel ∩ polygon (counter-clockwise), handed to a callback with the pixel's row and column.
+/// Clipping is Sutherland-Hodgman against the axis-aligned pixel edges; a vertex created on an
+/// edge gets that edge's coordinate exactly, so neighbouring pieces share their boundary and the
+/// pieces tile polygon ∩ bounds up to rounding of the intersections. Parts of the polygon
+/// outside the grid's bounds produce no pieces.
+///
+/// `raster_moments` integrates phi = the pixel values times 1, x, y, x^2, xy, y^2 exactly
+/// (polygon moments of each piece), which is all that uniform-per-pixel mass, centroid and the
+/// `sum_sq` cost need.
+#include <functional>
+
+#include "hovcov/density/raster_grid.hpp"
+#include "hovcov/geometry/vec2.hpp"
+#include "hovcov/quadrature/polygon_moments.hpp"
+
+namespace hovcov {
+
+/// Clips a convex polygon to the half-plane coordinate[axis] <= value (keep_below) or >= value.
+/// @param[in] axis  0 for x, 1 for y
+Points clip_axis_halfplane(const Points& polygon, int axis, double value, bool keep_below);
+
+/// Calls `piece(row, col, polygon)` for every pixel meeting `polygon` in positive area, rows from
+/// top to bottom, columns left to right.
+void for_each_raster_piece(const RasterGrid& grid, const Points& polygon,
+                           const std::function<void(int row, int col, const Points& piece)>& piece);
+
+/// Sum over pixels of value(row, col) * moments(pixel ∩ polygon): exact integrals of phi, phi x,
+/// phi y, phi x^2, phi xy, phi y^2 over the polygon for the piecewise-constant phi of `grid`.
+PolygonMoments raster_moments(const RasterGrid& grid, const Points& polygon);
+
+}  // namespace hovcov

@@ -1,0 +1,36 @@
+#include "hovcov/quadrature/polygon_moments.hpp"
+
+namespace hovcov {
+
+PolygonMoments polygon_moments(const Points& polygon) {
+  PolygonMoments m;
+  const std::size_t n = polygon.size();
+  if (n < 3) return m;
+  // Shoelace sums for the polygon translated by -o, with c_i = x_i y_{i+1} - x_{i+1} y_i:
+  //   A = 1/2 sum c_i, Ix = 1/6 sum (x_i + x_{i+1}) c_i, Ixx = 1/12 sum (x_i^2 + x_i x_{i+1} + x_{i+1}^2) c_i,
+  //   Ixy = 1/24 sum (x_i y_{i+1} + 2 x_i y_i + 2 x_{i+1} y_{i+1} + x_{i+1} y_i) c_i.
+  const Vec2 o = polygon[0];
+  double a = 0, fx = 0, fy = 0, xx = 0, xy = 0, yy = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 p = polygon[i] - o, q = polygon[(i + 1) % n] - o;
+    const double c = p.x() * q.y() - q.x() * p.y();
+    a += c;
+    fx += (p.x() + q.x()) * c;
+    fy += (p.y() + q.y()) * c;
+    xx += (p.x() * p.x() + p.x() * q.x() + q.x() * q.x()) * c;
+    yy += (p.y() * p.y() + p.y() * q.y() + q.y() * q.y()) * c;
+    xy += (p.x() * q.y() + 2.0 * p.x() * p.y() + 2.0 * q.x() * q.y() + q.x() * p.y()) * c;
+  }
+  const double sign = a < 0 ? -1.0 : 1.0;
+  a *= sign / 2.0; fx *= sign / 6.0; fy *= sign / 6.0;
+  xx *= sign / 12.0; yy *= sign / 12.0; xy *= sign / 24.0;
+  // Shift back: x = x' + o_x.
+  m.area = a;
+  m.first = Vec2(fx + o.x() * a, fy + o.y() * a);
+  m.xx = xx + 2.0 * o.x() * fx + o.x() * o.x() * a;
+  m.yy = yy + 2.0 * o.y() * fy + o.y() * o.y() * a;
+  m.xy = xy + o.x() * fy + o.y() * fx + o.x() * o.y() * a;
+  return m;
+}
+
+}  // namespace hovcov
