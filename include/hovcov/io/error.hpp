@@ -1,0 +1,42 @@
+#pragma once
+/// @file
+/// The exceptions of hovcov::io: a bad scenario (with its location) and an input/output failure.
+///
+/// The CLI maps them to exit statuses (INTERFACES.md): ScenarioError -> 2, IoError -> 3.
+#include <stdexcept>
+#include <string>
+
+namespace hovcov::io {
+
+/// A scenario file that is not valid: bad YAML, an unknown, duplicated, missing or mistyped key,
+/// or a value out of range. `what()` is `FILE:LINE:COL: message`; the message starts with the
+/// dotted key path, e.g. `order: must be an integer in 1..49 (got 50)`. Line and column are
+/// 1-based.
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(std::string file, int line, int column, std::string message);
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+  /// The message without the location.
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  int line_;
+  int column_;
+  std::string message_;
+};
+
+/// A file that cannot be read or written. `what()` is `PATH: reason`.
+class IoError : public std::runtime_error {
+ public:
+  IoError(std::string path, const std::string& reason);
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+}  // namespace hovcov::io

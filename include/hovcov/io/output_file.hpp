@@ -1,0 +1,18 @@
+#pragma once
+/// @file
+/// Writing an output file whole or not at all (INTERFACES.md): the content goes to a temporary
+/// file in the destination's directory, is flushed to disk, then renamed over the destination.
+#include <string>
+#include <string_view>
+
+#include "hovcov/io/error.hpp"
+
+namespace hovcov::io {
+
+/// Writes `content` to `destination`; `-` means standard output.
+/// On failure no file is left behind (neither the temporary nor a partial destination).
+/// @throws IoError  the directory does not exist or is not writable, the disk is full, the
+///                  destination is a directory, standard output is closed, ...
+void write_output(const std::string& destination, std::string_view content);
+
+}  // namespace hovcov::io

@@ -1,0 +1,27 @@
+#pragma once
+/// @file
+/// The `partition --json` document (INTERFACES.md, "`partition --json` output").
+#include <string>
+#include <vector>
+
+#include "hovcov/geometry/vec2.hpp"
+#include "hovcov/voronoi/order_k_diagram.hpp"
+
+namespace hovcov::io {
+
+/// Mass and centre of mass of one cell under the scenario's density.
+struct CellMass {
+  double mass = 0.0;
+  Vec2 mass_centroid = Vec2::Zero();
+};
+
+/// The JSON document of `diagram`: order, region (counter-clockwise), sites, cells (sites
+/// ascending, polygon counter-clockwise, area, centroid, mass, mass_centroid), neighbors (N_i).
+/// Numbers are written in shortest round-trip form. One site, cell or neighbour list per line.
+/// @param[in] diagram  the partition.
+/// @param[in] masses   one per cell (in `diagram.cells()` order), or empty for the uniform
+///                     density (mass = area, mass_centroid = centroid).
+/// @throws InvalidInput  if `masses` is neither empty nor one per cell.
+std::string partition_json(const OrderKDiagram& diagram, const std::vector<CellMass>& masses = {});
+
+}  // namespace hovcov::io

@@ -1,0 +1,122 @@
+#pragma once
+/// @file
+/// Scenario: everything a scenario YAML file says (INTERFACES.md, "Scenario YAML"), as plain
+/// values. `load_scenario` (scenario_loader.hpp) fills and validates it; defaults below are the
+/// documented ones and apply to keys the file leaves out.
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hovcov/geometry/convex_polygon.hpp"
+#include "hovcov/geometry/vec2.hpp"
+
+namespace hovcov::io {
+
+/// How the initial agent positions were given.
+enum class AgentSource { positions, random };
+
+/// `agents:` either explicit `positions` or `random: {count, seed}` (uniform in the region, see
+/// random_agents.hpp). `positions` always holds the initial positions (#n by 2), inside the region.
+struct AgentsSpec {
+  AgentSource source = AgentSource::positions;
+  std::uint64_t count = 0;  ///< random: number of agents (= positions.size())
+  std::uint64_t seed = 0;   ///< random: generator seed
+  Points positions;
+};
+
+enum class DensityType { uniform, gaussian_mixture, raster };
+
+/// One term `weight * N(q; mean, cov)` of a Gaussian mixture.
+struct GaussianComponent {
+  double weight = 1.0;                                  ///< > 0
+  Vec2 mean = Vec2::Zero();
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Identity();  ///< symmetric positive definite
+};
+
+/// `density:` (default uniform, phi = 1).
+struct DensitySpec {
+  DensityType type = DensityType::uniform;
+  std::vector<GaussianComponent> components;  ///< gaussian_mixture: at least one
+  /// raster: the image file, resolved against the scenario file's directory (empty if not given).
+  std::filesystem::path file;
+  /// raster: where the image lies, [lower-left, upper-right]; default the region's bounding box.
+  Vec2 bounds_min = Vec2::Zero();
+  Vec2 bounds_max = Vec2::Ones();
+};
+
+enum class CostType { sum_sq, sum, pnorm, max, bistatic_radar };
+
+/// `cost:` (MATH.md, "Cost").
+struct CostSpec {
+  CostType type = CostType::sum_sq;
+  double p = 4.0;      ///< pnorm exponent, >= 1
+  double K = 1.0e-3;   ///< bistatic_radar: SNR constant, > 0
+  double pfa = 1.0e-4; ///< bistatic_radar: false-alarm probability, in (0, 1)
+};
+
+enum class ControllerType { gradient, centroid };
+
+/// `controller.separation:` the anti-collocation term.
+struct SeparationSpec {
+  double radius = 0.05;  ///< > 0
+  double gain = 1.0;     ///< >= 0
+};
+
+/// `controller:` (MATH.md, "Control laws").
+struct ControllerSpec {
+  ControllerType type = ControllerType::gradient;
+  double gain = 1.0;                        ///< kappa or K, > 0
+  std::optional<double> max_speed;          ///< saturation, > 0; none = unsaturated
+  std::optional<SeparationSpec> separation; ///< none = no separation term
+};
+
+enum class IntegratorMethod { euler, rk4, dopri5 };
+
+/// `integrator:`.
+struct IntegratorSpec {
+  IntegratorMethod method = IntegratorMethod::rk4;
+  double dt = 0.05;          ///< step (initial step for dopri5), > 0
+  double t_end = 50.0;       ///< > 0
+  double tolerance = 1.0e-8; ///< dopri5 error tolerance; stop when max |dp/dt| < it; > 0
+};
+
+/// `output:` of `hovcov-sim run`.
+struct OutputSpec {
+  /// As written in the file (not resolved): an output location is relative to the working
+  /// directory, like a command-line path. Default `out/<scenario file stem>`.
+  std::filesystem::path dir;
+  int every = 1;        ///< write every N-th step, >= 1
+  bool png = true;
+  bool frames = false;
+};
+
+struct Scenario {
+  /// The scenario file as given to `load_scenario` (used in messages and summary.json).
+  std::filesystem::path source;
+  /// The region Q, validated convex; counter-clockwise as cleaned by ConvexPolygon.
+  Points region;
+  int order = 1;  ///< k, 1 <= k <= n - 1
+  AgentsSpec agents;
+  DensitySpec density;
+  CostSpec cost;
+  ControllerSpec controller;
+  IntegratorSpec integrator;
+  OutputSpec output;
+
+  int num_agents() const { return static_cast<int>(agents.positions.size()); }
+  /// The region as a ConvexPolygon (re-validated; cannot fail for a loaded scenario).
+  ConvexPolygon region_polygon() const { return ConvexPolygon(region); }
+};
+
+/// The names used in scenario files, e.g. to_string(CostType::sum_sq) == "sum_sq".
+std::string_view to_string(AgentSource v);
+std::string_view to_string(DensityType v);
+std::string_view to_string(CostType v);
+std::string_view to_string(ControllerType v);
+std::string_view to_string(IntegratorMethod v);
+
+}  // namespace hovcov::io

@@ -1,0 +1,33 @@
+#pragma once
+/// @file
+/// Reading and validating a scenario YAML file (INTERFACES.md, "Scenario YAML").
+///
+/// Every problem is reported as a ScenarioError at the offending place (1-based line:column) with
+/// a message that starts with the key path: YAML syntax errors; an empty document or one that is
+/// not a mapping; unknown keys (with the nearest valid name suggested); duplicated keys;
+/// missing required keys (`region`, `order`, `agents`, and type-specific ones); values of the
+/// wrong type, NaN or infinite, or out of range; a region that is not convex (the reason from
+/// ConvexPolygon); explicit agents outside the region (their indices listed); an order outside
+/// 1..n-1. Numbers and booleans must be plain (unquoted) scalars.
+#include <filesystem>
+#include <string_view>
+
+#include "hovcov/io/error.hpp"
+#include "hovcov/io/scenario.hpp"
+
+namespace hovcov::io {
+
+/// Upper limit of `agents.random.count` (memory guard).
+inline constexpr std::uint64_t max_random_agents = 1'000'000;
+
+/// Reads `file`. Relative input paths in it (density.file) are resolved against its directory.
+/// @throws IoError        the file cannot be read (missing, a directory, permission).
+/// @throws ScenarioError  the content is invalid.
+Scenario load_scenario(const std::filesystem::path& file);
+
+/// Parses `yaml` as if it were the content of `file` (`file` is used in messages and as the base
+/// of relative paths; it need not exist).
+/// @throws ScenarioError  the content is invalid.
+Scenario parse_scenario(std::string_view yaml, const std::filesystem::path& file);
+
+}  // namespace hovcov::io

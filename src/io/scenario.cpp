@@ -1,0 +1,50 @@
+#include "hovcov/io/scenario.hpp"
+
+namespace hovcov::io {
+
+std::string_view to_string(AgentSource v) {
+  switch (v) {
+    case AgentSource::positions: return "positions";
+    case AgentSource::random: return "random";
+  }
+  return "?";
+}
+
+std::string_view to_string(DensityType v) {
+  switch (v) {
+    case DensityType::uniform: return "uniform";
+    case DensityType::gaussian_mixture: return "gaussian_mixture";
+    case DensityType::raster: return "raster";
+  }
+  return "?";
+}
+
+std::string_view to_string(CostType v) {
+  switch (v) {
+    case CostType::sum_sq: return "sum_sq";
+    case CostType::sum: return "sum";
+    case CostType::pnorm: return "pnorm";
+    case CostType::max: return "max";
+    case CostType::bistatic_radar: return "bistatic_radar";
+  }
+  return "?";
+}
+
+std::string_view to_string(ControllerType v) {
+  switch (v) {
+    case ControllerType::gradient: return "gradient";
+    case ControllerType::centroid: return "centroid";
+  }
+  return "?";
+}
+
+std::string_view to_string(IntegratorMethod v) {
+  switch (v) {
+    case IntegratorMethod::euler: return "euler";
+    case IntegratorMethod::rk4: return "rk4";
+    case IntegratorMethod::dopri5: return "dopri5";
+  }
+  return "?";
+}
+
+}  // namespace hovcov::io

@@ -1,0 +1,621 @@
+#include "hovcov/io/scenario_loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "hovcov/error.hpp"
+#include "hovcov/io/random_agents.hpp"
+
+namespace hovcov::io {
+namespace {
+
+// OrderKDiagram forms squares of coordinates exactly; beyond this they overflow a double.
+constexpr double max_abs_coordinate = 1e150;
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The valid name closest to `word`, if it is close enough to be a plausible typo.
+std::optional<std::string_view> nearest(std::string_view word,
+                                        const std::vector<std::string_view>& names) {
+  std::optional<std::string_view> best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  for (std::string_view name : names) {
+    const std::size_t d = edit_distance(word, name);
+    if (d < best_distance) {
+      best_distance = d;
+      best = name;
+    }
+  }
+  if (best && best_distance <= std::max<std::size_t>(2, std::min(word.size(), best->size()) / 3)) {
+    return best;
+  }
+  return std::nullopt;
+}
+
+std::string join(const std::vector<std::string_view>& names) {
+  std::string out;
+  for (std::string_view n : names) {
+    if (!out.empty()) out += ", ";
+    out += n;
+  }
+  return out;
+}
+
+// How a node looks, for "(got ...)".
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "null";
+  if (node.IsMap()) return "a mapping";
+  if (node.IsSequence()) return "a sequence";
+  std::string text = node.Scalar();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  if (node.Tag() == "!") return "string \"" + text + "\"";
+  return text;
+}
+
+bool mark_known(const YAML::Mark& m) { return m.line >= 0 && m.column >= 0; }
+
+// A value together with its key path and the place to report it at.
+struct Value {
+  YAML::Node node;
+  std::string path;
+  YAML::Mark mark;  // the value's own position, or its key's when it has none (null)
+};
+
+class Reader;
+
+// A mapping whose keys have been checked: all strings, none duplicated, all known.
+class Mapping {
+ public:
+  Mapping(const Reader& reader, const Value& value, std::vector<std::string_view> allowed);
+  std::optional<Value> find(std::string_view key) const;
+  Value require(std::string_view key) const;
+  bool has(std::string_view key) const { return find(key).has_value(); }
+  const YAML::Mark& mark() const { return mark_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  struct Entry {
+    std::string key;
+    YAML::Node value;
+    YAML::Mark key_mark;
+  };
+  const Reader& reader_;
+  std::string path_;
+  YAML::Mark mark_;
+  std::vector<Entry> entries_;
+};
+
+std::string child_path(const std::string& parent, std::string_view key) {
+  return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+}
+
+class Reader {
+ public:
+  Reader(std::string file, std::filesystem::path base_dir)
+      : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
+
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& message) const {
+    if (mark_known(mark)) throw ScenarioError(file_, mark.line + 1, mark.column + 1, message);
+    throw ScenarioError(file_, 1, 1, message);
+  }
+  [[noreturn]] void fail(const Value& v, const std::string& what) const {
+    fail(v.mark, v.path + ": " + what);
+  }
+  [[noreturn]] void fail_got(const Value& v, const std::string& expected) const {
+    fail(v, "must be " + expected + " (got " + describe(v.node) + ")");
+  }
+
+  const std::filesystem::path& base_dir() const { return base_dir_; }
+
+  // ---- scalars ----------------------------------------------------------------------------
+
+  // The text of a plain (unquoted) scalar, or an error naming `expected`.
+  const std::string& plain(const Value& v, const std::string& expected,
+                           std::initializer_list<std::string_view> tags) const {
+    if (!v.node.IsScalar()) fail_got(v, expected);
+    const std::string& tag = v.node.Tag();
+    if (tag != "?" && std::find(tags.begin(), tags.end(), tag) == tags.end()) fail_got(v, expected);
+    return v.node.Scalar();
+  }
+
+  // Parses a YAML number; nullopt if the text is not one. Non-finite values are returned.
+  static std::optional<double> parse_double(std::string_view s) {
+    std::string lower;
+    for (char c : s) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (lower == ".nan") return std::numeric_limits<double>::quiet_NaN();
+    if (lower == ".inf" || lower == "+.inf") return std::numeric_limits<double>::infinity();
+    if (lower == "-.inf") return -std::numeric_limits<double>::infinity();
+    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+    if (s.empty() || s.front() == '+') return std::nullopt;
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+    if (end != s.data() + s.size()) return std::nullopt;
+    // Out of range: strtod gives the overflow (+-inf) or underflow (subnormal, 0) value.
+    if (ec == std::errc::result_out_of_range) return std::strtod(std::string(s).c_str(), nullptr);
+    if (ec != std::errc()) return std::nullopt;
+    return value;
+  }
+
+  double number(const Value& v) const {
+    const std::string& text =
+        plain(v, "a number", {"tag:yaml.org,2002:float", "tag:yaml.org,2002:int"});
+    const std::optional<double> value = parse_double(text);
+    if (!value) fail_got(v, "a number");
+    if (!std::isfinite(*value)) fail_got(v, "a finite number");
+    return *value;
+  }
+
+  double positive(const Value& v) const {
+    const double x = number(v);
+    if (!(x > 0.0)) fail_got(v, "a positive number");
+    return x;
+  }
+
+  double non_negative(const Value& v) const {
+    const double x = number(v);
+    if (!(x >= 0.0)) fail_got(v, "a number >= 0");
+    return x;
+  }
+
+  // An integer in lo..hi; `expected` describes the range in messages.
+  long long integer(const Value& v, long long lo, long long hi, const std::string& expected) const {
+    const std::string& text = plain(v, expected, {"tag:yaml.org,2002:int"});
+    std::string_view s = text;
+    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+    long long value = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+    if (s.empty() || ec != std::errc() || end != s.data() + s.size() || value < lo || value > hi) {
+      fail_got(v, expected);
+    }
+    return value;
+  }
+
+  std::uint64_t unsigned64(const Value& v, const std::string& expected) const {
+    const std::string& text = plain(v, expected, {"tag:yaml.org,2002:int"});
+    std::string_view s = text;
+    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+    std::uint64_t value = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+    if (s.empty() || ec != std::errc() || end != s.data() + s.size()) fail_got(v, expected);
+    return value;
+  }
+
+  bool boolean(const Value& v) const {
+    const std::string& text = plain(v, "true or false", {"tag:yaml.org,2002:bool"});
+    if (text == "true" || text == "True" || text == "TRUE") return true;
+    if (text == "false" || text == "False" || text == "FALSE") return false;
+    fail_got(v, "true or false");
+  }
+
+  std::string string(const Value& v) const {
+    if (!v.node.IsScalar() || v.node.Scalar().empty()) fail_got(v, "a non-empty string");
+    return v.node.Scalar();
+  }
+
+  // Index of the value in `names`.
+  std::size_t choice(const Value& v, const std::vector<std::string_view>& names) const {
+    if (!v.node.IsScalar()) fail_got(v, "one of " + join(names));
+    const std::string& text = v.node.Scalar();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (text == names[i]) return i;
+    }
+    std::string message = "unknown value '" + text + "'";
+    if (auto near = nearest(text, names)) {
+      message += " (did you mean '" + std::string(*near) + "'?)";
+    } else {
+      message += " (expected one of " + join(names) + ")";
+    }
+    fail(v, message);
+  }
+
+  // ---- structure --------------------------------------------------------------------------
+
+  std::vector<Value> sequence(const Value& v, const std::string& expected) const {
+    if (!v.node.IsSequence()) fail_got(v, expected);
+    std::vector<Value> items;
+    std::size_t i = 0;
+    for (const YAML::Node& item : v.node) {
+      items.push_back(element(v, item, i++));
+    }
+    return items;
+  }
+
+  static Value element(const Value& parent, const YAML::Node& item, std::size_t index) {
+    const YAML::Mark mark =
+        (item.IsNull() || !mark_known(item.Mark())) ? parent.mark : item.Mark();
+    return Value{item, parent.path + "[" + std::to_string(index) + "]", mark};
+  }
+
+  Vec2 point(const Value& v) const {
+    if (!v.node.IsSequence() || v.node.size() != 2) fail_got(v, "a point [x, y]");
+    const std::vector<Value> xy = sequence(v, "a point [x, y]");
+    return Vec2(number(xy[0]), number(xy[1]));
+  }
+
+  Points points(const Value& v, const std::string& expected) const {
+    Points out;
+    for (const Value& item : sequence(v, expected)) out.push_back(point(item));
+    return out;
+  }
+
+ private:
+  std::string file_;
+  std::filesystem::path base_dir_;
+};
+
+Mapping::Mapping(const Reader& reader, const Value& value, std::vector<std::string_view> allowed)
+    : reader_(reader), path_(value.path), mark_(value.mark) {
+  if (!value.node.IsMap()) {
+    if (path_.empty()) {
+      reader.fail(value.mark, "the scenario must be a mapping with keys region, order, agents (got " +
+                                  describe(value.node) + ")");
+    }
+    reader.fail_got(value, "a mapping");
+  }
+  for (auto it = value.node.begin(); it != value.node.end(); ++it) {
+    const YAML::Node& key = it->first;
+    if (!key.IsScalar()) {
+      reader.fail(key.Mark(), (path_.empty() ? std::string() : path_ + ": ") +
+                                  "keys must be names (got " + describe(key) + " as a key)");
+    }
+    const std::string& name = key.Scalar();
+    const std::string full = child_path(path_, name);
+    for (const Entry& e : entries_) {
+      if (e.key == name) {
+        reader.fail(key.Mark(), full + ": duplicated key (first given at line " +
+                                    std::to_string(e.key_mark.line + 1) + ", column " +
+                                    std::to_string(e.key_mark.column + 1) + ")");
+      }
+    }
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+      std::string message = full + ": unknown key";
+      if (auto near = nearest(name, allowed)) {
+        message += " (did you mean '" + std::string(*near) + "'?)";
+      } else {
+        message += " (valid keys here: " + join(allowed) + ")";
+      }
+      reader.fail(key.Mark(), message);
+    }
+    entries_.push_back(Entry{name, it->second, key.Mark()});
+  }
+}
+
+std::optional<Value> Mapping::find(std::string_view key) const {
+  for (const Entry& e : entries_) {
+    if (e.key == key) {
+      const bool own_mark = !e.value.IsNull() && mark_known(e.value.Mark());
+      return Value{e.value, child_path(path_, key), own_mark ? e.value.Mark() : e.key_mark};
+    }
+  }
+  return std::nullopt;
+}
+
+Value Mapping::require(std::string_view key) const {
+  if (auto v = find(key)) return *v;
+  reader_.fail(mark_, child_path(path_, key) + ": required key is missing");
+}
+
+// ---- sections ---------------------------------------------------------------------------------
+
+struct Bounds {
+  Vec2 lo;
+  Vec2 hi;
+};
+
+Bounds bounding_box(const Points& pts) {
+  Bounds b{pts.front(), pts.front()};
+  for (const Vec2& p : pts) {
+    b.lo = b.lo.cwiseMin(p);
+    b.hi = b.hi.cwiseMax(p);
+  }
+  return b;
+}
+
+Points read_region(const Reader& r, const Mapping& root) {
+  const Mapping region(r, root.require("region"), {"polygon"});
+  const Value polygon = region.require("polygon");
+  const std::vector<Value> corners = r.sequence(polygon, "a list of points [[x, y], ...]");
+  Points vertices;
+  for (const Value& corner : corners) {
+    const Vec2 v = r.point(corner);
+    if (std::abs(v.x()) >= max_abs_coordinate || std::abs(v.y()) >= max_abs_coordinate) {
+      r.fail(corner, "coordinates must be smaller than 1e150 in magnitude");
+    }
+    vertices.push_back(v);
+  }
+  try {
+    return ConvexPolygon(vertices).vertices();
+  } catch (const InvalidInput& e) {
+    // ConvexPolygon names the argument itself ("region: ..."); the key path replaces that.
+    std::string reason = e.what();
+    for (const std::string_view prefix : {"region: ", "region "}) {
+      if (reason.rfind(prefix, 0) == 0) reason.erase(0, prefix.size());
+    }
+    r.fail(polygon, reason);
+  }
+}
+
+std::string list_indices(const std::vector<std::size_t>& indices) {
+  constexpr std::size_t shown = 10;
+  std::string out;
+  for (std::size_t i = 0; i < indices.size() && i < shown; ++i) {
+    if (i > 0) out += ", ";
+    out += std::to_string(indices[i]);
+  }
+  if (indices.size() > shown) out += " and " + std::to_string(indices.size() - shown) + " more";
+  return out;
+}
+
+AgentsSpec read_agents(const Reader& r, const Mapping& root, const ConvexPolygon& region) {
+  const Mapping agents(r, root.require("agents"), {"positions", "random"});
+  const std::optional<Value> positions = agents.find("positions");
+  const std::optional<Value> random = agents.find("random");
+  if (positions && random) {
+    r.fail(random->mark, "agents: give either positions or random, not both");
+  }
+  if (!positions && !random) {
+    r.fail(agents.mark(), "agents: required key is missing: positions or random");
+  }
+  AgentsSpec spec;
+  if (positions) {
+    spec.source = AgentSource::positions;
+    const std::vector<Value> items = r.sequence(*positions, "a list of points [[x, y], ...]");
+    std::vector<std::size_t> outside;
+    std::optional<Value> first_outside;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const Vec2 p = r.point(items[i]);
+      if (!region.contains(p)) {
+        outside.push_back(i);
+        if (!first_outside) first_outside = items[i];
+      }
+      spec.positions.push_back(p);
+    }
+    if (spec.positions.size() < 2) {
+      r.fail(*positions, "need at least 2 agents (got " + std::to_string(spec.positions.size()) + ")");
+    }
+    if (!outside.empty()) {
+      r.fail(first_outside->mark,
+             positions->path + ": " + (outside.size() == 1 ? "agent " : "agents ") +
+                 list_indices(outside) + (outside.size() == 1 ? " lies" : " lie") +
+                 " outside the region");
+    }
+    spec.count = spec.positions.size();
+  } else {
+    spec.source = AgentSource::random;
+    const Mapping rnd(r, *random, {"count", "seed"});
+    const Value count = rnd.require("count");
+    spec.count = static_cast<std::uint64_t>(
+        r.integer(count, 2, static_cast<long long>(max_random_agents),
+                  "an integer in 2.." + std::to_string(max_random_agents)));
+    spec.seed = r.unsigned64(rnd.require("seed"), "an integer in 0..18446744073709551615");
+    try {
+      spec.positions = random_points_in(region, spec.count, spec.seed);
+    } catch (const InvalidInput& e) {
+      r.fail(*random, e.what());
+    }
+  }
+  return spec;
+}
+
+DensitySpec read_density(const Reader& r, const Mapping& root, const Points& region) {
+  DensitySpec spec;
+  const Bounds box = bounding_box(region);
+  spec.bounds_min = box.lo;
+  spec.bounds_max = box.hi;
+  const std::optional<Value> value = root.find("density");
+  if (!value) return spec;
+  const Mapping density(r, *value, {"type", "components", "file", "bounds"});
+  std::optional<Value> type_value = density.find("type");
+  if (type_value) {
+    spec.type = static_cast<DensityType>(
+        r.choice(*type_value, {"uniform", "gaussian_mixture", "raster"}));
+  }
+
+  if (const auto components = density.find("components")) {
+    const std::vector<Value> items = r.sequence(*components, "a list of {weight, mean, cov}");
+    for (const Value& item : items) {
+      const Mapping c(r, item, {"weight", "mean", "cov"});
+      GaussianComponent g;
+      if (const auto w = c.find("weight")) g.weight = r.positive(*w);
+      g.mean = r.point(c.require("mean"));
+      const Value cov = c.require("cov");
+      const std::string expected = "a 2x2 matrix [[a, b], [b, c]]";
+      if (!cov.node.IsSequence() || cov.node.size() != 2) r.fail_got(cov, expected);
+      const std::vector<Value> rows = r.sequence(cov, expected);
+      for (int i = 0; i < 2; ++i) {
+        if (!rows[static_cast<std::size_t>(i)].node.IsSequence()) {
+          r.fail_got(rows[static_cast<std::size_t>(i)], "a row [a, b]");
+        }
+        const Vec2 row = r.point(rows[static_cast<std::size_t>(i)]);
+        g.cov(i, 0) = row.x();
+        g.cov(i, 1) = row.y();
+      }
+      if (g.cov(0, 1) != g.cov(1, 0)) r.fail(cov, "must be symmetric (cov[0][1] == cov[1][0])");
+      if (!(g.cov(0, 0) > 0.0 && g.cov(0, 0) * g.cov(1, 1) - g.cov(0, 1) * g.cov(1, 0) > 0.0)) {
+        r.fail(cov, "must be positive definite");
+      }
+      spec.components.push_back(g);
+    }
+    if (spec.components.empty()) r.fail(*components, "needs at least one component");
+  }
+  if (const auto file = density.find("file")) {
+    const std::filesystem::path path(r.string(*file));
+    spec.file = path.is_absolute() ? path : (r.base_dir() / path).lexically_normal();
+  }
+  if (const auto bounds = density.find("bounds")) {
+    const std::string expected = "[[xmin, ymin], [xmax, ymax]]";
+    if (!bounds->node.IsSequence() || bounds->node.size() != 2) r.fail_got(*bounds, expected);
+    const Points corners = r.points(*bounds, expected);
+    if (!(corners[0].x() < corners[1].x() && corners[0].y() < corners[1].y())) {
+      r.fail(*bounds, "must be " + expected + " with xmin < xmax and ymin < ymax");
+    }
+    spec.bounds_min = corners[0];
+    spec.bounds_max = corners[1];
+  }
+
+  if (spec.type == DensityType::gaussian_mixture && spec.components.empty()) {
+    r.fail(density.mark(), density.path() + ".components: required key is missing (type gaussian_mixture)");
+  }
+  if (spec.type == DensityType::raster && spec.file.empty()) {
+    r.fail(density.mark(), density.path() + ".file: required key is missing (type raster)");
+  }
+  return spec;
+}
+
+CostSpec read_cost(const Reader& r, const Mapping& root, int order) {
+  CostSpec spec;
+  const std::optional<Value> value = root.find("cost");
+  if (!value) return spec;
+  const Mapping cost(r, *value, {"type", "p", "K", "pfa"});
+  if (const auto type = cost.find("type")) {
+    spec.type = static_cast<CostType>(
+        r.choice(*type, {"sum_sq", "sum", "pnorm", "max", "bistatic_radar"}));
+    if (spec.type == CostType::bistatic_radar && order != 2) {
+      r.fail(*type, "bistatic_radar needs order 2 (got order " + std::to_string(order) + ")");
+    }
+  }
+  if (const auto p = cost.find("p")) {
+    spec.p = r.number(*p);
+    if (!(spec.p >= 1.0)) r.fail_got(*p, "a number >= 1");
+  }
+  if (const auto K = cost.find("K")) spec.K = r.positive(*K);
+  if (const auto pfa = cost.find("pfa")) {
+    spec.pfa = r.number(*pfa);
+    if (!(spec.pfa > 0.0 && spec.pfa < 1.0)) r.fail_got(*pfa, "a probability in (0, 1)");
+  }
+  return spec;
+}
+
+ControllerSpec read_controller(const Reader& r, const Mapping& root) {
+  ControllerSpec spec;
+  const std::optional<Value> value = root.find("controller");
+  if (!value) return spec;
+  const Mapping controller(r, *value, {"type", "gain", "max_speed", "separation"});
+  if (const auto type = controller.find("type")) {
+    spec.type = static_cast<ControllerType>(r.choice(*type, {"gradient", "centroid"}));
+  }
+  if (const auto gain = controller.find("gain")) spec.gain = r.positive(*gain);
+  if (const auto speed = controller.find("max_speed")) spec.max_speed = r.positive(*speed);
+  if (const auto sep = controller.find("separation")) {
+    const Mapping separation(r, *sep, {"radius", "gain"});
+    SeparationSpec s;
+    if (const auto radius = separation.find("radius")) s.radius = r.positive(*radius);
+    if (const auto gain = separation.find("gain")) s.gain = r.non_negative(*gain);
+    spec.separation = s;
+  }
+  return spec;
+}
+
+IntegratorSpec read_integrator(const Reader& r, const Mapping& root) {
+  IntegratorSpec spec;
+  const std::optional<Value> value = root.find("integrator");
+  if (!value) return spec;
+  const Mapping integrator(r, *value, {"method", "dt", "t_end", "tolerance"});
+  if (const auto method = integrator.find("method")) {
+    spec.method = static_cast<IntegratorMethod>(r.choice(*method, {"euler", "rk4", "dopri5"}));
+  }
+  if (const auto dt = integrator.find("dt")) spec.dt = r.positive(*dt);
+  if (const auto t_end = integrator.find("t_end")) spec.t_end = r.positive(*t_end);
+  if (const auto tol = integrator.find("tolerance")) spec.tolerance = r.positive(*tol);
+  return spec;
+}
+
+OutputSpec read_output(const Reader& r, const Mapping& root, const std::filesystem::path& source) {
+  OutputSpec spec;
+  spec.dir = std::filesystem::path("out") / source.stem();
+  const std::optional<Value> value = root.find("output");
+  if (!value) return spec;
+  const Mapping output(r, *value, {"dir", "every", "png", "frames"});
+  if (const auto dir = output.find("dir")) spec.dir = r.string(*dir);
+  if (const auto every = output.find("every")) {
+    spec.every = static_cast<int>(r.integer(*every, 1, std::numeric_limits<int>::max(),
+                                            "an integer >= 1"));
+  }
+  if (const auto png = output.find("png")) spec.png = r.boolean(*png);
+  if (const auto frames = output.find("frames")) spec.frames = r.boolean(*frames);
+  return spec;
+}
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view yaml, const std::filesystem::path& file) {
+  const Reader r(file.string(), file.parent_path());
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(std::string(yaml));
+  } catch (const YAML::Exception& e) {
+    r.fail(e.mark, "invalid YAML: " + e.msg);
+  }
+  if (documents.empty() || documents.front().IsNull()) {
+    r.fail(YAML::Mark::null_mark(),
+           "empty scenario (expected a mapping with keys region, order, agents)");
+  }
+  if (documents.size() > 1) {
+    r.fail(documents[1].Mark(), "expected one YAML document (got " +
+                                    std::to_string(documents.size()) + ")");
+  }
+  const YAML::Node& document = documents.front();
+  const Mapping root(r, Value{document, "", document.Mark()},
+                     {"region", "order", "agents", "density", "cost", "controller", "integrator",
+                      "output"});
+
+  Scenario s;
+  s.source = file;
+  s.region = read_region(r, root);
+  const ConvexPolygon region(s.region);
+  s.agents = read_agents(r, root, region);
+  const long long n = static_cast<long long>(s.agents.positions.size());
+  s.order = static_cast<int>(
+      r.integer(root.require("order"), 1, n - 1, "an integer in 1.." + std::to_string(n - 1)));
+  s.density = read_density(r, root, s.region);
+  s.cost = read_cost(r, root, s.order);
+  s.controller = read_controller(r, root);
+  s.integrator = read_integrator(r, root);
+  s.output = read_output(r, root, file);
+  return s;
+}
+
+Scenario load_scenario(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw IoError(name, "cannot read: is a directory");
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(name.c_str(), "rb"), &std::fclose);
+  if (!in) throw IoError(name, std::string("cannot read: ") + std::strerror(errno));
+  std::string content;
+  char buffer[1 << 16];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, in.get())) > 0) content.append(buffer, got);
+  if (std::ferror(in.get())) throw IoError(name, std::string("cannot read: ") + std::strerror(errno));
+  return parse_scenario(content, file);
+}
+
+}  // namespace hovcov::io
