@@ -1,0 +1,55 @@
+#pragma once
+/// @file
+/// bistatic_radar: f = -P_D(d_1, d_2), k = 2 (MATH.md, "Cost"; paper, V.A).
+///
+/// lambda = K / (d_1^2 d_2^2) (signal-to-noise ratio), v_t = -2 ln(pfa) (threshold),
+/// P_D = Q_2(v_t; lambda): the survival function at v_t of the noncentral chi-square with 2
+/// degrees of freedom and noncentrality lambda (Boost.Math), i.e. the paper's integral of
+/// 1/2 I0(sqrt(lambda theta)) exp(-(theta+lambda)/2) over theta > v_t.
+/// dP_D/dlambda = 1/2 (Q_4 - Q_2) (computed as 1/2 (F_2 - F_4) with the cdfs when P_D > 1/2,
+/// which avoids cancelling two numbers near 1), dlambda/dd_t = -2 lambda / d_t, so
+///   df/dd_t = (2 lambda / d_t) dP_D/dlambda >= 0.
+/// Limits, without exceptions or NaN:
+///   - near an agent (d_t = 0, d_1^2 d_2^2 underflowing, lambda = inf) and whenever
+///     sqrt(lambda) - sqrt(v_t) > `config::radar_saturation_gap`: P_D = 1, df/dd = 0 (the tail
+///     1 - P_D is then below exp(-gap^2/2), under the smallest double);
+///   - far away (d_1^2 d_2^2 overflowing, lambda = 0): P_D = pfa, df/dd = 0;
+///   - a partial that would overflow is clamped to the largest finite double.
+/// @throws InvalidInput for K <= 0 or not finite, pfa outside (0, 1); `check_order` for k != 2.
+#include "hovcov/cost/cost_function.hpp"
+
+namespace hovcov {
+
+namespace config {
+/// sqrt(lambda) - sqrt(v_t) beyond which P_D = 1 and dP_D/dlambda = 0 in double precision.
+inline constexpr double radar_saturation_gap = 40.0;
+}  // namespace config
+
+/// P_D and dP_D/dlambda at one noncentrality (the scalar core of `BistaticRadarCost`).
+struct DetectionProbability {
+  double p_d;        ///< Q_2(v_t; lambda)
+  double dp_dlambda; ///< 1/2 (Q_4 - Q_2) >= 0
+};
+
+class BistaticRadarCost final : public CostFunction {
+ public:
+  /// @param[in] K    SNR constant, > 0
+  /// @param[in] pfa  false-alarm probability, 0 < pfa < 1
+  BistaticRadarCost(double K, double pfa);
+  double K() const { return K_; }
+  double pfa() const { return pfa_; }
+  /// v_t = -2 ln(pfa).
+  double threshold() const { return threshold_; }
+  /// P_D and its lambda-derivative at noncentrality lambda >= 0 (inf allowed).
+  DetectionProbability detection(double lambda) const;
+
+  std::string name() const override { return "bistatic_radar"; }
+  void check_order(int k) const override;
+  double value(std::span<const double> d) const override;
+  double value_and_gradient(std::span<const double> d, std::span<double> df_dd) const override;
+
+ private:
+  double K_, pfa_, threshold_;
+};
+
+}  // namespace hovcov

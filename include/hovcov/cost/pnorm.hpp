@@ -1,0 +1,26 @@
+#pragma once
+/// @file
+/// pnorm: f = (sum_t d_t^p)^(1/p), p >= 1 finite; df/dd_t = (d_t / f)^(p-1).
+///
+/// Evaluated as m (sum (d_t/m)^p)^(1/p), m = max d_t, so large p or large d do not overflow.
+/// At d = 0 (all distances zero) f = 0 and the partials are taken along the diagonal,
+/// df/dd_t = k^(-(p-1)/p) (1 for p = 1): finite, symmetric, and the limit of the formula as
+/// all d_t -> 0 together. (p -> inf gives `max`; use `MaxCost` for it.)
+/// @throws InvalidInput for p < 1, NaN or infinite p.
+#include "hovcov/cost/cost_function.hpp"
+
+namespace hovcov {
+
+class PNormCost final : public CostFunction {
+ public:
+  explicit PNormCost(double p);
+  double p() const { return p_; }
+  std::string name() const override { return "pnorm"; }
+  double value(std::span<const double> d) const override;
+  double value_and_gradient(std::span<const double> d, std::span<double> df_dd) const override;
+
+ private:
+  double p_;
+};
+
+}  // namespace hovcov
