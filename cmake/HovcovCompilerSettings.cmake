@@ -9,7 +9,9 @@ set(HOVCOV_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,unde
 add_library(hovcov_warnings INTERFACE)
 target_compile_options(hovcov_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Wunused
-  -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2)
+  -Woverloaded-virtual -Wdouble-promotion -Wformat=2
+  # GCC 12 reports false positives from inside CGAL and Boost.Tuple with these:
+  -Wno-maybe-uninitialized)
 if(HOVCOV_SANITIZE)
   add_compile_options(-fsanitize=${HOVCOV_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${HOVCOV_SANITIZE})

@@ -1,0 +1,315 @@
+// Fast path of a level. The regular triangulation is built by CGAL over Epick on the weighted
+// points rounded to double, then certified for the exact weighted points: every predicate the
+// triangulation rests on is re-evaluated in interval arithmetic on enclosures of the exact sums
+// and must come out with the same, certain, non-zero sign:
+//   - every finite face is counter-clockwise and the hull polygon is strictly convex, so the
+//     combinatorial triangulation is a geometric one;
+//   - every interior edge is strictly locally regular (its mirror vertex outside the power
+//     circle), so the triangulation is the regular triangulation of its vertices, every vertex's
+//     power cell has interior and no four weighted points are co-circular;
+//   - every hidden point lies strictly inside a face and strictly above its lifted plane.
+// Cells whose power centres are certainly strictly inside Q are exact as they stand; the other
+// cells are clipped to Q exactly (Epeck). Any uncertain sign makes the level fall back to the
+// exact path.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Regular_triangulation_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "epeck_power.hpp"
+#include "hovcov/config.hpp"
+
+namespace hovcov::detail {
+namespace {
+
+using Epick = CGAL::Epick;
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, Epick, CGAL::Regular_triangulation_vertex_base_2<Epick>>;
+using Fb = CGAL::Triangulation_face_base_with_info_2<int, Epick, CGAL::Regular_triangulation_face_base_2<Epick>>;
+using RT = CGAL::Regular_triangulation_2<Epick, CGAL::Triangulation_data_structure_2<Vb, Fb>>;
+
+// Interval arithmetic without per-operation rounding-mode switches: callers hold a
+// CGAL::Protect_FPU_rounding<true> guard.
+using I = CGAL::Interval_nt<false>;
+
+int certain_sign(const I& v) {
+  if (v.inf() > 0) return 1;
+  if (v.sup() < 0) return -1;
+  return 0;
+}
+
+struct IWeighted {
+  I x, y, w;
+};
+
+I orient(const I& ax, const I& ay, const I& bx, const I& by, const I& cx, const I& cy) {
+  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+}
+
+// The determinant of CGAL's power_side_of_oriented_power_circleC2(p, q, r, t).
+I power_side(const IWeighted& p, const IWeighted& q, const IWeighted& r, const IWeighted& t) {
+  const I dpx = p.x - t.x, dpy = p.y - t.y, dpz = CGAL::square(dpx) + CGAL::square(dpy) - p.w + t.w;
+  const I dqx = q.x - t.x, dqy = q.y - t.y, dqz = CGAL::square(dqx) + CGAL::square(dqy) - q.w + t.w;
+  const I drx = r.x - t.x, dry = r.y - t.y, drz = CGAL::square(drx) + CGAL::square(dry) - r.w + t.w;
+  return dpx * (dqy * drz - dqz * dry) - dpy * (dqx * drz - dqz * drx) + dpz * (dqx * dry - dqy * drx);
+}
+
+// Power centre of p, q, r (CGAL's weighted_circumcenterC2, translated to p).
+void power_center(const IWeighted& p, const IWeighted& q, const IWeighted& r, I& x, I& y) {
+  const I qx = q.x - p.x, qy = q.y - p.y, rx = r.x - p.x, ry = r.y - p.y;
+  const I a = CGAL::square(qx) + CGAL::square(qy) - (q.w - p.w);
+  const I b = CGAL::square(rx) + CGAL::square(ry) - (r.w - p.w);
+  const I den = 2 * (qx * ry - qy * rx);
+  x = p.x + (a * ry - b * qy) / den;
+  y = p.y + (b * qx - a * rx) / den;
+}
+
+// True when the lifted points of the four candidates are coplanar for every position of the
+// sites: the lifted point of a j-set is linear in its indicator vector (sum of (p_t, j|p_t|^2)),
+// so this holds iff the indicator vectors, each with a 1 prepended, have rank < 4 (e.g. the
+// parallelogram T+{a,b}, T+{c,d}, T+{a,c}, T+{b,d}). Such quadruples are inherent to the k-set
+// construction and make the power test exactly zero, which intervals alone cannot certify.
+bool identically_coplanar(const Candidates& cand, const int (&ids)[4]) {
+  const int j = cand.j;
+  std::vector<int> locs;
+  for (int id : ids) locs.insert(locs.end(), cand.tuple(id), cand.tuple(id) + j);
+  std::sort(locs.begin(), locs.end());
+  locs.erase(std::unique(locs.begin(), locs.end()), locs.end());
+  const int cols = 1 + static_cast<int>(locs.size());
+  std::vector<std::vector<long long>> a(4, std::vector<long long>(cols, 0));
+  for (int r = 0; r < 4; ++r) {
+    a[r][0] = 1;
+    const int* t = cand.tuple(ids[r]);
+    for (int i = 0; i < j; ++i)
+      ++a[r][1 + (std::lower_bound(locs.begin(), locs.end(), t[i]) - locs.begin())];
+  }
+  // Fraction-free elimination; entries stay small (counts <= j).
+  int rank = 0;
+  for (int col = 0; col < cols && rank < 4; ++col) {
+    int pivot = -1;
+    for (int r = rank; r < 4; ++r)
+      if (a[r][col] != 0) pivot = r;
+    if (pivot < 0) continue;
+    std::swap(a[rank], a[pivot]);
+    for (int r = rank + 1; r < 4; ++r) {
+      const long long f = a[r][col], g = a[rank][col];
+      for (int c = 0; c < cols; ++c) a[r][c] = a[r][c] * g - a[rank][c] * f;
+      long long d = 0;
+      for (long long v : a[r]) d = std::gcd(d, v < 0 ? -v : v);
+      if (d > 1)
+        for (long long& v : a[r]) v /= d;
+    }
+    ++rank;
+  }
+  return rank < 4;
+}
+
+}  // namespace
+
+#define HOVCOV_UNCERTAIN(reason) \
+  do {                           \
+    fallback_reason = reason;    \
+    return std::nullopt;         \
+  } while (false)
+
+std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fallback_reason) {
+  const int m = in.candidates.size();
+  const int j = in.candidates.j;
+  const auto& pos = in.locations.position;
+
+  // Enclosures of the exact weighted points, and their midpoints for the double triangulation.
+  std::vector<IWeighted> exact(m);
+  std::vector<std::pair<RT::Weighted_point, int>> input;
+  input.reserve(m);
+  std::vector<I> qx, qy;
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    for (int c = 0; c < m; ++c) {
+      const int* t = in.candidates.tuple(c);
+      I sx(0), sy(0), sigma(0);
+      for (int i = 0; i < j; ++i) {
+        const I x(pos[t[i]].x()), y(pos[t[i]].y());
+        sx += x;
+        sy += y;
+        sigma += CGAL::square(x) + CGAL::square(y);
+      }
+      const I w = j == 1 ? I(0) : CGAL::square(sx) + CGAL::square(sy) - j * sigma;
+      exact[c] = {sx, sy, w};
+    }
+    for (const Vec2& q : in.region) {
+      qx.push_back(I(q.x()) * j);
+      qy.push_back(I(q.y()) * j);
+    }
+  }
+  for (int c = 0; c < m; ++c) {
+    const IWeighted& e = exact[c];
+    if (!std::isfinite(e.x.inf()) || !std::isfinite(e.x.sup()) || !std::isfinite(e.y.inf()) ||
+        !std::isfinite(e.y.sup()) || !std::isfinite(e.w.inf()) || !std::isfinite(e.w.sup()))
+      HOVCOV_UNCERTAIN("non-finite enclosure");
+    input.emplace_back(RT::Weighted_point(RT::Bare_point(CGAL::median(e.x), CGAL::median(e.y)), CGAL::median(e.w)), c);
+  }
+  RT rt;
+  rt.insert(input.begin(), input.end());
+  if (rt.dimension() != 2) HOVCOV_UNCERTAIN("not two-dimensional");
+
+  // Every candidate must be a vertex or a hidden vertex exactly once.
+  std::vector<RT::Vertex_handle> vertex_of(m);
+  std::vector<char> seen(m, 0);
+  for (auto v : rt.finite_vertex_handles()) {
+    vertex_of[v->info()] = v;
+    ++seen[v->info()];
+  }
+  std::vector<RT::Vertex_handle> hidden;
+  for (auto it = rt.hidden_vertices_begin(); it != rt.hidden_vertices_end(); ++it) {
+    hidden.push_back(RT::Vertex_handle(it));
+    ++seen[it->info()];
+  }
+  for (int c = 0; c < m; ++c)
+    if (seen[c] != 1) HOVCOV_UNCERTAIN("candidate merged");
+
+  int face_count = 0;
+  for (auto f : rt.all_face_handles()) f->info() = -1;
+  for (auto f : rt.finite_face_handles()) f->info() = face_count++;
+  std::vector<I> cx(face_count), cy(face_count);
+  std::vector<int> inside(face_count);   // certainly strictly inside Q
+  std::vector<int> outside(face_count);  // certainly outside closed Q
+  std::vector<int> degenerate_faces;     // centres shared by exactly degenerate quadruples
+  std::vector<std::vector<int>> neighbors(m);
+  std::vector<int> hull;
+  {
+    auto vc = rt.incident_vertices(rt.infinite_vertex()), done = vc;
+    do hull.push_back(vc->info());
+    while (++vc != done);
+  }
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    auto E = [&](RT::Vertex_handle v) -> const IWeighted& { return exact[v->info()]; };
+    for (auto f : rt.finite_face_handles()) {
+      const IWeighted &a = E(f->vertex(0)), &b = E(f->vertex(1)), &c = E(f->vertex(2));
+      if (certain_sign(orient(a.x, a.y, b.x, b.y, c.x, c.y)) != 1) HOVCOV_UNCERTAIN("face orientation");
+      I x, y;
+      power_center(a, b, c, x, y);
+      cx[f->info()] = x;
+      cy[f->info()] = y;
+      bool in_q = true;
+      for (std::size_t i = 0; i < qx.size() && in_q; ++i) {
+        const std::size_t i1 = (i + 1) % qx.size();
+        in_q = certain_sign(orient(qx[i], qy[i], qx[i1], qy[i1], x, y)) == 1;
+      }
+      inside[f->info()] = in_q;
+      bool out_q = false;
+      for (std::size_t i = 0; i < qx.size() && !out_q; ++i) {
+        const std::size_t i1 = (i + 1) % qx.size();
+        out_q = certain_sign(orient(qx[i], qy[i], qx[i1], qy[i1], x, y)) == -1;
+      }
+      outside[f->info()] = out_q;
+    }
+    // The hull polygon turns the same way, certainly, at every vertex.
+    const std::size_t h = hull.size();
+    int turn = 0;
+    for (std::size_t i = 0; i < h; ++i) {
+      const IWeighted &a = exact[hull[i]], &b = exact[hull[(i + 1) % h]], &c = exact[hull[(i + 2) % h]];
+      const int s = certain_sign(orient(a.x, a.y, b.x, b.y, c.x, c.y));
+      if (s == 0 || (turn != 0 && s != turn)) HOVCOV_UNCERTAIN("hull convexity");
+      turn = s;
+    }
+    for (auto e : rt.finite_edges()) {
+      const auto f = e.first;
+      const auto g = f->neighbor(e.second);
+      const int a = f->vertex(RT::cw(e.second))->info();
+      const int b = f->vertex(RT::ccw(e.second))->info();
+      neighbors[a].push_back(b);
+      neighbors[b].push_back(a);
+      if (rt.is_infinite(f) || rt.is_infinite(g)) continue;
+      const auto mirror = g->vertex(rt.mirror_index(f, e.second));
+      const int s = certain_sign(power_side(E(f->vertex(0)), E(f->vertex(1)), E(f->vertex(2)), E(mirror)));
+      if (s == -1) continue;
+      const int quad[4] = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info(), mirror->info()};
+      if (s == 1 || !identically_coplanar(in.candidates, quad)) HOVCOV_UNCERTAIN("edge regularity");
+      // Either diagonal is regular; both faces share one centre, which must be away from Q.
+      degenerate_faces.push_back(f->info());
+      degenerate_faces.push_back(g->info());
+    }
+    for (auto hv : hidden) {
+      const auto f = hv->face();
+      if (f == RT::Face_handle() || rt.is_infinite(f)) HOVCOV_UNCERTAIN("hidden point's face");
+      const IWeighted& p = E(hv);
+      for (int i = 0; i < 3; ++i) {
+        const IWeighted &a = E(f->vertex(RT::ccw(i))), &b = E(f->vertex(RT::cw(i)));
+        if (certain_sign(orient(a.x, a.y, b.x, b.y, p.x, p.y)) != 1) HOVCOV_UNCERTAIN("hidden point location");
+      }
+      const int s = certain_sign(power_side(E(f->vertex(0)), E(f->vertex(1)), E(f->vertex(2)), p));
+      if (s == -1) continue;
+      const int quad[4] = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info(), hv->info()};
+      if (s == 1 || !identically_coplanar(in.candidates, quad)) HOVCOV_UNCERTAIN("hidden point power");
+      // On the face's lifted plane: at most a point cell, at the face's centre, away from Q.
+      degenerate_faces.push_back(f->info());
+    }
+  }
+
+  // A degenerate power vertex inside or near Q would need the exact path's cluster handling.
+  for (int f : degenerate_faces)
+    if (!outside[f]) HOVCOV_UNCERTAIN("degenerate power vertex near Q");
+
+  LevelCells out;
+  out.has_cell.assign(m, 0);
+  if (in.final_level) out.polygon.assign(m, {});
+  std::optional<ExactWeights> weights;  // only for cells that reach Q's boundary
+  // A centre rounded to double; recomputed exactly when its enclosure is too wide.
+  double scale = 0.0;
+  for (const Vec2& q : in.region) scale = std::max({scale, std::abs(q.x()), std::abs(q.y())});
+  const double tol = config::vertex_rounding_rel_precision;
+  auto rounded_center = [&](RT::Face_handle f) -> Vec2 {
+    const I &x = cx[f->info()], &y = cy[f->info()];
+    const double mx = CGAL::median(x), my = CGAL::median(y);
+    if (x.sup() - x.inf() <= tol * (std::abs(mx) + j * scale) &&
+        y.sup() - y.inf() <= tol * (std::abs(my) + j * scale))
+      return Vec2(mx / j, my / j);
+    if (!weights) weights.emplace(in);
+    const EPoint c = Epeck().construct_weighted_circumcenter_2_object()(
+        (*weights)(f->vertex(0)->info()), (*weights)(f->vertex(1)->info()), (*weights)(f->vertex(2)->info()));
+    return Vec2(round_exact(c.x()) / j, round_exact(c.y()) / j);
+  };
+
+  for (int c = 0; c < m; ++c) {
+    const auto v = vertex_of[c];
+    if (v == RT::Vertex_handle()) continue;
+    bool interior = true;
+    {
+      auto fc = rt.incident_faces(v), done = fc;
+      do interior = !rt.is_infinite(fc) && inside[fc->info()];
+      while (interior && ++fc != done);
+    }
+    if (interior) {
+      // Certified: the power cell has interior, lies strictly inside Q, and touches every
+      // triangulation neighbour along an edge.
+      out.has_cell[c] = 1;
+      if (!in.final_level) continue;
+      auto fc = rt.incident_faces(v), done = fc;
+      do out.polygon[c].push_back(rounded_center(fc));
+      while (++fc != done);
+      for (int u : neighbors[c]) out.touching.emplace_back(std::min(c, u), std::max(c, u));
+      continue;
+    }
+    if (!weights) weights.emplace(in);
+    const auto tagged = clip_power_cell(*weights, c, neighbors[c]);
+    if (tagged.empty()) continue;
+    out.has_cell[c] = 1;
+    if (!in.final_level) continue;
+    std::vector<EPoint> poly;
+    for (const auto& tv : tagged) {
+      poly.push_back(tv.p);
+      for (int u : tv.tags) out.touching.emplace_back(std::min(c, u), std::max(c, u));
+    }
+    out.polygon[c] = round_polygon(poly, j);
+  }
+  for (auto& nb : neighbors) std::sort(nb.begin(), nb.end());
+  out.empty_circle_neighbors = std::move(neighbors);
+  return out;
+}
+
+}  // namespace hovcov::detail

@@ -1,0 +1,106 @@
+#include "epeck_power.hpp"
+
+#include <algorithm>
+
+#include "hovcov/config.hpp"
+
+namespace hovcov::detail {
+
+ExactWeights::ExactWeights(const LevelInput& in)
+    : in_(in), j_(in.candidates.j), cache_(in.candidates.size()) {
+  for (const Vec2& p : in.locations.position) {
+    x_.emplace_back(p.x());
+    y_.emplace_back(p.y());
+    sq_norm_.push_back(x_.back() * x_.back() + y_.back() * y_.back());
+  }
+  for (const Vec2& q : in.region) scaled_region_.emplace_back(EFT(q.x()) * j_, EFT(q.y()) * j_);
+}
+
+const EWPoint& ExactWeights::operator()(int c) {
+  auto& slot = cache_[c];
+  if (!slot) {
+    const int* t = in_.candidates.tuple(c);
+    EFT sx = x_[t[0]], sy = y_[t[0]], sigma = sq_norm_[t[0]];
+    for (int i = 1; i < j_; ++i) {
+      sx += x_[t[i]];
+      sy += y_[t[i]];
+      sigma += sq_norm_[t[i]];
+    }
+    const EFT w = j_ == 1 ? EFT(0) : sx * sx + sy * sy - EFT(j_) * sigma;
+    slot.emplace(EPoint(sx, sy), w);
+  }
+  return *slot;
+}
+
+std::vector<TaggedVertex> clip_power_cell(ExactWeights& w, int c, const std::vector<int>& neighbors) {
+  const EWPoint wc = w(c);
+  std::vector<TaggedVertex> poly, next;
+  for (const EPoint& q : w.scaled_region()) poly.push_back({q, {}});
+  const Epeck kernel;
+  const auto compare = kernel.compare_power_distance_2_object();
+  const auto radical_axis = kernel.construct_radical_axis_2_object();
+  std::vector<CGAL::Comparison_result> side;
+  for (int u : neighbors) {
+    const EWPoint& wu = w(u);
+    side.clear();
+    bool any_in = false, any_out = false;
+    for (const auto& tv : poly) {
+      side.push_back(compare(tv.p, wc, wu));
+      any_in |= side.back() == CGAL::SMALLER;
+      any_out |= side.back() == CGAL::LARGER;
+    }
+    if (!any_in) return {};  // in the closed outer half-plane: no interior left
+    if (!any_out) {
+      for (std::size_t i = 0; i < poly.size(); ++i)
+        if (side[i] == CGAL::EQUAL) poly[i].tags.push_back(u);
+      continue;
+    }
+    next.clear();
+    const auto axis = radical_axis(wc, wu);
+    const std::size_t m = poly.size();
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t i1 = (i + 1) % m;
+      if (side[i] != CGAL::LARGER) {
+        next.push_back(poly[i]);
+        if (side[i] == CGAL::EQUAL) next.back().tags.push_back(u);
+      }
+      if ((side[i] == CGAL::SMALLER && side[i1] == CGAL::LARGER) ||
+          (side[i] == CGAL::LARGER && side[i1] == CGAL::SMALLER)) {
+        const auto hit = CGAL::intersection(Epeck::Line_2(poly[i].p, poly[i1].p), axis);
+        const EPoint* x = hit ? boost::get<EPoint>(&*hit) : nullptr;
+        TaggedVertex tv{x ? *x : poly[i].p, {}};
+        // The new vertex lies on every line through both ends of the edge it cuts.
+        for (int t : poly[i].tags)
+          if (std::find(poly[i1].tags.begin(), poly[i1].tags.end(), t) != poly[i1].tags.end())
+            tv.tags.push_back(t);
+        tv.tags.push_back(u);
+        next.push_back(std::move(tv));
+      }
+    }
+    std::swap(poly, next);
+  }
+  std::vector<EPoint> points;
+  for (const auto& tv : poly) points.push_back(tv.p);
+  if (!has_positive_area(points)) return {};
+  return poly;
+}
+
+bool has_positive_area(const std::vector<EPoint>& poly) {
+  for (std::size_t i = 1; i + 1 < poly.size(); ++i)
+    if (CGAL::orientation(poly[0], poly[i], poly[i + 1]) == CGAL::LEFT_TURN) return true;
+  return false;
+}
+
+double round_exact(const EFT& v) { return CGAL::to_double(v); }
+
+Points round_polygon(const std::vector<EPoint>& poly, int j) {
+  EFT::set_relative_precision_of_to_double(config::vertex_rounding_rel_precision);
+  Points out;
+  const std::size_t m = poly.size();
+  for (std::size_t i = 0; i < m; ++i)
+    if (CGAL::orientation(poly[(i + m - 1) % m], poly[i], poly[(i + 1) % m]) == CGAL::LEFT_TURN)
+      out.emplace_back(round_exact(poly[i].x()) / j, round_exact(poly[i].y()) / j);
+  return out;
+}
+
+}  // namespace hovcov::detail

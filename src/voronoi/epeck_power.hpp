@@ -1,0 +1,57 @@
+#pragma once
+// Internal: exact (Epeck) weighted points of candidates, and exact clipping of Q by power
+// half-planes. Shared by the exact and the certified level.
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include <boost/container/small_vector.hpp>
+#include <optional>
+#include <vector>
+
+#include "level.hpp"
+
+namespace hovcov::detail {
+
+using Epeck = CGAL::Epeck;
+using EFT = Epeck::FT;
+using EPoint = Epeck::Point_2;
+using EWPoint = Epeck::Weighted_point_2;
+
+// Exact weighted points s_T = sum p_t, w_T = |s_T|^2 - j sum |p_t|^2, built on demand.
+class ExactWeights {
+ public:
+  explicit ExactWeights(const LevelInput& in);
+  const EWPoint& operator()(int c);
+  // Q scaled by j, exact.
+  const std::vector<EPoint>& scaled_region() const { return scaled_region_; }
+  int j() const { return j_; }
+
+ private:
+  const LevelInput& in_;
+  int j_;
+  std::vector<EFT> x_, y_, sq_norm_;
+  std::vector<std::optional<EWPoint>> cache_;
+  std::vector<EPoint> scaled_region_;
+};
+
+// Neighbour ids whose radical axis passes through a clipped vertex.
+using Tags = boost::container::small_vector<int, 4>;
+struct TaggedVertex {
+  EPoint p;
+  Tags tags;
+};
+
+// Q ∩ { pow(., c) <= pow(., u) for every u in neighbors }, exact, in scaled coordinates, each
+// vertex tagged with the neighbours whose radical axis passes through it. Empty when the
+// intersection has no interior.
+std::vector<TaggedVertex> clip_power_cell(ExactWeights& w, int c, const std::vector<int>& neighbors);
+
+// True when the exact convex polygon has positive area.
+bool has_positive_area(const std::vector<EPoint>& poly);
+
+// Corners only (vertices in the middle of a straight edge dropped), rounded and unscaled by j.
+Points round_polygon(const std::vector<EPoint>& poly, int j);
+
+// Rounded to double within config::vertex_rounding_rel_precision.
+double round_exact(const EFT& v);
+
+}  // namespace hovcov::detail

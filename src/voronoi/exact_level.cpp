@@ -1,0 +1,159 @@
+// Exact path of a level: CGAL Regular_triangulation_2 over Epeck, so co-circular, collinear and
+// coincident configurations are decided exactly.
+#include <CGAL/Regular_triangulation_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "epeck_power.hpp"
+
+namespace hovcov::detail {
+namespace {
+
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, Epeck, CGAL::Regular_triangulation_vertex_base_2<Epeck>>;
+using Fb = CGAL::Triangulation_face_base_with_info_2<int, Epeck, CGAL::Regular_triangulation_face_base_2<Epeck>>;
+using RT = CGAL::Regular_triangulation_2<Epeck, CGAL::Triangulation_data_structure_2<Vb, Fb>>;
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int f) {
+    while (parent[f] != f) f = parent[f] = parent[parent[f]];
+    return f;
+  }
+  void unite(int a, int b) { parent[find(a)] = find(b); }
+};
+
+bool strictly_inside(const std::vector<EPoint>& q, const EPoint& p) {
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (CGAL::orientation(q[i], q[(i + 1) % q.size()], p) != CGAL::LEFT_TURN) return false;
+  return true;
+}
+bool in_closed(const std::vector<EPoint>& q, const EPoint& p) {
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (CGAL::orientation(q[i], q[(i + 1) % q.size()], p) == CGAL::RIGHT_TURN) return false;
+  return true;
+}
+
+}  // namespace
+
+LevelCells exact_level(const LevelInput& in) {
+  const int m = in.candidates.size();
+  const int j = in.candidates.j;
+  ExactWeights weights(in);
+  RT rt;
+  {
+    std::vector<std::pair<EWPoint, int>> input;
+    input.reserve(m);
+    for (int c = 0; c < m; ++c) input.emplace_back(weights(c), c);
+    rt.insert(input.begin(), input.end());
+  }
+  std::vector<RT::Vertex_handle> vertex_of(m);
+  for (auto v : rt.finite_vertex_handles()) vertex_of[v->info()] = v;
+  std::vector<std::vector<int>> neighbors(m);
+  for (auto e : rt.finite_edges()) {
+    const int a = e.first->vertex(RT::cw(e.second))->info();
+    const int b = e.first->vertex(RT::ccw(e.second))->info();
+    neighbors[a].push_back(b);
+    neighbors[b].push_back(a);
+  }
+
+  LevelCells out;
+  out.has_cell.assign(m, 0);
+  if (in.final_level) out.polygon.assign(m, {});
+  const auto& scaled_region = weights.scaled_region();
+
+  // Power centres; faces with one centre (co-circular weighted points) form a cluster whose
+  // vertices' cells all meet there.
+  std::vector<EPoint> center;
+  std::vector<char> inside;
+  std::vector<std::vector<int>> clusters;
+  UnionFind uf(0);
+  if (rt.dimension() == 2) {
+    int id = 0;
+    for (auto f : rt.all_face_handles()) f->info() = -1;
+    const auto circumcenter = rt.geom_traits().construct_weighted_circumcenter_2_object();
+    for (auto f : rt.finite_face_handles()) {
+      f->info() = id++;
+      center.push_back(circumcenter(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()));
+      inside.push_back(strictly_inside(scaled_region, center.back()));
+    }
+    uf = UnionFind(id);
+    for (auto e : rt.finite_edges()) {
+      auto f = e.first, g = e.first->neighbor(e.second);
+      if (!rt.is_infinite(f) && !rt.is_infinite(g) && center[f->info()] == center[g->info()])
+        uf.unite(f->info(), g->info());
+    }
+    std::vector<std::vector<int>> members(id);
+    for (auto f : rt.finite_face_handles())
+      for (int i = 0; i < 3; ++i) members[uf.find(f->info())].push_back(f->vertex(i)->info());
+    for (int r = 0; r < id; ++r) {
+      auto& mem = members[r];
+      std::sort(mem.begin(), mem.end());
+      mem.erase(std::unique(mem.begin(), mem.end()), mem.end());
+      if (mem.size() <= 3) continue;
+      for (int a : mem)
+        for (int b : mem)
+          if (a < b) {
+            neighbors[a].push_back(b);  // share an empty power circle
+            neighbors[b].push_back(a);
+            if (in.final_level && in_closed(scaled_region, center[r])) out.touching.emplace_back(a, b);
+          }
+    }
+  }
+  for (auto& nb : neighbors) {
+    std::sort(nb.begin(), nb.end());
+    nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+  }
+
+  for (int c = 0; c < m; ++c) {
+    const auto v = vertex_of[c];
+    if (v == RT::Vertex_handle()) continue;
+    // Interior cell: every incident face finite with its centre strictly inside Q; the cell is
+    // then the polygon of centres and touches every triangulation neighbour.
+    std::vector<int> faces;
+    bool interior = rt.dimension() == 2;
+    if (interior) {
+      auto fc = rt.incident_faces(v), done = fc;
+      do {
+        if (rt.is_infinite(fc) || !inside[fc->info()]) {
+          interior = false;
+          break;
+        }
+        faces.push_back(fc->info());
+      } while (++fc != done);
+    }
+    if (interior) {
+      if (!in.final_level) {
+        out.has_cell[c] = 1;  // a superset suffices between levels
+        continue;
+      }
+      std::vector<EPoint> poly;
+      for (std::size_t i = 0; i < faces.size(); ++i)
+        if (uf.find(faces[(i + faces.size() - 1) % faces.size()]) != uf.find(faces[i]))
+          poly.push_back(center[faces[i]]);
+      if (!has_positive_area(poly)) continue;
+      out.has_cell[c] = 1;
+      out.polygon[c] = round_polygon(poly, j);
+      for (int u : neighbors[c]) out.touching.emplace_back(std::min(c, u), std::max(c, u));
+      continue;
+    }
+    // Boundary cell: Q clipped by the power half-planes of the neighbours.
+    const auto tagged = clip_power_cell(weights, c, neighbors[c]);
+    if (tagged.empty()) continue;
+    out.has_cell[c] = 1;
+    if (!in.final_level) continue;
+    std::vector<EPoint> poly;
+    for (const auto& tv : tagged) {
+      poly.push_back(tv.p);
+      for (int u : tv.tags) out.touching.emplace_back(std::min(c, u), std::max(c, u));
+    }
+    out.polygon[c] = round_polygon(poly, j);
+  }
+  out.empty_circle_neighbors = std::move(neighbors);
+  return out;
+}
+
+}  // namespace hovcov::detail

@@ -1,0 +1,129 @@
+// The k-set construction (MATH.md): level 1 is the Delaunay triangulation of the distinct site
+// locations; level j+1's candidates are a level-j cell plus a Delaunay neighbour of a member
+// (or one more copy of a coincident member). Each level is decided by the certified fast path,
+// or exactly when a certificate is uncertain.
+#include "k_set_construction.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "level.hpp"
+
+namespace hovcov::detail {
+namespace {
+
+thread_local BuildStats stats;
+
+Locations group_locations(const Points& sites) {
+  std::vector<int> order(sites.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return sites[a].x() != sites[b].x() ? sites[a].x() < sites[b].x() : sites[a].y() < sites[b].y();
+  });
+  Locations loc;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const Vec2& p = sites[order[i]];
+    if (i == 0 || p != sites[order[i - 1]]) {
+      loc.position.push_back(p);
+      loc.members.emplace_back();
+    }
+    loc.members.back().push_back(order[i]);  // stable sort: ascending within a location
+  }
+  return loc;
+}
+
+Candidates next_candidates(const Candidates& cand, const LevelCells& level, const Locations& loc,
+                           const std::vector<std::vector<int>>& delaunay) {
+  const int j = cand.j;
+  Candidates next;
+  next.j = j + 1;
+  std::vector<int> tuple(j + 1);
+  auto emit = [&](const int* t, int added) {
+    std::merge(t, t + j, &added, &added + 1, tuple.begin());
+    next.flat.insert(next.flat.end(), tuple.begin(), tuple.end());
+  };
+  for (int c = 0; c < cand.size(); ++c) {
+    if (!level.has_cell[c]) continue;
+    const int* t = cand.tuple(c);
+    for (int i = 0; i < j; ++i) {
+      if (i + 1 < j && t[i + 1] == t[i]) continue;  // each distinct member once
+      const int count = static_cast<int>(std::count(t, t + j, t[i]));
+      if (count < static_cast<int>(loc.members[t[i]].size())) emit(t, t[i]);
+      for (int u : delaunay[t[i]])
+        if (!std::binary_search(t, t + j, u)) emit(t, u);
+    }
+  }
+  const int m = next.size(), w = next.j;
+  std::vector<int> order(m);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return std::lexicographical_compare(next.tuple(a), next.tuple(a) + w, next.tuple(b), next.tuple(b) + w);
+  });
+  std::vector<int> flat;
+  flat.reserve(next.flat.size());
+  for (int i = 0; i < m; ++i) {
+    if (i > 0 && std::equal(next.tuple(order[i]), next.tuple(order[i]) + w, next.tuple(order[i - 1])))
+      continue;
+    flat.insert(flat.end(), next.tuple(order[i]), next.tuple(order[i]) + w);
+  }
+  next.flat = std::move(flat);
+  return next;
+}
+
+LevelCells run_level(const LevelInput& in, bool force_exact) {
+  if (!force_exact)
+    if (auto certified = certified_level(in, stats.fallback_reason)) {
+      ++stats.certified_levels;
+      return std::move(*certified);
+    }
+  ++stats.exact_levels;
+  return exact_level(in);
+}
+
+}  // namespace
+
+const BuildStats& last_build_stats() { return stats; }
+
+KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, bool force_exact) {
+  stats = {};
+  const Locations loc = group_locations(sites);
+  Candidates cand;
+  cand.flat.resize(loc.size());
+  std::iota(cand.flat.begin(), cand.flat.end(), 0);
+
+  std::vector<std::vector<int>> delaunay;
+  for (int j = 1;; ++j) {
+    LevelCells level = run_level({loc, cand, region_ccw, j == k}, force_exact);
+    if (j == 1) delaunay = std::move(level.empty_circle_neighbors);
+    if (j < k) {
+      cand = next_candidates(cand, level, loc, delaunay);
+      continue;
+    }
+    KSetResult result;
+    std::vector<int> cell_of(cand.size(), -1);
+    for (int c = 0; c < cand.size(); ++c) {
+      if (!level.has_cell[c]) continue;
+      cell_of[c] = static_cast<int>(result.cells.size());
+      KSetCell cell;
+      const int* t = cand.tuple(c);
+      // The tie rule: a location's lowest-indexed members come first.
+      for (int i = 0; i < k; ++i)
+        if (i == 0 || t[i] != t[i - 1]) {
+          const auto count = std::count(t, t + k, t[i]);
+          const auto& mem = loc.members[t[i]];
+          cell.sites.insert(cell.sites.end(), mem.begin(), mem.begin() + count);
+        }
+      std::sort(cell.sites.begin(), cell.sites.end());
+      cell.polygon = std::move(level.polygon[c]);
+      result.cells.push_back(std::move(cell));
+    }
+    for (auto [a, b] : level.touching)
+      if (a != b && cell_of[a] >= 0 && cell_of[b] >= 0)
+        result.adjacent.emplace_back(std::min(cell_of[a], cell_of[b]), std::max(cell_of[a], cell_of[b]));
+    std::sort(result.adjacent.begin(), result.adjacent.end());
+    result.adjacent.erase(std::unique(result.adjacent.begin(), result.adjacent.end()), result.adjacent.end());
+    return result;
+  }
+}
+
+}  // namespace hovcov::detail

@@ -1,0 +1,34 @@
+#pragma once
+// Internal: the exact k-set construction behind OrderKDiagram (CGAL stays in the .cpp).
+#include <utility>
+#include <vector>
+
+#include "hovcov/geometry/vec2.hpp"
+
+namespace hovcov::detail {
+
+struct KSetCell {
+  std::vector<int> sites;  // T, ascending
+  Points polygon;          // exact vertices rounded to double, ccw, no collinear vertices
+};
+
+struct KSetResult {
+  std::vector<KSetCell> cells;
+  std::vector<std::pair<int, int>> adjacent;  // cell index pairs (a < b), closed cells touch
+};
+
+// How the levels of the last build on this thread were decided (for tests and benchmarks).
+struct BuildStats {
+  int certified_levels = 0;  // fast path, certified
+  int exact_levels = 0;      // exact fallback
+  const char* fallback_reason = "";  // the first uncertain certificate of the last fallback
+};
+const BuildStats& last_build_stats();
+
+// Cells of positive area of the order-k diagram of `sites` in the convex polygon `region_ccw`
+// (validated, counter-clockwise), with the tie rule for coincident sites. Preconditions
+// (checked by OrderKDiagram): 1 <= k < sites.size(), finite coordinates.
+// `force_exact` skips the certified fast path (tests compare the two).
+KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, bool force_exact = false);
+
+}  // namespace hovcov::detail

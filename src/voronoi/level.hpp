@@ -1,0 +1,50 @@
+#pragma once
+// Internal: one level j of the k-set construction. Candidates are j-sets of site locations; a
+// level decides which have a cell of positive area in Q and, at the final level, the cells'
+// polygons and which cells touch.
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "hovcov/geometry/vec2.hpp"
+
+namespace hovcov::detail {
+
+// Distinct site positions; coincident sites share one location, members ascending.
+struct Locations {
+  Points position;
+  std::vector<std::vector<int>> members;
+  int size() const { return static_cast<int>(members.size()); }
+};
+
+// Candidate j-sets as sorted tuples of location ids (a location repeats for coincident sites).
+struct Candidates {
+  int j = 1;
+  std::vector<int> flat;
+  int size() const { return static_cast<int>(flat.size()) / j; }
+  const int* tuple(int c) const { return flat.data() + static_cast<std::ptrdiff_t>(c) * j; }
+};
+
+struct LevelInput {
+  const Locations& locations;
+  const Candidates& candidates;
+  const Points& region;   // ccw, validated
+  bool final_level;       // polygons and touching pairs are wanted
+};
+
+struct LevelCells {
+  std::vector<char> has_cell;                 // per candidate; between levels a superset is fine
+  std::vector<Points> polygon;                // final level: ccw, unscaled, rounded
+  std::vector<std::pair<int, int>> touching;  // final level: candidate pairs (a < b), may repeat
+  std::vector<std::vector<int>> empty_circle_neighbors;  // per candidate: share an empty circle
+};
+
+// Fast path: double-precision regular triangulation whose every decision is certified with
+// interval arithmetic on the exact values; nullopt when a certificate is uncertain (degenerate
+// or nearly degenerate input), and then `exact_level` decides.
+std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fallback_reason);
+
+// Exact path: CGAL Epeck throughout (lazy exact rationals).
+LevelCells exact_level(const LevelInput& in);
+
+}  // namespace hovcov::detail

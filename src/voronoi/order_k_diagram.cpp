@@ -1,0 +1,168 @@
+#include "hovcov/voronoi/order_k_diagram.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "hovcov/config.hpp"
+#include "hovcov/error.hpp"
+#include "k_set_construction.hpp"
+
+namespace hovcov {
+namespace {
+
+// Exact values are formed from squares of coordinates; keep them far from overflow.
+constexpr double max_abs_coordinate = 1e150;
+
+void validate(const Points& sites, int order) {
+  const int n = static_cast<int>(sites.size());
+  if (n < 2) throw InvalidInput("sites: at least 2 sites are needed (got " + std::to_string(n) + ")");
+  if (order < 1 || order > n - 1)
+    throw InvalidInput("order k = " + std::to_string(order) + " is out of range 1.." +
+                       std::to_string(n - 1) + " for " + std::to_string(n) + " sites");
+  for (int i = 0; i < n; ++i) {
+    const Vec2& p = sites[i];
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || std::abs(p.x()) > max_abs_coordinate ||
+        std::abs(p.y()) > max_abs_coordinate) {
+      std::ostringstream s;
+      s.precision(17);
+      s << "sites: site " << i << " (" << p.x() << ", " << p.y() << ") is not finite or exceeds "
+        << max_abs_coordinate << " in magnitude";
+      throw InvalidInput(s.str());
+    }
+  }
+}
+
+}  // namespace
+
+OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order)
+    : sites_(std::move(sites)), region_(std::move(region)), order_(order) {
+  validate(sites_, order_);
+  detail::KSetResult raw = detail::build_order_k(sites_, region_.vertices(), order_);
+
+  // Cells sorted by T; adjacency remapped.
+  std::vector<int> perm(raw.cells.size());
+  for (std::size_t i = 0; i < perm.size(); ++i) perm[i] = static_cast<int>(i);
+  std::sort(perm.begin(), perm.end(),
+            [&](int a, int b) { return raw.cells[a].sites < raw.cells[b].sites; });
+  std::vector<int> rank(perm.size());
+  cells_.reserve(perm.size());
+  for (std::size_t r = 0; r < perm.size(); ++r) {
+    rank[perm[r]] = static_cast<int>(r);
+    auto& src = raw.cells[perm[r]];
+    OrderKCell cell;
+    cell.sites = std::move(src.sites);
+    cell.polygon = std::move(src.polygon);
+    const AreaCentroid ac = polygon_area_centroid(cell.polygon);
+    cell.area = ac.area;
+    cell.centroid = ac.centroid;
+    cells_.push_back(std::move(cell));
+  }
+  adjacency_.assign(cells_.size(), {});
+  for (auto [a, b] : raw.adjacent) {
+    adjacency_[rank[a]].push_back(rank[b]);
+    adjacency_[rank[b]].push_back(rank[a]);
+  }
+  for (auto& adj : adjacency_) std::sort(adj.begin(), adj.end());
+
+  const int n = num_sites();
+  cells_of_.assign(n, {});
+  for (int c = 0; c < static_cast<int>(cells_.size()); ++c)
+    for (int i : cells_[c].sites) cells_of_[i].push_back(c);
+
+  // N_i: agents sharing a cell with i, and members of cells adjacent to a cell of P_i.
+  neighbors_.assign(n, {});
+  for (int i = 0; i < n; ++i) {
+    auto& nb = neighbors_[i];
+    for (int c : cells_of_[i]) {
+      nb.insert(nb.end(), cells_[c].sites.begin(), cells_[c].sites.end());
+      for (int d : adjacency_[c]) nb.insert(nb.end(), cells_[d].sites.begin(), cells_[d].sites.end());
+    }
+    std::sort(nb.begin(), nb.end());
+    nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+    nb.erase(std::remove(nb.begin(), nb.end(), i), nb.end());
+  }
+}
+
+const std::vector<int>& OrderKDiagram::cells_of(int agent) const {
+  if (agent < 0 || agent >= num_sites())
+    throw InvalidInput("agent index " + std::to_string(agent) + " is out of range 0.." +
+                       std::to_string(num_sites() - 1));
+  return cells_of_[agent];
+}
+
+const std::vector<int>& OrderKDiagram::neighbors(int agent) const {
+  if (agent < 0 || agent >= num_sites())
+    throw InvalidInput("agent index " + std::to_string(agent) + " is out of range 0.." +
+                       std::to_string(num_sites() - 1));
+  return neighbors_[agent];
+}
+
+double OrderKDiagram::area_W(int agent) const {
+  double a = 0.0;
+  for (int c : cells_of(agent)) a += cells_[c].area;
+  return a;
+}
+
+ValidityReport OrderKDiagram::check() const {
+  ValidityReport report;
+  auto problem = [&](const std::string& s) { report.problems.push_back(s); };
+  const double q_area = region_.area();
+  const double tol = config::validity_area_rel_tol * q_area;
+  double total = 0.0;
+  const int n = num_sites();
+  for (std::size_t c = 0; c < cells_.size(); ++c) {
+    const OrderKCell& cell = cells_[c];
+    const std::string name = "cell " + std::to_string(c);
+    if (static_cast<int>(cell.sites.size()) != order_) problem(name + ": |T| != k");
+    for (std::size_t i = 0; i < cell.sites.size(); ++i) {
+      if (cell.sites[i] < 0 || cell.sites[i] >= n) problem(name + ": site index out of range");
+      if (i > 0 && cell.sites[i] <= cell.sites[i - 1]) problem(name + ": T not ascending/distinct");
+    }
+    if (c > 0 && !(cells_[c - 1].sites < cell.sites)) problem(name + ": cells not sorted by T");
+    if (cell.polygon.size() < 3) problem(name + ": fewer than 3 vertices");
+    if (!(cell.area > 0.0)) problem(name + ": area not positive");
+    const AreaCentroid ac = polygon_area_centroid(cell.polygon);
+    if (std::abs(ac.area - cell.area) > tol) problem(name + ": area differs from its polygon's");
+    // Convex and counter-clockwise: no right turn beyond rounding of the vertices.
+    const std::size_t m = cell.polygon.size();
+    for (std::size_t i = 0; i < m; ++i) {
+      const Vec2 a = cell.polygon[i], b = cell.polygon[(i + 1) % m], d = cell.polygon[(i + 2) % m];
+      const Vec2 u = b - a, v = d - b;
+      const double cross = u.x() * v.y() - u.y() * v.x();
+      const double scale = u.norm() * v.norm();
+      if (cross < -1e-9 * scale) problem(name + ": not convex counter-clockwise at vertex " + std::to_string((i + 1) % m));
+    }
+    for (const Vec2& p : cell.polygon) {
+      bool inside = true;
+      const auto& q = region_.vertices();
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        const Vec2 e = q[(i + 1) % q.size()] - q[i], w = p - q[i];
+        if (e.x() * w.y() - e.y() * w.x() < -1e-9 * e.norm() * (1.0 + w.norm())) inside = false;
+      }
+      if (!inside) problem(name + ": vertex outside the region");
+    }
+    total += cell.area;
+  }
+  if (std::abs(total - q_area) > tol) problem("cell areas sum to " + std::to_string(total) + ", not |Q|");
+  double w_total = 0.0;
+  for (int i = 0; i < n; ++i) {
+    w_total += area_W(i);
+    for (int c : cells_of_[i])
+      if (!std::binary_search(cells_[c].sites.begin(), cells_[c].sites.end(), i))
+        problem("cells_of(" + std::to_string(i) + ") lists a cell without it");
+  }
+  std::size_t memberships = 0;
+  for (const auto& c : cells_of_) memberships += c.size();
+  if (memberships != cells_.size() * static_cast<std::size_t>(order_)) problem("cells_of inconsistent with T");
+  if (std::abs(w_total - order_ * q_area) > order_ * tol) problem("sum of |W_i| != k |Q|");
+  for (std::size_t c = 0; c < adjacency_.size(); ++c)
+    for (int d : adjacency_[c]) {
+      if (d == static_cast<int>(c)) problem("cell " + std::to_string(c) + " adjacent to itself");
+      else if (!std::binary_search(adjacency_[d].begin(), adjacency_[d].end(), static_cast<int>(c)))
+        problem("adjacency not symmetric between cells " + std::to_string(c) + " and " + std::to_string(d));
+    }
+  return report;
+}
+
+}  // namespace hovcov
