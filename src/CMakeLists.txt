@@ -15,7 +15,7 @@ target_include_directories(hovcov_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 # Eigen is in the public headers (Vec2); CGAL, Boost and TBB stay inside the .cpp files.
 target_link_libraries(hovcov_core PUBLIC Eigen3::Eigen
-  PRIVATE CGAL::CGAL TBB::tbb Boost::boost hovcov_warnings)
+  PRIVATE CGAL::CGAL TBB::tbb Boost::boost PNG::PNG hovcov_warnings)
 target_compile_definitions(hovcov_core PRIVATE CGAL_DISABLE_ROUNDING_MATH_CHECK=1)
 
 # hovcov::io: scenario model, YAML loader, JSON/CSV writers (+ yaml-cpp, nlohmann_json).

@@ -1,0 +1,30 @@
+#pragma once
+/// @file
+/// FunctionDensity: wraps any user callable phi(q) as a `Density`.
+///
+/// In: a callable `const F&` with `double(const Vec2&)` semantics (`PointFunction`), which must
+/// return values >= 0 and be safe to call concurrently. Not checked per call (it is on the
+/// quadrature's hot path); a negative value makes the coverage cost meaningless.
+#include <utility>
+
+#include "hovcov/density/density.hpp"
+
+namespace hovcov {
+
+template <PointFunction F>
+class FunctionDensity final : public Density {
+ public:
+  explicit FunctionDensity(F f) : f_(std::move(f)) {}
+  double value(const Vec2& q) const override { return static_cast<double>(f_(q)); }
+
+ private:
+  F f_;
+};
+
+/// Deduction helper: `auto phi = make_function_density([](const Vec2& q) { ... });`
+template <PointFunction F>
+FunctionDensity<std::decay_t<F>> make_function_density(F&& f) {
+  return FunctionDensity<std::decay_t<F>>(std::forward<F>(f));
+}
+
+}  // namespace hovcov
