@@ -37,6 +37,21 @@ void write_stdout(std::string_view content) {
   if (!write_all(STDOUT_FILENO, content)) throw IoError("<stdout>", errno_text("cannot write"));
 }
 
+void write_special(const std::string& destination, std::string_view content) {
+  const int fd = ::open(destination.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0) throw IoError(destination, errno_text("cannot write"));
+  bool ok = write_all(fd, content);
+  int saved = errno;
+  if (::close(fd) != 0 && ok) {
+    ok = false;
+    saved = errno;
+  }
+  if (!ok) {
+    errno = saved;
+    throw IoError(destination, errno_text("cannot write"));
+  }
+}
+
 }  // namespace
 
 void write_output(const std::string& destination, std::string_view content) {
@@ -44,8 +59,25 @@ void write_output(const std::string& destination, std::string_view content) {
     write_stdout(content);
     return;
   }
-  const std::filesystem::path dest(destination);
+  std::filesystem::path dest(destination);
   if (dest.filename().empty()) throw IoError(destination, "cannot write: not a file name");
+  struct stat st{};
+  if (::stat(dest.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) {
+      errno = EISDIR;
+      throw IoError(destination, errno_text("cannot write"));
+    }
+    // A device or pipe (/dev/stdout, /dev/null, a fifo) is written in place: renaming over it
+    // would replace the special file instead of writing to it.
+    if (!S_ISREG(st.st_mode)) {
+      write_special(destination, content);
+      return;
+    }
+    // A symbolic link to a file: replace the file it points to, not the link.
+    std::error_code ec;
+    const std::filesystem::path target = std::filesystem::canonical(dest, ec);
+    if (!ec) dest = target;
+  }
   const std::filesystem::path dir = dest.has_parent_path() ? dest.parent_path() : ".";
 
   // A unique name in the destination's directory, so that rename() stays on one file system.

@@ -11,7 +11,10 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json point(const Vec2& p) { return Json::array({p.x(), p.y()}); }
+// -0.0 (a vertex on an axis, computed from the negative side) is written as 0.0.
+double num(double x) { return x + 0.0; }
+
+Json point(const Vec2& p) { return Json::array({num(p.x()), num(p.y())}); }
 
 Json points(const Points& ps) {
   Json out = Json::array();
@@ -52,9 +55,9 @@ std::string partition_json(const OrderKDiagram& diagram, const std::vector<CellM
     Json j;
     j["sites"] = cell.sites;
     j["polygon"] = points(cell.polygon);
-    j["area"] = cell.area;
+    j["area"] = num(cell.area);
     j["centroid"] = point(cell.centroid);
-    j["mass"] = m.mass;
+    j["mass"] = num(m.mass);
     j["mass_centroid"] = point(m.mass_centroid);
     cell_lines.push_back(j.dump());
   }

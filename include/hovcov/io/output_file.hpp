@@ -9,7 +9,9 @@
 
 namespace hovcov::io {
 
-/// Writes `content` to `destination`; `-` means standard output.
+/// Writes `content` to `destination`; `-` means standard output. An existing destination that is
+/// not a regular file (a device such as /dev/null, a fifo) is written in place, since renaming
+/// would replace it; a symbolic link to a file has the file it points to replaced.
 /// On failure no file is left behind (neither the temporary nor a partial destination).
 /// @throws IoError  the directory does not exist or is not writable, the disk is full, the
 ///                  destination is a directory, standard output is closed, ...

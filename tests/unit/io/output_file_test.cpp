@@ -75,5 +75,26 @@ TEST_F(OutputFile, RelativeNameInTheWorkingDirectory) {
   EXPECT_EQ(read(dir_ / "plain.txt"), "abc");
 }
 
+TEST_F(OutputFile, SymlinkToAFileKeepsTheLink) {
+  const fs::path target = dir_ / "target.json";
+  const fs::path link = dir_ / "link.json";
+  write_output(target.string(), "old");
+  fs::create_symlink(target, link);
+  write_output(link.string(), "new");
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(read(target), "new");
+  EXPECT_EQ(entries(), 2u);
+}
+
+TEST_F(OutputFile, DeviceIsWrittenInPlace) {
+  // Through a link in the test directory, so that a regression replaces only the link.
+  const fs::path link = dir_ / "null";
+  fs::create_symlink("/dev/null", link);
+  write_output(link.string(), "discarded");
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_TRUE(fs::is_character_file(link));
+  EXPECT_EQ(entries(), 1u);
+}
+
 }  // namespace
 }  // namespace hovcov::io

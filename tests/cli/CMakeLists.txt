@@ -1,0 +1,28 @@
+# CLI tests: check_cli.py runs the built hovcov-sim and checks exit statuses, stderr and the
+# partition JSON's invariants. One ctest case per check (and per data scenario).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+set(hovcov_cli_check ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.py)
+set(hovcov_cli_args
+  --exe $<TARGET_FILE:hovcov-sim>
+  --data ${PROJECT_SOURCE_DIR}/data/scenarios
+  --work ${CMAKE_CURRENT_BINARY_DIR}/work
+  --version ${PROJECT_VERSION})
+
+function(hovcov_cli_test name)
+  add_test(NAME cli.${name} COMMAND Python3::Interpreter ${hovcov_cli_check} ${hovcov_cli_args} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 300)
+endfunction()
+
+foreach(case help version usage same_agents explicit_agents missing_scenario unwritable_json
+        broken_scenario not_yet)
+  hovcov_cli_test(${case} ${case})
+endforeach()
+
+file(GLOB hovcov_cli_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/scenarios/*.yaml)
+foreach(scenario ${hovcov_cli_scenarios})
+  get_filename_component(file ${scenario} NAME)
+  get_filename_component(stem ${scenario} NAME_WE)
+  hovcov_cli_test(partition_file.${stem} partition_file ${file})
+  hovcov_cli_test(partition_stdout.${stem} partition_stdout ${file})
+endforeach()

@@ -1,0 +1,390 @@
+#!/usr/bin/env python3
+"""CLI tests of hovcov-sim (INTERFACES.md, "The CLI" and "`partition --json` output").
+
+Each case runs the built executable and checks its exit status, stdout and stderr; partition
+documents are parsed back with json and checked against the invariants the contract promises
+(not against values copied from the program's own output).
+
+    check_cli.py --exe hovcov-sim --data data/scenarios --work DIR --version 0.1.0 CASE [ARG]
+"""
+import argparse
+import json
+import math
+import os
+import random
+import re
+import shutil
+import subprocess
+import sys
+
+ERROR_LINE = re.compile(r"^hovcov-sim: error: [^\n]+\n$")
+
+
+class Failure(Exception):
+    pass
+
+
+def check(condition, message):
+    if not condition:
+        raise Failure(message)
+
+
+class Cli:
+    def __init__(self, exe, work):
+        self.exe = exe
+        self.work = work
+
+    def run(self, *args, stdout=subprocess.PIPE, cwd=None):
+        proc = subprocess.run([self.exe, *args], stdout=stdout, stderr=subprocess.PIPE,
+                              cwd=cwd or self.work, timeout=300)
+        out = proc.stdout.decode() if proc.stdout is not None else ""
+        err = proc.stderr.decode()
+        return proc.returncode, out, err
+
+    def expect(self, status, *args, stderr=None, **kw):
+        """Runs and checks the exit status; on failure stderr must be one error line with `stderr`."""
+        code, out, err = self.run(*args, **kw)
+        check(code == status, f"{args}: exit status {code}, expected {status}\nstderr: {err}")
+        if status != 0:
+            check(ERROR_LINE.match(err), f"{args}: stderr is not one error line: {err!r}")
+            check(out == "", f"{args}: failure wrote to stdout: {out[:200]!r}")
+        if stderr is not None:
+            if isinstance(stderr, re.Pattern):
+                check(stderr.search(err), f"{args}: stderr {err!r} does not match {stderr.pattern!r}")
+            else:
+                check(stderr in err, f"{args}: stderr {err!r} lacks {stderr!r}")
+        return out, err
+
+
+# ---- geometry for the invariants ---------------------------------------------------------------
+
+def shoelace(poly):
+    a = 0.0
+    cx = cy = 0.0
+    x0, y0 = poly[0]
+    for i in range(1, len(poly) - 1):
+        (x1, y1), (x2, y2) = poly[i], poly[i + 1]
+        t = ((x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)) / 2
+        a += t
+        cx += t * (x0 + x1 + x2) / 3
+        cy += t * (y0 + y1 + y2) / 3
+    return a, (cx / a, cy / a) if a != 0 else (x0, y0)
+
+
+def cross(o, a, b):
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+def check_convex_ccw(poly, what, scale):
+    check(len(poly) >= 3, f"{what}: {len(poly)} vertices")
+    check(poly[0] != poly[-1], f"{what}: repeated closing vertex")
+    m = len(poly)
+    for i in range(m):
+        c = cross(poly[i], poly[(i + 1) % m], poly[(i + 2) % m])
+        check(c > -1e-12 * scale * scale, f"{what}: not counter-clockwise convex at vertex {(i + 1) % m}")
+    check(shoelace(poly)[0] > 0, f"{what}: orientation is not counter-clockwise")
+
+
+def inside_convex(poly, q, eps):
+    m = len(poly)
+    return all(cross(poly[i], poly[(i + 1) % m], q) >= -eps for i in range(m))
+
+
+def k_nearest(sites, q, k):
+    """The k nearest sites of q with ties broken by index (MATH.md), and the gap at the k-th."""
+    order = sorted(range(len(sites)), key=lambda i: (math.dist(q, sites[i]), i))
+    d = [math.dist(q, sites[i]) for i in order]
+    gap = d[k] - d[k - 1] if k < len(d) else math.inf
+    return sorted(order[:k]), gap
+
+
+def close(a, b, rel=1e-9, abs_tol=1e-12):
+    return math.isclose(a, b, rel_tol=rel, abs_tol=abs_tol)
+
+
+def check_partition(doc, expect_order=None, expect_region_area=None, samples=400):
+    """The contract of the partition document, and that it is the order-k Voronoi partition."""
+    check(isinstance(doc, dict), "document is not an object")
+    check(set(doc) == {"order", "region", "sites", "cells", "neighbors"}, f"keys {sorted(doc)}")
+    k = doc["order"]
+    sites = doc["sites"]
+    n = len(sites)
+    check(isinstance(k, int) and 1 <= k <= n - 1, f"order {k} for {n} sites")
+    if expect_order is not None:
+        check(k == expect_order, f"order {k}, scenario says {expect_order}")
+    for p in sites:
+        check(len(p) == 2 and all(isinstance(c, float) and math.isfinite(c) for c in p), f"site {p}")
+
+    region = doc["region"]
+    xs = [v[0] for v in region] + [p[0] for p in sites]
+    ys = [v[1] for v in region] + [p[1] for p in sites]
+    scale = max(max(xs) - min(xs), max(ys) - min(ys))
+    check_convex_ccw(region, "region", scale)
+    area_q, _ = shoelace(region)
+    if expect_region_area is not None:
+        check(close(area_q, expect_region_area), f"region area {area_q}")
+    for i, p in enumerate(sites):
+        check(inside_convex(region, p, 1e-12 * scale * scale), f"site {i} outside the region")
+
+    cells = doc["cells"]
+    check(len(cells) > 0, "no cells")
+    seen = set()
+    total = 0.0
+    member = [[] for _ in range(n)]
+    for c, cell in enumerate(cells):
+        what = f"cell {c} {cell.get('sites')}"
+        check(set(cell) == {"sites", "polygon", "area", "centroid", "mass", "mass_centroid"},
+              f"{what}: keys {sorted(cell)}")
+        t = cell["sites"]
+        check(len(t) == k, f"{what}: {len(t)} sites for order {k}")
+        check(all(isinstance(i, int) and 0 <= i < n for i in t), f"{what}: site index out of range")
+        check(all(t[i] < t[i + 1] for i in range(k - 1)), f"{what}: sites not strictly ascending")
+        check(tuple(t) not in seen, f"{what}: duplicated cell")
+        seen.add(tuple(t))
+        for i in t:
+            member[i].append(c)
+        poly = cell["polygon"]
+        check_convex_ccw(poly, what, scale)
+        a, centroid = shoelace(poly)
+        check(cell["area"] > 0 and close(cell["area"], a, abs_tol=1e-15 * scale * scale),
+              f"{what}: area {cell['area']} but its polygon has {a}")
+        check(all(close(u, v, abs_tol=1e-9 * scale) for u, v in zip(cell["centroid"], centroid)),
+              f"{what}: centroid {cell['centroid']} but its polygon's is {centroid}")
+        for v in poly:
+            check(inside_convex(region, v, 1e-9 * scale * scale), f"{what}: vertex {v} outside Q")
+        # The uniform density (the only one partition supports so far): mass is area.
+        check(cell["mass"] == cell["area"], f"{what}: mass {cell['mass']} != area")
+        check(cell["mass_centroid"] == cell["centroid"], f"{what}: mass_centroid != centroid")
+        # The cell's own centroid has exactly its T as k nearest sites.
+        nearest, gap = k_nearest(sites, centroid, k)
+        if gap > 1e-9 * scale:
+            check(nearest == t, f"{what}: the k nearest sites of its centroid are {nearest}")
+        total += cell["area"]
+    check(close(total, area_q), f"cell areas sum to {total}, region area is {area_q}")
+
+    # Random points of Q: the cells containing a point are the ones of its k nearest sites.
+    rng = random.Random(12345)
+    lo = (min(v[0] for v in region), min(v[1] for v in region))
+    hi = (max(v[0] for v in region), max(v[1] for v in region))
+    tested = 0
+    while tested < samples:
+        q = (rng.uniform(lo[0], hi[0]), rng.uniform(lo[1], hi[1]))
+        if not inside_convex(region, q, 0):
+            continue
+        tested += 1
+        nearest, gap = k_nearest(sites, q, k)
+        if gap < 1e-9 * scale:
+            continue
+        holders = [tuple(cell["sites"]) for cell in cells if inside_convex(cell["polygon"], q, 1e-12)]
+        check(holders == [tuple(nearest)], f"point {q}: in cells {holders}, k nearest are {nearest}")
+
+    neighbors = doc["neighbors"]
+    check(len(neighbors) == n, f"{len(neighbors)} neighbour lists for {n} sites")
+    for i, nb in enumerate(neighbors):
+        check(all(isinstance(j, int) and 0 <= j < n for j in nb), f"N_{i}: index out of range")
+        check(all(nb[x] < nb[x + 1] for x in range(len(nb) - 1)), f"N_{i} not strictly ascending")
+        check(i not in nb, f"N_{i} contains {i}")
+        for j in nb:
+            check(i in neighbors[j], f"N_{i} has {j} but N_{j} lacks {i}")
+        for c in member[i]:
+            for j in cells[c]["sites"]:
+                check(j == i or j in nb, f"N_{i} lacks {j}, which shares cell {c}")
+    for i in range(n):
+        check(member[i], f"site {i} is in no cell")
+    return doc
+
+
+# ---- the cases ---------------------------------------------------------------------------------
+
+def scenario_order(path):
+    with open(path) as f:
+        m = re.search(r"^order:\s*(\d+)", f.read(), re.M)
+    return int(m.group(1)) if m else None
+
+
+def load_json(text, what):
+    check(not re.search(r"-0\.0(?![0-9])", text), f"{what}: negative zero written")
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as e:
+        raise Failure(f"{what}: not JSON: {e}")
+
+
+def case_help(cli, a):
+    out, err = cli.expect(0, "--help")
+    for word in ("partition", "evaluate", "run", "--version", "--help"):
+        check(word in out, f"--help lacks {word}")
+    check(err == "", f"--help wrote to stderr: {err!r}")
+    for cmd, flags in (("partition", ["--json", "--png"]), ("evaluate", ["--json"]),
+                       ("run", ["--out", "--threads", "--force", "--quiet"])):
+        out, err = cli.expect(0, cmd, "--help")
+        for flag in flags:
+            check(flag in out, f"{cmd} --help lacks {flag}")
+
+
+def case_version(cli, a):
+    out, err = cli.expect(0, "--version")
+    check(out == f"hovcov-sim {a.version}\n", f"--version printed {out!r}")
+    check(err == "", f"--version wrote to stderr: {err!r}")
+
+
+def case_usage(cli, a):
+    cli.expect(2)  # no command
+    cli.expect(2, "frobnicate", stderr="frobnicate")
+    cli.expect(2, "partition")  # no scenario
+    cli.expect(2, "partition", os.path.join(a.data, "lloyd_order1_50.yaml"), "--bogus", stderr="--bogus")
+    cli.expect(2, "partition", os.path.join(a.data, "lloyd_order1_50.yaml"), "--json")
+    cli.expect(2, "run", os.path.join(a.data, "lloyd_order1_50.yaml"), "--threads", "0", stderr="--threads")
+
+
+def case_partition_file(cli, a):
+    scenario = os.path.join(a.data, a.arg)
+    dest = os.path.join(cli.work, a.arg + ".json")
+    if os.path.exists(dest):
+        os.remove(dest)
+    out, err = cli.expect(0, "partition", scenario, "--json", dest)
+    check(out == "", f"stdout not empty with --json FILE: {out[:200]!r}")
+    with open(dest) as f:
+        check_partition(load_json(f.read(), dest), scenario_order(scenario), expect_region_area=1.0)
+    leftovers = [e for e in os.listdir(cli.work) if e.startswith(".")]
+    check(not leftovers, f"temporary files left: {leftovers}")
+
+
+def case_partition_stdout(cli, a):
+    scenario = os.path.join(a.data, a.arg)
+    out, err = cli.expect(0, "partition", scenario, "--json", "-")
+    check_partition(load_json(out, "stdout"), scenario_order(scenario), expect_region_area=1.0)
+    default_out, _ = cli.expect(0, "partition", scenario)  # stdout is the default
+    check(default_out == out, "partition without --json differs from --json -")
+    again, _ = cli.expect(0, "partition", scenario, "--json", "-")
+    check(again == out, "two runs differ")
+
+
+def case_same_agents(cli, a):
+    docs = []
+    for name in ("paper_order2_50.yaml", "lloyd_order1_50.yaml"):
+        out, _ = cli.expect(0, "partition", os.path.join(a.data, name))
+        docs.append(load_json(out, name))
+    check(docs[0]["sites"] == docs[1]["sites"], "the two paper scenarios have different agents")
+    check(len(docs[0]["sites"]) == 50, f"{len(docs[0]['sites'])} agents, expected 50")
+    check((docs[0]["order"], docs[1]["order"]) == (2, 1), "orders are not 2 and 1")
+
+
+def case_explicit_agents(cli, a):
+    # A hand-made scenario whose partition is known: four agents in the corners of [0,2]^2 at
+    # order 1 give the four unit squares; order 2 gives cells that all touch the centre.
+    path = os.path.join(cli.work, "corners.yaml")
+    with open(path, "w") as f:
+        f.write("region:\n  polygon: [[0, 0], [0, 2], [2, 2], [2, 0]]   # clockwise\n"
+                "order: 1\n"
+                "agents:\n  positions: [[0.5, 0.5], [1.5, 0.5], [1.5, 1.5], [0.5, 1.5]]\n")
+    out, _ = cli.expect(0, "partition", path)
+    doc = check_partition(load_json(out, path), 1, expect_region_area=4.0)
+    check(sorted(c["sites"] for c in doc["cells"]) == [[0], [1], [2], [3]], "order-1 cells")
+    for c in doc["cells"]:
+        check(close(c["area"], 1.0), f"cell {c['sites']} area {c['area']}")
+    check(doc["neighbors"] == [[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]],
+          f"neighbors {doc['neighbors']} (all four squares meet at the centre)")
+
+
+def case_missing_scenario(cli, a):
+    missing = os.path.join(cli.work, "no_such_scenario.yaml")
+    cli.expect(3, "partition", missing, stderr=f"{missing}: cannot read")
+    cli.expect(3, "partition", cli.work, stderr="cannot read")  # a directory
+    cli.expect(3, "evaluate", missing)
+    cli.expect(3, "run", missing)
+
+
+def case_unwritable_json(cli, a):
+    scenario = os.path.join(a.data, "lloyd_order1_50.yaml")
+    target_dir = os.path.join(cli.work, "unwritable")
+    shutil.rmtree(target_dir, ignore_errors=True)
+    os.makedirs(target_dir)
+    missing_dir = os.path.join(target_dir, "missing", "p.json")
+    cli.expect(3, "partition", scenario, "--json", missing_dir, stderr=f"{missing_dir}: cannot write")
+    check(not os.path.exists(os.path.dirname(missing_dir)), "created the missing directory")
+    as_dir = os.path.join(target_dir, "is_a_dir")
+    os.makedirs(as_dir)
+    cli.expect(3, "partition", scenario, "--json", as_dir, stderr="cannot write")
+    check(os.path.isdir(as_dir) and not os.listdir(as_dir), "the directory was changed")
+    check(os.listdir(target_dir) == ["is_a_dir"], f"files left behind: {os.listdir(target_dir)}")
+    # Standard output that cannot be written to is an I/O failure too, not a signal.
+    with open("/dev/full", "w") as full:
+        cli.expect(3, "partition", scenario, "--json", "-", stdout=full, stderr="cannot write")
+
+
+def broken(cli, name, text):
+    path = os.path.join(cli.work, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+HEAD = ("region:\n  polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]\n"
+        "agents:\n  random: {count: 50, seed: 3}\n")
+
+
+def case_broken_scenario(cli, a):
+    path = broken(cli, "order_range.yaml", HEAD + "order: 50\n")
+    cli.expect(2, "partition", path,
+               stderr=re.compile("^hovcov-sim: error: " + re.escape(path) +
+                                 r":5:8: order: must be an integer in 1\.\.49 \(got 50\)\n$"))
+    cases = [
+        ("unknown_key.yaml", HEAD + "order: 2\nintegrater: {dt: 1}\n", 6, 1,
+         "integrater: unknown key (did you mean 'integrator'?)"),
+        ("syntax.yaml", "region: {polygon: [[0, 0], [1, 0]\norder: 2\n", None, None, "invalid YAML"),
+        ("duplicate.yaml", HEAD + "order: 2\norder: 3\n", 6, 1, "order: duplicated key"),
+        ("missing.yaml", HEAD, 1, 1, "order: required key is missing"),
+        ("nan.yaml", HEAD + "order: 2\nintegrator:\n  dt: .nan\n", 7, 7, "integrator.dt: must be a finite number"),
+        ("outside.yaml", "region: {polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]}\norder: 1\n"
+         "agents:\n  positions: [[0.5, 0.5], [2, 2], [0.1, 0.1]]\n", 4, 27,
+         "agents.positions: agent 1 lies outside the region"),
+        ("nonconvex.yaml", "order: 1\nregion:\n  polygon: [[0, 0], [2, 0], [1, 0.5], [2, 2], [0, 2]]\n"
+         "agents: {positions: [[0.5, 0.5], [0.2, 0.2]]}\n", 3, 12, "region.polygon: "),
+        ("empty.yaml", "", 1, 1, "empty scenario"),
+    ]
+    for name, text, line, col, fragment in cases:
+        path = broken(cli, name, text)
+        where = f"{line}:{col}" if line else r"\d+:\d+"
+        pattern = re.compile("^hovcov-sim: error: " + re.escape(path) + ":" + where + ": " +
+                             re.escape(fragment))
+        for cmd in ("partition", "evaluate", "run"):
+            cli.expect(2, cmd, path, stderr=pattern)
+
+
+def case_not_yet(cli, a):
+    scenario = os.path.join(a.data, "paper_order2_50.yaml")
+    png = os.path.join(cli.work, "p.png")
+    cli.expect(1, "partition", scenario, "--png", png, stderr="rendering")
+    check(not os.path.exists(png), "--png left a file")
+    cli.expect(1, "evaluate", scenario, stderr="not implemented")
+    cli.expect(1, "run", scenario, "--out", os.path.join(cli.work, "run_out"), stderr="not implemented")
+
+
+CASES = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--exe", required=True)
+    p.add_argument("--data", required=True)
+    p.add_argument("--work", required=True)
+    p.add_argument("--version", required=True)
+    p.add_argument("case", choices=sorted(CASES))
+    p.add_argument("arg", nargs="?")
+    a = p.parse_args()
+    work = os.path.join(a.work, a.case + ("_" + a.arg if a.arg else ""))
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    try:
+        CASES[a.case](Cli(os.path.abspath(a.exe), work), a)
+    except Failure as e:
+        print(f"FAIL {a.case} {a.arg or ''}: {e}", file=sys.stderr)
+        return 1
+    shutil.rmtree(work, ignore_errors=True)
+    print(f"ok {a.case} {a.arg or ''}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
