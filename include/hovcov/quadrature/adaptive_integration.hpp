@@ -12,13 +12,16 @@
 /// triangle's error and the high result is kept. While the summed estimate exceeds
 /// max(abs_tol, rel_tol * |total|) (max-norm), the triangle with the largest estimate is split
 /// into four at its edge midpoints, the child at the parent's first vertex keeping it first, so
-/// that a cone singularity at the fan point stays at the collapsed vertex of every child.
+/// that a cone singularity at the fan point stays at the collapsed vertex of the one child
+/// that touches it.
 /// `max_triangles` bounds the work; if it is reached, `converged` is false and the best value so
 /// far is returned (no exception).
 ///
-/// The error is an estimate, not a bound: an integrand that the two rules agree on by accident
-/// (e.g. a spike between all nodes) can fool it. Discontinuous densities (rasters) should be
-/// split at the discontinuities first (`for_each_raster_piece`).
+/// The estimate is that of the low rule while the high result is returned, so the true error
+/// is usually far below `error` (e.g. exp(x+y) on the unit square at rel_tol 1e-6: estimate
+/// 1.5e-10, true error 6e-16). It is an estimate, not a bound: an integrand that the two
+/// rules agree on by accident (e.g. a spike between all nodes) can fool it. Discontinuous
+/// densities (rasters) should be split at the discontinuities first (`for_each_raster_piece`).
 #include <algorithm>
 #include <cmath>
 #include <queue>

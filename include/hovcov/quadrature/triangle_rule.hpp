@@ -20,6 +20,8 @@
 /// Choice: compared with symmetric rules (Dunavant: 33 nodes at degree 12 against 49 here)
 /// these cost more nodes per degree; they buy positive weights, any degree, and the cone
 /// property above, which the distance costs need more.
+#include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
