@@ -11,8 +11,9 @@
 ///   df/dd_t = (2 lambda / d_t) dP_D/dlambda >= 0.
 /// Limits, without exceptions or NaN:
 ///   - near an agent (d_t = 0, d_1^2 d_2^2 underflowing, lambda = inf) and whenever
-///     sqrt(lambda) - sqrt(v_t) > `config::radar_saturation_gap`: P_D = 1, df/dd = 0 (the tail
-///     1 - P_D is then below exp(-gap^2/2), under the smallest double);
+///     sqrt(lambda) - sqrt(v_t) > `config::radar_saturation_gap`: P_D = 1, df/dd = 0 (beyond it
+///     1 - P_D and dP_D/dlambda are below exp(-gap^2/2) ~ 5e-32, far under the rounding of 1;
+///     the cut also keeps lambda where Boost's series are robust);
 ///   - far away (d_1^2 d_2^2 overflowing, lambda = 0): P_D = pfa, df/dd = 0;
 ///   - a partial that would overflow is clamped to the largest finite double.
 /// @throws InvalidInput for K <= 0 or not finite, pfa outside (0, 1); `check_order` for k != 2.
@@ -21,8 +22,9 @@
 namespace hovcov {
 
 namespace config {
-/// sqrt(lambda) - sqrt(v_t) beyond which P_D = 1 and dP_D/dlambda = 0 in double precision.
-inline constexpr double radar_saturation_gap = 40.0;
+/// sqrt(lambda) - sqrt(v_t) beyond which P_D = 1 and dP_D/dlambda = 0 (the neglected tail is
+/// below exp(-12^2/2) ~ 5e-32).
+inline constexpr double radar_saturation_gap = 12.0;
 }  // namespace config
 
 /// P_D and dP_D/dlambda at one noncentrality (the scalar core of `BistaticRadarCost`).

@@ -49,7 +49,7 @@ TEST(BistaticRadar, DerivativeMatchesMarcumIdentity) {
   // Q_4 - Q_2 = sqrt(v/lambda) exp(-(lambda + v)/2) I_1(sqrt(lambda v)) (Marcum Q_{M+1} - Q_M).
   const BistaticRadarCost radar(1.0, 1e-4);
   const double v = radar.threshold();
-  for (double lambda : {0.5, 3.0, 18.0, 40.0, 150.0, 600.0}) {
+  for (double lambda : {0.5, 3.0, 18.0, 40.0, 150.0, 250.0}) {
     const double expected = 0.5 * std::sqrt(v / lambda) *
                             std::exp(-(lambda + v) / 2 + std::sqrt(lambda * v)) *
                             boost::math::cyl_bessel_i(1, std::sqrt(lambda * v)) *
@@ -57,6 +57,13 @@ TEST(BistaticRadar, DerivativeMatchesMarcumIdentity) {
     const double got = radar.detection(lambda).dp_dlambda;
     EXPECT_NEAR(got, expected, 1e-9 * expected + 1e-300) << "lambda " << lambda;
   }
+  // Beyond the saturation gap the neglected derivative is below 1e-30.
+  const double lambda = std::pow(std::sqrt(v) + config::radar_saturation_gap + 0.01, 2);
+  EXPECT_EQ(radar.detection(lambda).dp_dlambda, 0.0);
+  EXPECT_EQ(radar.detection(lambda).p_d, 1.0);
+  EXPECT_LT(0.5 * std::sqrt(v / lambda) * std::exp(-(lambda + v) / 2 + std::sqrt(lambda * v)) *
+                boost::math::cyl_bessel_i(1, std::sqrt(lambda * v)) * std::exp(-std::sqrt(lambda * v)),
+            1e-30);
 }
 
 TEST(BistaticRadar, SaturatesNearAnAgentWithoutNaN) {
@@ -84,7 +91,7 @@ TEST(BistaticRadar, SaturatesNearAnAgentWithoutNaN) {
   EXPECT_EQ(f, -1.0);
   EXPECT_TRUE(std::isfinite(g[0]));
   EXPECT_GE(g[0], 0.0);
-  EXPECT_LT(g[0], 1e-300 / d);
+  EXPECT_LT(g[0], 2 * lambda / d * 1e-30);  // (2 lambda / d) dP/dlambda, dP/dlambda < e^-72
 }
 
 TEST(BistaticRadar, MonotoneInDistance) {
