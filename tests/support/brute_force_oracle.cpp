@@ -1,0 +1,451 @@
+#include "support/brute_force_oracle.hpp"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace hovcov::test {
+namespace {
+
+using Kernel = CGAL::Epeck;
+using FT = Kernel::FT;
+using EPoint = Kernel::Point_2;
+using ELine = Kernel::Line_2;
+using EVector = Kernel::Vector_2;
+
+/// A line a x + b y + c = 0, kept both exactly (for predicates and constructions) and in double
+/// (for the heuristic pre-clip). For a bisector constraint the allowed side is a x + b y + c <= 0.
+/// Every line (Q's edges too) is oriented so that the allowed side is a x + b y + c <= 0.
+struct HalfPlane {
+  ELine line;
+  EVector direction;      ///< (b, -a): the outward normal (a, b) turned by -90 degrees
+  EVector neg_direction;  ///< -direction
+  double da = 0, db = 0, dc = 0;
+};
+
+HalfPlane make_line(const FT& a, const FT& b, const FT& c) {
+  HalfPlane h{ELine(a, b, c), EVector(b, -a), EVector(-b, a)};
+  h.da = CGAL::to_double(a);
+  h.db = CGAL::to_double(b);
+  h.dc = CGAL::to_double(c);
+  return h;
+}
+
+/// The intersection of two non-parallel lines. One lazy construction from the original lines
+/// (not a chain of arithmetic nodes), so that exact re-evaluation stays cheap and shallow
+/// however many clips a polygon went through.
+EPoint intersect(const HalfPlane& l1, const HalfPlane& l2) {
+  const auto x = CGAL::intersection(l1.line, l2.line);
+  const EPoint* p = x ? boost::get<EPoint>(&*x) : nullptr;
+  if (p == nullptr) throw std::logic_error("brute_force_order_k: parallel lines do not meet");
+  return *p;
+}
+
+/// Exact convex polygon: vertex i and the index of the line carrying edge (i, i+1).
+struct ExactPolygon {
+  std::vector<EPoint> vertices;
+  std::vector<int> edge_lines;
+};
+
+/// Clips `poly` by the closed half-plane a x + b y + c <= 0 of `lines[h]`. Returns false if the
+/// result has zero area (the caller then discards the subset). Exact.
+bool clip_exact(ExactPolygon& poly, int h, const std::vector<HalfPlane>& lines) {
+  const ELine& line = lines[h].line;
+  const std::size_t m = poly.vertices.size();
+  // side: -1 strictly allowed, 0 on the line, +1 strictly forbidden.
+  std::vector<int> side(m);
+  bool any_inside = false;
+  bool any_outside = false;
+  for (std::size_t i = 0; i < m; ++i) {
+    const CGAL::Oriented_side s = line.oriented_side(poly.vertices[i]);
+    side[i] = s == CGAL::ON_POSITIVE_SIDE ? 1 : (s == CGAL::ON_NEGATIVE_SIDE ? -1 : 0);
+    any_inside = any_inside || side[i] < 0;
+    any_outside = any_outside || side[i] > 0;
+  }
+  // A convex polygon of positive area keeps positive area iff one vertex is strictly inside.
+  if (!any_inside) return false;
+  if (!any_outside) return true;
+  ExactPolygon out;
+  out.vertices.reserve(m + 1);
+  out.edge_lines.reserve(m + 1);
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t j = (i + 1) % m;
+    const int li = poly.edge_lines[i];
+    if (side[i] <= 0) {
+      out.vertices.push_back(poly.vertices[i]);
+      out.edge_lines.push_back(side[i] == 0 && side[j] > 0 ? h : li);
+      if (side[i] < 0 && side[j] > 0) {
+        out.vertices.push_back(intersect(lines[li], lines[h]));
+        out.edge_lines.push_back(h);
+      }
+    } else if (side[j] < 0) {
+      out.vertices.push_back(intersect(lines[li], lines[h]));
+      out.edge_lines.push_back(li);
+    }
+  }
+  poly = std::move(out);
+  return true;
+}
+
+/// Double-precision polygon with the line of each edge (i, i+1), as in `ExactPolygon`.
+struct DoublePolygon {
+  std::vector<Vec2> vertices;
+  std::vector<int> edge_lines;
+};
+
+/// Double-precision twin of `clip_exact`: a heuristic only, it chooses which exact tests to do.
+/// Returns false, leaving `poly` unchanged and the line's values at its vertices in `value`,
+/// when no vertex is strictly inside; sets `cut` if the polygon changed.
+bool clip_double(DoublePolygon& poly, DoublePolygon& scratch, std::vector<double>& value, int h,
+                 const std::vector<HalfPlane>& lines, bool& cut) {
+  const HalfPlane& hp = lines[static_cast<std::size_t>(h)];
+  const std::size_t m = poly.vertices.size();
+  value.assign(m, 0.0);
+  bool any_inside = false;
+  bool any_outside = false;
+  for (std::size_t i = 0; i < m; ++i) {
+    value[i] = hp.da * poly.vertices[i].x() + hp.db * poly.vertices[i].y() + hp.dc;
+    any_inside = any_inside || value[i] < 0;
+    any_outside = any_outside || value[i] > 0;
+  }
+  cut = any_outside;
+  if (!any_inside) return false;
+  if (!any_outside) return true;
+  scratch.vertices.clear();
+  scratch.edge_lines.clear();
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t j = (i + 1) % m;
+    const int li = poly.edge_lines[i];
+    const double vi = value[i], vj = value[j];
+    auto crossing = [&] { return poly.vertices[i] + vi / (vi - vj) * (poly.vertices[j] - poly.vertices[i]); };
+    if (vi <= 0) {
+      scratch.vertices.push_back(poly.vertices[i]);
+      scratch.edge_lines.push_back(vi == 0 && vj > 0 ? h : li);
+      if (vi < 0 && vj > 0) {
+        scratch.vertices.push_back(crossing());
+        scratch.edge_lines.push_back(h);
+      }
+    } else if (vj < 0) {
+      scratch.vertices.push_back(crossing());
+      scratch.edge_lines.push_back(li);
+    }
+  }
+  std::swap(poly, scratch);
+  return true;
+}
+
+/// Exact certificate that lines l1, l2 (non-parallel) and h leave no area: with X = l1 ∩ l2 and
+/// the cone C = {l1 <= 0, l2 <= 0}, if -n_h is a non-negative combination of n1 and n2 then
+/// h(x) - h(X) = -λ1 l1(x) - λ2 l2(x) >= 0 on C, so h(X) >= 0 puts C ∩ {h <= 0} inside the
+/// line h = 0. (Cross products of directions equal those of the normals they are turned from.)
+bool certify_no_area(int l1, int l2, int h, const std::vector<HalfPlane>& lines) {
+  const HalfPlane& a = lines[static_cast<std::size_t>(l1)];
+  const HalfPlane& b = lines[static_cast<std::size_t>(l2)];
+  const HalfPlane& c = lines[static_cast<std::size_t>(h)];
+  const CGAL::Orientation s = CGAL::orientation(a.direction, b.direction);
+  if (s == CGAL::COLLINEAR) return false;
+  const CGAL::Orientation s1 = CGAL::orientation(a.direction, c.neg_direction);
+  const CGAL::Orientation s2 = CGAL::orientation(c.neg_direction, b.direction);
+  if ((s1 != s && s1 != CGAL::COLLINEAR) || (s2 != s && s2 != CGAL::COLLINEAR)) return false;
+  return c.line.oriented_side(intersect(a, b)) != CGAL::ON_NEGATIVE_SIDE;
+}
+
+double rounded(const FT& x) {
+  x.exact();  // refines the cached interval to the exact value, so to_double is accurate
+  return CGAL::to_double(x);
+}
+
+/// Removes vertices lying on the segment between their neighbours (exact).
+void drop_collinear(std::vector<EPoint>& v) {
+  bool changed = true;
+  while (changed && v.size() >= 3) {
+    changed = false;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::size_t m = v.size();
+      const EPoint& prev = v[(i + m - 1) % m];
+      const EPoint& next = v[(i + 1) % m];
+      if (v[i] == prev || CGAL::orientation(prev, v[i], next) == CGAL::COLLINEAR) {
+        v.erase(v.begin() + static_cast<std::ptrdiff_t>(i));
+        changed = true;
+        break;
+      }
+    }
+  }
+}
+
+/// Exact separating-edge test for closed convex ccw polygons (no repeated vertices): they are
+/// disjoint iff some edge of one has the whole other polygon strictly on its outer (right) side.
+/// (The Minkowski difference A - B is a convex polygon whose edges are edges of A and of -B; the
+/// origin lies outside it iff one of those edge lines strictly separates it.)
+bool touch_exact(const std::vector<EPoint>& a, const std::vector<EPoint>& b) {
+  auto separated_by_edge_of = [](const std::vector<EPoint>& p, const std::vector<EPoint>& q) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const EPoint& s = p[i];
+      const EPoint& t = p[(i + 1) % p.size()];
+      bool all_right = true;
+      for (const EPoint& x : q) {
+        if (CGAL::orientation(s, t, x) != CGAL::RIGHT_TURN) {
+          all_right = false;
+          break;
+        }
+      }
+      if (all_right) return true;
+    }
+    return false;
+  };
+  return !separated_by_edge_of(a, b) && !separated_by_edge_of(b, a);
+}
+
+std::vector<EPoint> to_exact(const Points& pts) {
+  std::vector<EPoint> out;
+  out.reserve(pts.size());
+  for (const Vec2& p : pts) out.emplace_back(p.x(), p.y());
+  return out;
+}
+
+/// Cleans and orients the region outline exactly: drops repeats and collinear corners, makes it ccw.
+std::vector<EPoint> clean_region(const Points& region) {
+  for (const Vec2& p : region) {
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
+      throw std::invalid_argument("brute_force_order_k: region vertex is not finite");
+    }
+  }
+  std::vector<EPoint> v = to_exact(region);
+  drop_collinear(v);
+  if (v.size() < 3) throw std::invalid_argument("brute_force_order_k: region has zero area");
+  FT twice_area = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const EPoint& p = v[i];
+    const EPoint& q = v[(i + 1) % v.size()];
+    twice_area += p.x() * q.y() - q.x() * p.y();
+  }
+  if (CGAL::sign(twice_area) == CGAL::NEGATIVE) std::reverse(v.begin(), v.end());
+  return v;
+}
+
+struct ExactAreaCentroid {
+  FT area;
+  FT cx, cy;
+};
+
+ExactAreaCentroid exact_area_centroid(const std::vector<EPoint>& v) {
+  FT twice_area = 0, mx = 0, my = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const EPoint& p = v[i];
+    const EPoint& q = v[(i + 1) % v.size()];
+    const FT cross = p.x() * q.y() - q.x() * p.y();
+    twice_area += cross;
+    mx += (p.x() + q.x()) * cross;
+    my += (p.y() + q.y()) * cross;
+  }
+  return {twice_area / 2, mx / (3 * twice_area), my / (3 * twice_area)};
+}
+
+}  // namespace
+
+std::size_t binomial(int n, int k) {
+  if (k < 0 || k > n) return 0;
+  k = std::min(k, n - k);
+  std::size_t r = 1;
+  for (int i = 1; i <= k; ++i) {
+    const std::size_t num = static_cast<std::size_t>(n - k + i);
+    if (r > std::numeric_limits<std::size_t>::max() / num) {
+      return std::numeric_limits<std::size_t>::max();
+    }
+    r = r * num / static_cast<std::size_t>(i);  // exact: r * num is divisible by i
+  }
+  return r;
+}
+
+bool convex_polygons_touch(const Points& a, const Points& b) {
+  std::vector<EPoint> ea = to_exact(a), eb = to_exact(b);
+  drop_collinear(ea);
+  drop_collinear(eb);
+  return touch_exact(ea, eb);
+}
+
+OracleDiagram brute_force_order_k(const Points& sites, const Points& region_ccw, int k) {
+  const int n = static_cast<int>(sites.size());
+  if (n < 2 || k < 1 || k > n - 1) {
+    throw std::invalid_argument("brute_force_order_k: need n >= 2 and 1 <= k <= n-1, got n = " +
+                                std::to_string(n) + ", k = " + std::to_string(k));
+  }
+  for (const Vec2& p : sites) {
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
+      throw std::invalid_argument("brute_force_order_k: site is not finite");
+    }
+  }
+  const std::vector<EPoint> region = clean_region(region_ccw);
+  const int m = static_cast<int>(region.size());
+
+  // Lines 0..m-1: Q's edges (edge i from corner i to i+1). Line m + v*n + w: the bisector
+  // constraint "q is at least as close to v as to w", 2 q·(w - v) - (|w|^2 - |v|^2) <= 0.
+  std::vector<HalfPlane> lines;
+  lines.reserve(static_cast<std::size_t>(m + n * n));
+  for (int i = 0; i < m; ++i) {
+    const EPoint& p = region[static_cast<std::size_t>(i)];
+    const EPoint& q = region[static_cast<std::size_t>((i + 1) % m)];
+    // The interior (left of p->q) is where a x + b y + c < 0 with (a, b) = (q.y - p.y, p.x - q.x).
+    const FT a = q.y() - p.y(), b = p.x() - q.x();
+    lines.push_back(make_line(a, b, -(a * p.x() + b * p.y())));
+  }
+  std::vector<FT> sx, sy, sq;
+  for (const Vec2& p : sites) {
+    sx.emplace_back(p.x());
+    sy.emplace_back(p.y());
+    sq.push_back(sx.back() * sx.back() + sy.back() * sy.back());
+  }
+  std::vector<char> coincident(static_cast<std::size_t>(n * n), 0);
+  for (int v = 0; v < n; ++v) {
+    for (int w = 0; w < n; ++w) {
+      coincident[static_cast<std::size_t>(v * n + w)] = sites[static_cast<std::size_t>(v)] ==
+                                                        sites[static_cast<std::size_t>(w)];
+      if (v == w || coincident[static_cast<std::size_t>(v * n + w)]) {
+        lines.push_back(make_line(FT(1), FT(0), FT(0)));  // placeholder, never used
+        continue;
+      }
+      const auto vi = static_cast<std::size_t>(v), wi = static_cast<std::size_t>(w);
+      lines.push_back(make_line(2 * (sx[wi] - sx[vi]), 2 * (sy[wi] - sy[vi]), sq[vi] - sq[wi]));
+    }
+  }
+
+  ExactPolygon region_poly;
+  region_poly.vertices = region;
+  DoublePolygon region_double;
+  for (int i = 0; i < m; ++i) {
+    region_poly.edge_lines.push_back(i);
+    region_double.edge_lines.push_back(i);
+    const EPoint& p = region[static_cast<std::size_t>(i)];
+    region_double.vertices.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+  }
+
+  OracleDiagram result;
+  std::vector<std::vector<EPoint>> exact_cells;
+  FT area_sum = 0;
+
+  std::vector<int> subset(static_cast<std::size_t>(k));
+  for (int i = 0; i < k; ++i) subset[static_cast<std::size_t>(i)] = i;
+  std::vector<char> in_subset(static_cast<std::size_t>(n), 0);
+  std::vector<int> constraints, order;
+  std::vector<char> cutting;
+  DoublePolygon dpoly, scratch;
+  std::vector<double> values;
+  while (true) {
+    std::fill(in_subset.begin(), in_subset.end(), 0);
+    for (int v : subset) in_subset[static_cast<std::size_t>(v)] = 1;
+
+    // The constraints of T, with the tie rule for coincident sites.
+    constraints.clear();
+    bool tie_rule_kills = false;
+    for (int v : subset) {
+      for (int w = 0; w < n && !tie_rule_kills; ++w) {
+        if (in_subset[static_cast<std::size_t>(w)]) continue;
+        if (coincident[static_cast<std::size_t>(v * n + w)]) {
+          if (v > w) tie_rule_kills = true;  // w is closer than v everywhere
+          continue;                          // v < w: holds everywhere
+        }
+        constraints.push_back(m + v * n + w);
+      }
+      if (tie_rule_kills) break;
+    }
+    if (tie_rule_kills) constraints.clear();
+
+    bool dead = tie_rule_kills;
+    if (!dead) {
+      // Heuristic pre-clip in double, remembering which constraints cut.
+      dpoly = region_double;
+      cutting.assign(constraints.size(), 0);
+      int killer = -1;
+      for (std::size_t c = 0; c < constraints.size(); ++c) {
+        bool cut = false;
+        if (!clip_double(dpoly, scratch, values, constraints[c], lines, cut)) {
+          killer = static_cast<int>(c);
+          break;
+        }
+        cutting[c] = cut;
+      }
+      if (killer >= 0) {
+        // Double says no area: certify exactly with the killer and the two lines at the vertex
+        // of the double polygon that the killer excludes least.
+        const std::size_t mv = dpoly.vertices.size();
+        const std::size_t best = static_cast<std::size_t>(
+            std::min_element(values.begin(), values.end()) - values.begin());
+        dead = certify_no_area(dpoly.edge_lines[(best + mv - 1) % mv], dpoly.edge_lines[best],
+                               constraints[static_cast<std::size_t>(killer)], lines);
+        if (!dead) cutting[static_cast<std::size_t>(killer)] = 1;
+      }
+    }
+    if (!dead) {
+      // Exact clipping by every constraint: those that cut in double first.
+      order.clear();
+      for (std::size_t c = 0; c < constraints.size(); ++c) {
+        if (cutting[c]) order.push_back(constraints[c]);
+      }
+      for (std::size_t c = 0; c < constraints.size(); ++c) {
+        if (!cutting[c]) order.push_back(constraints[c]);
+      }
+      ExactPolygon poly = region_poly;
+      for (int c : order) {
+        if (!clip_exact(poly, c, lines)) {
+          dead = true;
+          break;
+        }
+      }
+      if (!dead) {
+        std::vector<EPoint> verts = poly.vertices;
+        drop_collinear(verts);
+        if (verts.size() >= 3) {
+          const ExactAreaCentroid ac = exact_area_centroid(verts);
+          area_sum += ac.area;
+          OracleCell cell;
+          cell.sites = subset;
+          for (const EPoint& p : verts) cell.polygon.emplace_back(rounded(p.x()), rounded(p.y()));
+          cell.area = rounded(ac.area);
+          cell.centroid = Vec2(rounded(ac.cx), rounded(ac.cy));
+          result.cells.push_back(std::move(cell));
+          exact_cells.push_back(std::move(verts));
+        }
+      }
+    }
+
+    // Next k-subset in lexicographic order.
+    int i = k - 1;
+    while (i >= 0 && subset[static_cast<std::size_t>(i)] == n - k + i) --i;
+    if (i < 0) break;
+    ++subset[static_cast<std::size_t>(i)];
+    for (int j = i + 1; j < k; ++j) {
+      subset[static_cast<std::size_t>(j)] = subset[static_cast<std::size_t>(j - 1)] + 1;
+    }
+  }
+
+  // Adjacency: interval bounding boxes (guaranteed to contain the exact polygons) filter out
+  // far pairs; the rest are decided by the exact separating-edge test.
+  const std::size_t num = exact_cells.size();
+  std::vector<CGAL::Bbox_2> boxes;
+  for (const auto& cell : exact_cells) {
+    CGAL::Bbox_2 box = cell.front().bbox();
+    for (const EPoint& p : cell) box += p.bbox();
+    boxes.push_back(box);
+  }
+  result.adjacency.assign(num, {});
+  for (std::size_t a = 0; a < num; ++a) {
+    for (std::size_t b = a + 1; b < num; ++b) {
+      if (!CGAL::do_overlap(boxes[a], boxes[b])) continue;
+      if (touch_exact(exact_cells[a], exact_cells[b])) {
+        result.adjacency[a].push_back(static_cast<int>(b));
+        result.adjacency[b].push_back(static_cast<int>(a));
+      }
+    }
+  }
+  for (auto& list : result.adjacency) std::sort(list.begin(), list.end());
+
+  result.exact_areas_tile_region = area_sum == exact_area_centroid(region).area;
+  return result;
+}
+
+}  // namespace hovcov::test
