@@ -12,8 +12,9 @@ inline constexpr const char* version = "0.1.0";
 /// double-precision output, not of the exact combinatorics).
 inline constexpr double validity_area_rel_tol = 1e-9;
 
-/// Relative precision requested when the exact cell vertices are rounded to double: the
-/// rounded vertex is within this relative distance of the exact one (about 4 ulp).
-inline constexpr double vertex_rounding_rel_precision = 1e-15;
+/// Precision requested when exact cell vertices are rounded to double: each rounded coordinate
+/// is within this factor times (|coordinate| + the region's largest |coordinate|) of the exact
+/// one (about 45 ulp of the region's scale); wider enclosures are computed exactly first.
+inline constexpr double vertex_rounding_rel_precision = 1e-14;
 
 }  // namespace hovcov::config

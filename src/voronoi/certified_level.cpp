@@ -23,6 +23,7 @@
 
 #include "epeck_power.hpp"
 #include "hovcov/config.hpp"
+#include "hovcov/geometry/convex_polygon.hpp"
 
 namespace hovcov::detail {
 namespace {
@@ -257,11 +258,13 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
 
   LevelCells out;
   out.has_cell.assign(m, 0);
-  if (in.final_level) out.polygon.assign(m, {});
+  if (in.final_level) {
+    out.polygon.assign(m, {});
+    out.moments.assign(m, std::nullopt);
+  }
   std::optional<ExactWeights> weights;  // only for cells that reach Q's boundary
   // A centre rounded to double; recomputed exactly when its enclosure is too wide.
-  double scale = 0.0;
-  for (const Vec2& q : in.region) scale = std::max({scale, std::abs(q.x()), std::abs(q.y())});
+  const double scale = region_scale(in.region);
   const double tol = config::vertex_rounding_rel_precision;
   auto rounded_center = [&](RT::Face_handle f) -> Vec2 {
     const I &x = cx[f->info()], &y = cy[f->info()];
@@ -272,7 +275,14 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     if (!weights) weights.emplace(in);
     const EPoint c = Epeck().construct_weighted_circumcenter_2_object()(
         (*weights)(f->vertex(0)->info()), (*weights)(f->vertex(1)->info()), (*weights)(f->vertex(2)->info()));
-    return Vec2(round_exact(c.x()) / j, round_exact(c.y()) / j);
+    return Vec2(round_exact(c.x(), j * scale) / j, round_exact(c.y(), j * scale) / j);
+  };
+
+  auto tiny = [&](const Points& poly) {
+    const AreaCentroid ac = polygon_area_centroid(poly);
+    double perimeter = 0.0;
+    for (std::size_t i = 0; i < poly.size(); ++i) perimeter += (poly[(i + 1) % poly.size()] - poly[i]).norm();
+    return !(ac.area > 1e3 * tol * 2.0 * scale * perimeter);
   };
 
   for (int c = 0; c < m; ++c) {
@@ -293,6 +303,16 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       do out.polygon[c].push_back(rounded_center(fc));
       while (++fc != done);
       for (int u : neighbors[c]) out.touching.emplace_back(std::min(c, u), std::max(c, u));
+      if (tiny(out.polygon[c])) {
+        // Too small for its rounded centres: take the exact ones.
+        if (!weights) weights.emplace(in);
+        std::vector<EPoint> poly;
+        const auto circumcenter = Epeck().construct_weighted_circumcenter_2_object();
+        do poly.push_back(circumcenter((*weights)(fc->vertex(0)->info()), (*weights)(fc->vertex(1)->info()),
+                                       (*weights)(fc->vertex(2)->info())));
+        while (++fc != done);
+        finish_final_cell(out, c, poly, j, scale, *weights);
+      }
       continue;
     }
     if (!weights) weights.emplace(in);
@@ -305,7 +325,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       poly.push_back(tv.p);
       for (int u : tv.tags) out.touching.emplace_back(std::min(c, u), std::max(c, u));
     }
-    out.polygon[c] = round_polygon(poly, j);
+    finish_final_cell(out, c, poly, j, scale, *weights);
   }
   for (auto& nb : neighbors) std::sort(nb.begin(), nb.end());
   out.empty_circle_neighbors = std::move(neighbors);

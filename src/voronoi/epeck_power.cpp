@@ -1,8 +1,10 @@
 #include "epeck_power.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "hovcov/config.hpp"
+#include "hovcov/geometry/convex_polygon.hpp"
 
 namespace hovcov::detail {
 
@@ -91,16 +93,57 @@ bool has_positive_area(const std::vector<EPoint>& poly) {
   return false;
 }
 
-double round_exact(const EFT& v) { return CGAL::to_double(v); }
+double round_exact(const EFT& v, double scale) {
+  const auto& a = CGAL::approx(v);
+  const double mid = 0.5 * (a.inf() + a.sup());
+  if (a.sup() - a.inf() <= config::vertex_rounding_rel_precision * (std::abs(mid) + scale)) return mid;
+  return CGAL::to_double(CGAL::exact(v));
+}
 
-Points round_polygon(const std::vector<EPoint>& poly, int j) {
-  EFT::set_relative_precision_of_to_double(config::vertex_rounding_rel_precision);
+Points round_polygon(const std::vector<EPoint>& poly, int j, double scale) {
   Points out;
   const std::size_t m = poly.size();
   for (std::size_t i = 0; i < m; ++i)
     if (CGAL::orientation(poly[(i + m - 1) % m], poly[i], poly[(i + 1) % m]) == CGAL::LEFT_TURN)
-      out.emplace_back(round_exact(poly[i].x()) / j, round_exact(poly[i].y()) / j);
+      out.emplace_back(round_exact(poly[i].x(), j * scale) / j, round_exact(poly[i].y(), j * scale) / j);
   return out;
+}
+
+void finish_final_cell(LevelCells& out, int c, const std::vector<EPoint>& exact, int j, double scale,
+                       ExactWeights&) {
+  Points poly = round_polygon(exact, j, scale);
+  poly.erase(std::unique(poly.begin(), poly.end()), poly.end());
+  while (poly.size() > 1 && poly.back() == poly.front()) poly.pop_back();
+  const AreaCentroid ac = polygon_area_centroid(poly);
+  double perimeter = 0.0;
+  for (std::size_t i = 0; i < poly.size(); ++i) perimeter += (poly[(i + 1) % poly.size()] - poly[i]).norm();
+  const double rounding = config::vertex_rounding_rel_precision * 2.0 * scale;
+  if (!(ac.area > 1e3 * rounding * perimeter)) {
+    // Shoelace on the exact corners (scaled by j), then unscaled.
+    EFT twice_area = 0, mx = 0, my = 0;
+    const std::size_t m = exact.size();
+    for (std::size_t i = 1; i + 1 < m; ++i) {
+      const EFT ax = exact[i].x() - exact[0].x(), ay = exact[i].y() - exact[0].y();
+      const EFT bx = exact[i + 1].x() - exact[0].x(), by = exact[i + 1].y() - exact[0].y();
+      const EFT cross = ax * by - ay * bx;
+      twice_area += cross;
+      mx += cross * (ax + bx);
+      my += cross * (ay + by);
+    }
+    const EFT jj = EFT(j);
+    const EFT area = twice_area / (2 * jj * jj);
+    const EFT cx = (exact[0].x() + mx / (3 * twice_area)) / jj;
+    const EFT cy = (exact[0].y() + my / (3 * twice_area)) / jj;
+    out.moments[c] = std::make_pair(CGAL::to_double(CGAL::exact(area)),
+                                    Vec2(CGAL::to_double(CGAL::exact(cx)), CGAL::to_double(CGAL::exact(cy))));
+  }
+  out.polygon[c] = std::move(poly);
+}
+
+double region_scale(const Points& region) {
+  double s = 0.0;
+  for (const Vec2& q : region) s = std::max({s, std::abs(q.x()), std::abs(q.y())});
+  return s;
 }
 
 }  // namespace hovcov::detail

@@ -48,10 +48,21 @@ std::vector<TaggedVertex> clip_power_cell(ExactWeights& w, int c, const std::vec
 // True when the exact convex polygon has positive area.
 bool has_positive_area(const std::vector<EPoint>& poly);
 
-// Corners only (vertices in the middle of a straight edge dropped), rounded and unscaled by j.
-Points round_polygon(const std::vector<EPoint>& poly, int j);
+// Rounded to double within config::vertex_rounding_rel_precision * (|v| + scale), from the
+// interval approximation when it is tight enough, else from the exact value.
+double round_exact(const EFT& v, double scale);
 
-// Rounded to double within config::vertex_rounding_rel_precision.
-double round_exact(const EFT& v);
+// Corners only (vertices in the middle of a straight edge dropped), rounded and unscaled by j;
+// `scale` is the region's largest |coordinate|.
+Points round_polygon(const std::vector<EPoint>& poly, int j, double scale);
+
+// Stores candidate c's final polygon (rounded, consecutive duplicates merged) into `out`, and
+// its exact area and centroid when the rounded polygon cannot give them to about 1e-3 relative
+// (cells within ~1e3 rounding units of degenerate).
+void finish_final_cell(LevelCells& out, int c, const std::vector<EPoint>& exact, int j, double scale,
+                       ExactWeights& w);
+
+// The region's largest |coordinate|.
+double region_scale(const Points& region);
 
 }  // namespace hovcov::detail

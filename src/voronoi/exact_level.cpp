@@ -31,10 +31,44 @@ bool strictly_inside(const std::vector<EPoint>& q, const EPoint& p) {
     if (CGAL::orientation(q[i], q[(i + 1) % q.size()], p) != CGAL::LEFT_TURN) return false;
   return true;
 }
-bool in_closed(const std::vector<EPoint>& q, const EPoint& p) {
-  for (std::size_t i = 0; i < q.size(); ++i)
-    if (CGAL::orientation(q[i], q[(i + 1) % q.size()], p) == CGAL::RIGHT_TURN) return false;
-  return true;
+// Cells a and b (closed) share a point iff a vertex x of a has pow(x, a) = pow(x, b): on a,
+// pow_a <= pow_b everywhere, so a ∩ {pow_a = pow_b} is a face of a, and there pow_b is minimal
+// too. Tested exactly for every pair whose rounded bounding boxes overlap, which also catches
+// cells that meet only through a zero-area power cell (coincident groups) or a co-circular point.
+std::vector<std::pair<int, int>> touching_pairs(ExactWeights& w, const std::vector<char>& has_cell,
+                                                const std::vector<std::vector<EPoint>>& exact,
+                                                const std::vector<Points>& rounded, double scale) {
+  struct Box {
+    double x0, x1, y0, y1;
+    int c;
+  };
+  const double slack = 1e-9 * (scale + 1e-300);
+  std::vector<Box> boxes;
+  for (int c = 0; c < static_cast<int>(has_cell.size()); ++c) {
+    if (!has_cell[c]) continue;
+    Box b{HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, c};
+    for (const Vec2& p : rounded[c]) {
+      b.x0 = std::min(b.x0, p.x()), b.x1 = std::max(b.x1, p.x());
+      b.y0 = std::min(b.y0, p.y()), b.y1 = std::max(b.y1, p.y());
+    }
+    b.x0 -= slack, b.x1 += slack, b.y0 -= slack, b.y1 += slack;
+    boxes.push_back(b);
+  }
+  std::sort(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) { return a.x0 < b.x0; });
+  const auto compare = Epeck().compare_power_distance_2_object();
+  std::vector<std::pair<int, int>> pairs;
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    for (std::size_t k = i + 1; k < boxes.size() && boxes[k].x0 <= boxes[i].x1; ++k) {
+      if (boxes[k].y0 > boxes[i].y1 || boxes[k].y1 < boxes[i].y0) continue;
+      const int a = boxes[i].c, b = boxes[k].c;
+      const EWPoint &wa = w(a), &wb = w(b);
+      for (const EPoint& x : exact[a])
+        if (compare(x, wa, wb) == CGAL::EQUAL) {
+          pairs.emplace_back(std::min(a, b), std::max(a, b));
+          break;
+        }
+    }
+  return pairs;
 }
 
 }  // namespace
@@ -62,8 +96,13 @@ LevelCells exact_level(const LevelInput& in) {
 
   LevelCells out;
   out.has_cell.assign(m, 0);
-  if (in.final_level) out.polygon.assign(m, {});
+  if (in.final_level) {
+    out.polygon.assign(m, {});
+    out.moments.assign(m, std::nullopt);
+  }
+  std::vector<std::vector<EPoint>> exact_polygon(in.final_level ? m : 0);
   const auto& scaled_region = weights.scaled_region();
+  const double scale = region_scale(in.region);
 
   // Power centres; faces with one centre (co-circular weighted points) form a cluster whose
   // vertices' cells all meet there.
@@ -99,7 +138,6 @@ LevelCells exact_level(const LevelInput& in) {
           if (a < b) {
             neighbors[a].push_back(b);  // share an empty power circle
             neighbors[b].push_back(a);
-            if (in.final_level && in_closed(scaled_region, center[r])) out.touching.emplace_back(a, b);
           }
     }
   }
@@ -136,8 +174,7 @@ LevelCells exact_level(const LevelInput& in) {
           poly.push_back(center[faces[i]]);
       if (!has_positive_area(poly)) continue;
       out.has_cell[c] = 1;
-      out.polygon[c] = round_polygon(poly, j);
-      for (int u : neighbors[c]) out.touching.emplace_back(std::min(c, u), std::max(c, u));
+      exact_polygon[c] = std::move(poly);
       continue;
     }
     // Boundary cell: Q clipped by the power half-planes of the neighbours.
@@ -145,12 +182,12 @@ LevelCells exact_level(const LevelInput& in) {
     if (tagged.empty()) continue;
     out.has_cell[c] = 1;
     if (!in.final_level) continue;
-    std::vector<EPoint> poly;
-    for (const auto& tv : tagged) {
-      poly.push_back(tv.p);
-      for (int u : tv.tags) out.touching.emplace_back(std::min(c, u), std::max(c, u));
-    }
-    out.polygon[c] = round_polygon(poly, j);
+    for (const auto& tv : tagged) exact_polygon[c].push_back(tv.p);
+  }
+  if (in.final_level) {
+    for (int c = 0; c < m; ++c)
+      if (out.has_cell[c]) finish_final_cell(out, c, exact_polygon[c], j, scale, weights);
+    out.touching = touching_pairs(weights, out.has_cell, exact_polygon, out.polygon, scale);
   }
   out.empty_circle_neighbors = std::move(neighbors);
   return out;

@@ -115,6 +115,7 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
         }
       std::sort(cell.sites.begin(), cell.sites.end());
       cell.polygon = std::move(level.polygon[c]);
+      cell.moments = level.moments[c];
       result.cells.push_back(std::move(cell));
     }
     for (auto [a, b] : level.touching)

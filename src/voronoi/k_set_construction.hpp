@@ -1,5 +1,6 @@
 #pragma once
 // Internal: the exact k-set construction behind OrderKDiagram (CGAL stays in the .cpp).
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -10,6 +11,8 @@ namespace hovcov::detail {
 struct KSetCell {
   std::vector<int> sites;  // T, ascending
   Points polygon;          // exact vertices rounded to double, ccw, no collinear vertices
+  // area and centroid of the exact polygon, for cells too small for the rounded one
+  std::optional<std::pair<double, Vec2>> moments;
 };
 
 struct KSetResult {

@@ -35,6 +35,9 @@ struct LevelInput {
 struct LevelCells {
   std::vector<char> has_cell;                 // per candidate; between levels a superset is fine
   std::vector<Points> polygon;                // final level: ccw, unscaled, rounded
+  // final level: area and centroid from the exact polygon, for cells too small for the
+  // rounded polygon to give them accurately (nullopt otherwise)
+  std::vector<std::optional<std::pair<double, Vec2>>> moments;
   std::vector<std::pair<int, int>> touching;  // final level: candidate pairs (a < b), may repeat
   std::vector<std::vector<int>> empty_circle_neighbors;  // per candidate: share an empty circle
 };

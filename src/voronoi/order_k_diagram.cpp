@@ -53,9 +53,14 @@ OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order)
     OrderKCell cell;
     cell.sites = std::move(src.sites);
     cell.polygon = std::move(src.polygon);
-    const AreaCentroid ac = polygon_area_centroid(cell.polygon);
-    cell.area = ac.area;
-    cell.centroid = ac.centroid;
+    if (src.moments) {
+      cell.area = src.moments->first;
+      cell.centroid = src.moments->second;
+    } else {
+      const AreaCentroid ac = polygon_area_centroid(cell.polygon);
+      cell.area = ac.area;
+      cell.centroid = ac.centroid;
+    }
     cells_.push_back(std::move(cell));
   }
   adjacency_.assign(cells_.size(), {});
@@ -109,6 +114,9 @@ ValidityReport OrderKDiagram::check() const {
   auto problem = [&](const std::string& s) { report.problems.push_back(s); };
   const double q_area = region_.area();
   const double tol = config::validity_area_rel_tol * q_area;
+  double scale = 0.0;
+  for (const Vec2& q : region_.vertices()) scale = std::max({scale, std::abs(q.x()), std::abs(q.y())});
+  const double rounding = 4.0 * config::vertex_rounding_rel_precision * scale;
   double total = 0.0;
   const int n = num_sites();
   for (std::size_t c = 0; c < cells_.size(); ++c) {
@@ -120,18 +128,18 @@ ValidityReport OrderKDiagram::check() const {
       if (i > 0 && cell.sites[i] <= cell.sites[i - 1]) problem(name + ": T not ascending/distinct");
     }
     if (c > 0 && !(cells_[c - 1].sites < cell.sites)) problem(name + ": cells not sorted by T");
-    if (cell.polygon.size() < 3) problem(name + ": fewer than 3 vertices");
+    if (cell.polygon.empty()) problem(name + ": no vertices");
     if (!(cell.area > 0.0)) problem(name + ": area not positive");
     const AreaCentroid ac = polygon_area_centroid(cell.polygon);
     if (std::abs(ac.area - cell.area) > tol) problem(name + ": area differs from its polygon's");
-    // Convex and counter-clockwise: no right turn beyond rounding of the vertices.
+    // Convex and counter-clockwise: no right turn beyond the rounding of the vertices.
     const std::size_t m = cell.polygon.size();
-    for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t i = 0; m >= 3 && i < m; ++i) {
       const Vec2 a = cell.polygon[i], b = cell.polygon[(i + 1) % m], d = cell.polygon[(i + 2) % m];
       const Vec2 u = b - a, v = d - b;
       const double cross = u.x() * v.y() - u.y() * v.x();
-      const double scale = u.norm() * v.norm();
-      if (cross < -1e-9 * scale) problem(name + ": not convex counter-clockwise at vertex " + std::to_string((i + 1) % m));
+      if (cross < -(1e-9 * u.norm() * v.norm() + rounding * (u.norm() + v.norm())))
+        problem(name + ": not convex counter-clockwise at vertex " + std::to_string((i + 1) % m));
     }
     for (const Vec2& p : cell.polygon) {
       bool inside = true;

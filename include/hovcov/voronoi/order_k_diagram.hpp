@@ -18,8 +18,11 @@
 /// filters), so which k-sets have cells, which cells are adjacent, and zero-area rejection are
 /// exact also for co-circular (grid), collinear and coincident sites. Only the outputs are
 /// rounded: each polygon vertex is the exact vertex rounded to double within
-/// `config::vertex_rounding_rel_precision` (relative); area and centroid are computed from the
-/// rounded vertices. Limits: |coordinates| must be finite; squares of coordinates must not
+/// `config::vertex_rounding_rel_precision` times (|coordinate| + Q's largest |coordinate|); area
+/// and centroid are computed from the rounded vertices (exactly for cells within ~1e3 rounding
+/// units of degenerate). Speed: each level is first built in double precision (CGAL Epick) and
+/// certified with interval arithmetic on the exact values; only where a certificate is uncertain
+/// (co-circular, collinear, coincident or nearly so) is the level rebuilt in Epeck. Limits: |coordinates| must be finite; squares of coordinates must not
 /// overflow (|x| < 1e150) since exact values are formed from them; the build is single-threaded.
 ///
 /// Ties (coincident sites) follow MATH.md: the lower index is closer, so a cell's T contains the
@@ -37,8 +40,13 @@ namespace hovcov {
 /// One order-k cell V(T) ∩ Q of positive area.
 struct OrderKCell {
   std::vector<int> sites;  ///< T: k agent indices, ascending
-  Points polygon;          ///< convex, counter-clockwise, no closing repeat, no collinear vertices
-  double area = 0.0;       ///< |V(T) ∩ Q| > 0
+  /// The exact corners rounded to double: convex, counter-clockwise, no closing repeat, no
+  /// collinear corners. Corners that round to the same double are merged, so a cell narrower
+  /// than the rounding (about 1e-14 of Q's scale) can have fewer than 3 vertices.
+  Points polygon;
+  /// |V(T) ∩ Q| > 0 and its centroid: from the rounded polygon, or from the exact one for a cell
+  /// too small for the rounded polygon to give them to about 1e-3 relative.
+  double area = 0.0;
   Vec2 centroid = Vec2::Zero();
 };
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "hovcov/config.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
 #include "support/brute_force_oracle.hpp"
 #include "voronoi_test_helpers.hpp"
@@ -20,8 +21,8 @@
 namespace hovcov::test {
 
 /// Tolerances, relative to stated scales. The oracle's values are the exact ones rounded once.
-/// The library rounds each exact vertex to within config::vertex_rounding_rel_precision (1e-15)
-/// of its magnitude, and computes area and centroid in double from the rounded vertices; moving
+/// The library rounds each exact vertex to within config::vertex_rounding_rel_precision times
+/// (|coordinate| + Q's largest |coordinate|), i.e. within 2 * that * L, and computes area and centroid in double from the rounded vertices; moving
 /// every vertex by up to d = 1e-15 L moves each edge by up to d, so the area changes by up to
 /// P d (P the cell's perimeter). Hence, with L = max(diam Q, max |coordinate of Q|):
 ///  - vertices: |dv| <= vertex_rel * L;
@@ -34,7 +35,7 @@ namespace hovcov::test {
 struct Tolerances {
   double vertex_rel = 1e-12;
   double area_rel = 1e-12;
-  double rounding_rel = 4e-15;
+  double rounding_rel = 2 * config::vertex_rounding_rel_precision;
   double centroid_rel = 1e-12;
 };
 
@@ -173,19 +174,22 @@ inline ::testing::AssertionResult matches_oracle(const OrderKDiagram& d, const O
         << want.centroid.transpose() << " (error " << (got.centroid - want.centroid).norm()
         << ", tolerance " << centroid_tol << ")";
     }
-    if (got.polygon.size() != want.polygon.size()) {
-      e << "\n  cell " << t << ": " << got.polygon.size() << " vertices, expected " << want.polygon.size()
-        << "\n    got      " << points_string(got.polygon) << "\n    expected " << points_string(want.polygon);
-    } else {
-      for (const Vec2& v : want.polygon) {
+    // Vertices: each exact corner has a rounded vertex near it and vice versa. Counts may differ
+    // only for corners closer than the rounding, which OrderKCell::polygon merges.
+    auto hausdorff_side = [](const Points& from, const Points& to) {
+      double worst = 0;
+      for (const Vec2& v : from) {
         double best = INFINITY;
-        for (const Vec2& g : got.polygon) best = std::min(best, (g - v).norm());
-        if (!(best <= tol.vertex_rel * length_scale)) {
-          e << "\n  cell " << t << ": no vertex near " << v.transpose() << " (nearest at " << best
-            << ")\n    got " << points_string(got.polygon);
-          break;
-        }
+        for (const Vec2& g : to) best = std::min(best, (g - v).norm());
+        worst = std::max(worst, best);
       }
+      return worst;
+    };
+    const double vertex_tol = tol.vertex_rel * length_scale;
+    const double far = std::max(hausdorff_side(want.polygon, got.polygon), hausdorff_side(got.polygon, want.polygon));
+    if (!(far <= vertex_tol) || got.polygon.size() > want.polygon.size()) {
+      e << "\n  cell " << t << ": vertices differ by " << far << "\n    got      " << points_string(got.polygon)
+        << "\n    expected " << points_string(want.polygon);
     }
     if (!e.str().empty() && ++num_cell_errors <= 5) cell_errors << e.str();
   }

@@ -1,0 +1,60 @@
+// The certified double fast path and the Epeck path must give the same diagram; random inputs
+// must actually take the fast path and exactly degenerate ones the exact path.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "../../../src/voronoi/k_set_construction.hpp"
+#include "hovcov/geometry/convex_polygon.hpp"
+
+namespace hovcov {
+namespace {
+
+Points random_sites(int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Points p(n);
+  for (auto& q : p) q = Vec2(u(rng), u(rng));
+  return p;
+}
+
+TEST(CertifiedVsExact, SameCellsPolygonsAndAdjacency) {
+  const ConvexPolygon square({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 5 + trial * 3;
+    const int k = 1 + trial % 5;
+    if (k >= n) continue;
+    const Points sites = random_sites(n, 1000 + trial);
+    const auto fast = detail::build_order_k(sites, square.vertices(), k);
+    const auto stats = detail::last_build_stats();
+    EXPECT_EQ(stats.exact_levels, 0) << "n=" << n << " k=" << k << ": " << stats.fallback_reason;
+    const auto exact = detail::build_order_k(sites, square.vertices(), k, /*force_exact=*/true);
+    EXPECT_EQ(detail::last_build_stats().certified_levels, 0);
+    ASSERT_EQ(fast.cells.size(), exact.cells.size()) << "n=" << n << " k=" << k;
+    for (std::size_t c = 0; c < fast.cells.size(); ++c) {
+      ASSERT_EQ(fast.cells[c].sites, exact.cells[c].sites);
+      ASSERT_EQ(fast.cells[c].polygon.size(), exact.cells[c].polygon.size());
+      const auto& a = fast.cells[c].polygon;
+      const auto& b = exact.cells[c].polygon;
+      // Same corners, possibly starting at a different one.
+      std::size_t shift = 0;
+      for (std::size_t s = 0; s < b.size(); ++s)
+        if ((b[s] - a[0]).norm() < (b[shift] - a[0]).norm()) shift = s;
+      for (std::size_t i = 0; i < a.size(); ++i)
+        EXPECT_LE((a[i] - b[(i + shift) % b.size()]).norm(), 1e-13) << "cell " << c << " vertex " << i;
+    }
+    EXPECT_EQ(fast.adjacent, exact.adjacent) << "n=" << n << " k=" << k;
+  }
+}
+
+TEST(CertifiedVsExact, DegenerateGridFallsBackToExact) {
+  const ConvexPolygon square({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  Points grid;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) grid.emplace_back(0.125 + 0.25 * i, 0.125 + 0.25 * j);
+  detail::build_order_k(grid, square.vertices(), 2);
+  EXPECT_GT(detail::last_build_stats().exact_levels, 0);
+}
+
+}  // namespace
+}  // namespace hovcov
