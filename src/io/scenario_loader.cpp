@@ -282,7 +282,7 @@ Mapping::Mapping(const Reader& reader, const Value& value, std::vector<std::stri
     reader.fail_got(value, "a mapping");
   }
   for (auto it = value.node.begin(); it != value.node.end(); ++it) {
-    const YAML::Node& key = it->first;
+    const YAML::Node key = it->first;  // a copy: `it->` returns a temporary proxy
     if (!key.IsScalar()) {
       reader.fail(key.Mark(), (path_.empty() ? std::string() : path_ + ": ") +
                                   "keys must be names (got " + describe(key) + " as a key)");

@@ -291,6 +291,11 @@ def case_missing_scenario(cli, a):
     missing = os.path.join(cli.work, "no_such_scenario.yaml")
     cli.expect(3, "partition", missing, stderr=f"{missing}: cannot read")
     cli.expect(3, "partition", cli.work, stderr="cannot read")  # a directory
+    if os.geteuid() != 0:  # root reads anything
+        locked = os.path.join(cli.work, "locked.yaml")
+        shutil.copy(os.path.join(a.data, "lloyd_order1_50.yaml"), locked)
+        os.chmod(locked, 0)
+        cli.expect(3, "partition", locked, stderr=f"{locked}: cannot read: Permission denied")
     cli.expect(3, "evaluate", missing)
     cli.expect(3, "run", missing)
 
