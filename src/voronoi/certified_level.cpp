@@ -109,6 +109,118 @@ bool identically_coplanar(const Candidates& cand, const int (&ids)[4]) {
   return rank < 4;
 }
 
+// s_u - s_c from the tuples, so that their common members cancel exactly.
+void tuple_difference(const Candidates& cand, const Points& pos, int u, int c, I& ex, I& ey) {
+  const int j = cand.j;
+  const int *a = cand.tuple(u), *b = cand.tuple(c);
+  ex = I(0), ey = I(0);
+  int i = 0, k = 0;
+  while (i < j || k < j) {
+    if (k == j || (i < j && a[i] < b[k])) {
+      ex += pos[a[i]].x(), ey += pos[a[i]].y(), ++i;
+    } else if (i == j || b[k] < a[i]) {
+      ex -= pos[b[k]].x(), ey -= pos[b[k]].y(), ++k;
+    } else {
+      ++i, ++k;
+    }
+  }
+}
+
+// A line n . y = h in coordinates y = x - s_c local to the clipped cell.
+struct ILine {
+  I nx, ny, h;
+};
+
+struct IVertex {
+  I x, y;  // local coordinates
+  Tags tags;
+};
+
+// Q ∩ power cell of c, decided with interval arithmetic: every side test must be certain. The
+// result matches clip_power_cell (same vertices, same tags); nullopt when a test is uncertain.
+// Runs under the caller's upward-rounding guard. `empty` is set when the cell has no interior.
+std::optional<std::vector<IVertex>> interval_clip(const LevelInput& in, const std::vector<IWeighted>& exact,
+                                                  const std::vector<I>& qx, const std::vector<I>& qy, int c,
+                                                  const std::vector<int>& neighbors, bool& empty) {
+  empty = false;
+  const IWeighted& wc = exact[c];
+  const int nq = static_cast<int>(qx.size());
+  std::vector<ILine> q_edge(nq);
+  std::vector<IVertex> poly, next;
+  for (int i = 0; i < nq; ++i) {
+    const int i1 = (i + 1) % nq;
+    const I ax = qx[i] - wc.x, ay = qy[i] - wc.y;
+    const I nx = -(qy[i1] - qy[i]), ny = qx[i1] - qx[i];
+    q_edge[i] = {nx, ny, nx * ax + ny * ay};
+    poly.push_back({ax, ay, {-1 - ((i + nq - 1) % nq), -1 - i}});
+  }
+  std::vector<ILine> axis_of(neighbors.size());
+  auto line_of_tag = [&](int t, std::size_t& slot) -> const ILine* {
+    if (t < 0) return &q_edge[-1 - t];
+    for (slot = 0; slot < neighbors.size(); ++slot)
+      if (neighbors[slot] == t) return &axis_of[slot];
+    return nullptr;
+  };
+  auto intersect = [](const ILine& a, const ILine& b, I& x, I& y) {
+    const I det = a.nx * b.ny - a.ny * b.nx;
+    if (certain_sign(det) == 0) return false;
+    x = (a.h * b.ny - b.h * a.ny) / det;
+    y = (a.nx * b.h - b.nx * a.h) / det;
+    return true;
+  };
+  std::vector<int> side;
+  for (std::size_t slot_u = 0; slot_u < neighbors.size(); ++slot_u) {
+    const int u = neighbors[slot_u];
+    I ex, ey;
+    tuple_difference(in.candidates, in.locations.position, u, c, ex, ey);
+    // pow_c(x) <= pow_u(x)  <=>  2 y.e <= |e|^2 - (w_u - w_c)
+    const ILine axis{2 * ex, 2 * ey, CGAL::square(ex) + CGAL::square(ey) - (exact[u].w - wc.w)};
+    axis_of[slot_u] = axis;
+    side.clear();
+    bool any_in = false, any_out = false;
+    for (const auto& v : poly) {
+      const int s = certain_sign(axis.h - axis.nx * v.x - axis.ny * v.y);
+      if (s == 0) return std::nullopt;  // a vertex on (or too near) the axis
+      side.push_back(s);
+      any_in |= s > 0;
+      any_out |= s < 0;
+    }
+    if (!any_in) {
+      empty = true;
+      return std::vector<IVertex>{};
+    }
+    if (!any_out) continue;
+    next.clear();
+    const std::size_t m = poly.size();
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t i1 = (i + 1) % m;
+      if (side[i] > 0) next.push_back(poly[i]);
+      if (side[i] != side[i1]) {
+        const ILine* edge = nullptr;
+        std::size_t slot = 0;
+        for (int t : poly[i].tags)
+          if (std::find(poly[i1].tags.begin(), poly[i1].tags.end(), t) != poly[i1].tags.end()) {
+            edge = line_of_tag(t, slot);
+            break;
+          }
+        IVertex v;
+        if (edge == nullptr || !intersect(*edge, axis, v.x, v.y)) return std::nullopt;
+        for (int t : poly[i].tags)
+          if (std::find(poly[i1].tags.begin(), poly[i1].tags.end(), t) != poly[i1].tags.end()) v.tags.push_back(t);
+        v.tags.push_back(u);
+        next.push_back(std::move(v));
+      }
+    }
+    std::swap(poly, next);
+  }
+  // Positive area, certainly.
+  for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
+    const int s = certain_sign(orient(poly[0].x, poly[0].y, poly[i].x, poly[i].y, poly[i + 1].x, poly[i + 1].y));
+    if (s > 0) return poly;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 #define HOVCOV_UNCERTAIN(reason) \
@@ -131,14 +243,20 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     CGAL::Protect_FPU_rounding<true> upward;
     for (int c = 0; c < m; ++c) {
       const int* t = in.candidates.tuple(c);
-      I sx(0), sy(0), sigma(0);
+      // w_T = |s|^2 - j sum |p|^2 = |sum d|^2 - j sum |d|^2 with d = p - p_first: the same
+      // value, but its cancellation is at the scale of T's spread, not of the coordinates.
+      I sx(0), sy(0), dx(0), dy(0), dd(0);
+      const I rx(pos[t[0]].x()), ry(pos[t[0]].y());
       for (int i = 0; i < j; ++i) {
         const I x(pos[t[i]].x()), y(pos[t[i]].y());
         sx += x;
         sy += y;
-        sigma += CGAL::square(x) + CGAL::square(y);
+        const I ex = x - rx, ey = y - ry;
+        dx += ex;
+        dy += ey;
+        dd += CGAL::square(ex) + CGAL::square(ey);
       }
-      const I w = j == 1 ? I(0) : CGAL::square(sx) + CGAL::square(sy) - j * sigma;
+      const I w = j == 1 ? I(0) : CGAL::square(dx) + CGAL::square(dy) - j * dd;
       exact[c] = {sx, sy, w};
     }
     for (const Vec2& q : in.region) {
@@ -315,6 +433,37 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       }
       continue;
     }
+    {
+      // Boundary cell: clipped in intervals when every side is certain, else exactly.
+      bool empty = false;
+      std::optional<std::vector<IVertex>> clipped;
+      std::vector<Vec2> rounded;
+      bool tight = true;
+      {
+        CGAL::Protect_FPU_rounding<true> upward;
+        clipped = interval_clip(in, exact, qx, qy, c, neighbors[c], empty);
+        if (clipped && !empty && in.final_level)
+          for (const IVertex& v : *clipped) {
+            const I x = (v.x + exact[c].x) / j, y = (v.y + exact[c].y) / j;
+            const double mx = CGAL::median(x), my = CGAL::median(y);
+            tight &= x.sup() - x.inf() <= tol * (std::abs(mx) + scale) && y.sup() - y.inf() <= tol * (std::abs(my) + scale);
+            rounded.emplace_back(mx, my);
+          }
+      }
+      if (clipped && empty) continue;
+      if (clipped && tight) {
+        out.has_cell[c] = 1;
+        if (!in.final_level) continue;
+        for (const IVertex& v : *clipped)
+          for (int u : v.tags)
+            if (u >= 0) out.touching.emplace_back(std::min(c, u), std::max(c, u));
+        // Corners only: the interval clip keeps no vertex in the middle of an edge, since a
+        // vertex on an axis is uncertain and sent to the exact path.
+        out.polygon[c] = std::move(rounded);
+        if (!tiny(out.polygon[c])) continue;
+        out.polygon[c].clear();
+      }
+    }
     if (!weights) weights.emplace(in);
     const auto tagged = clip_power_cell(*weights, c, neighbors[c]);
     if (tagged.empty()) continue;
@@ -323,7 +472,8 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     std::vector<EPoint> poly;
     for (const auto& tv : tagged) {
       poly.push_back(tv.p);
-      for (int u : tv.tags) out.touching.emplace_back(std::min(c, u), std::max(c, u));
+      for (int u : tv.tags)
+        if (u >= 0) out.touching.emplace_back(std::min(c, u), std::max(c, u));
     }
     finish_final_cell(out, c, poly, j, scale, *weights);
   }

@@ -13,7 +13,6 @@ ExactWeights::ExactWeights(const LevelInput& in)
   for (const Vec2& p : in.locations.position) {
     x_.emplace_back(p.x());
     y_.emplace_back(p.y());
-    sq_norm_.push_back(x_.back() * x_.back() + y_.back() * y_.back());
   }
   for (const Vec2& q : in.region) scaled_region_.emplace_back(EFT(q.x()) * j_, EFT(q.y()) * j_);
 }
@@ -22,13 +21,18 @@ const EWPoint& ExactWeights::operator()(int c) {
   auto& slot = cache_[c];
   if (!slot) {
     const int* t = in_.candidates.tuple(c);
-    EFT sx = x_[t[0]], sy = y_[t[0]], sigma = sq_norm_[t[0]];
+    // w_T = |s|^2 - j sum |p|^2, written as |sum d|^2 - j sum |d|^2 with d = p - p_first so that
+    // the interval filters see the cancellation at the scale of T's spread.
+    EFT sx = x_[t[0]], sy = y_[t[0]], dx = 0, dy = 0, dd = 0;
     for (int i = 1; i < j_; ++i) {
       sx += x_[t[i]];
       sy += y_[t[i]];
-      sigma += sq_norm_[t[i]];
+      const EFT ex = x_[t[i]] - x_[t[0]], ey = y_[t[i]] - y_[t[0]];
+      dx += ex;
+      dy += ey;
+      dd += ex * ex + ey * ey;
     }
-    const EFT w = j_ == 1 ? EFT(0) : sx * sx + sy * sy - EFT(j_) * sigma;
+    const EFT w = j_ == 1 ? EFT(0) : dx * dx + dy * dy - EFT(j_) * dd;
     slot.emplace(EPoint(sx, sy), w);
   }
   return *slot;
@@ -36,11 +40,23 @@ const EWPoint& ExactWeights::operator()(int c) {
 
 std::vector<TaggedVertex> clip_power_cell(ExactWeights& w, int c, const std::vector<int>& neighbors) {
   const EWPoint wc = w(c);
+  const auto& q = w.scaled_region();
+  const int nq = static_cast<int>(q.size());
+  // Q's edge e is tag -1-e; a vertex carries the tags of every line through it, so an edge's
+  // supporting line is a tag its two ends share. Intersections are always taken between two
+  // such primitive lines, never of lines through constructed points, to keep the interval
+  // approximations tight.
   std::vector<TaggedVertex> poly, next;
-  for (const EPoint& q : w.scaled_region()) poly.push_back({q, {}});
+  for (int i = 0; i < nq; ++i) poly.push_back({q[i], {-1 - ((i + nq - 1) % nq), -1 - i}});
   const Epeck kernel;
   const auto compare = kernel.compare_power_distance_2_object();
   const auto radical_axis = kernel.construct_radical_axis_2_object();
+  auto support = [&](const TaggedVertex& a, const TaggedVertex& b) -> Epeck::Line_2 {
+    for (int t : a.tags)
+      if (std::find(b.tags.begin(), b.tags.end(), t) != b.tags.end())
+        return t >= 0 ? radical_axis(wc, w(t)) : Epeck::Line_2(q[-1 - t], q[(-1 - t + 1) % nq]);
+    return Epeck::Line_2(a.p, b.p);
+  };
   std::vector<CGAL::Comparison_result> side;
   for (int u : neighbors) {
     const EWPoint& wu = w(u);
@@ -68,7 +84,7 @@ std::vector<TaggedVertex> clip_power_cell(ExactWeights& w, int c, const std::vec
       }
       if ((side[i] == CGAL::SMALLER && side[i1] == CGAL::LARGER) ||
           (side[i] == CGAL::LARGER && side[i1] == CGAL::SMALLER)) {
-        const auto hit = CGAL::intersection(Epeck::Line_2(poly[i].p, poly[i1].p), axis);
+        const auto hit = CGAL::intersection(support(poly[i], poly[i1]), axis);
         const EPoint* x = hit ? boost::get<EPoint>(&*hit) : nullptr;
         TaggedVertex tv{x ? *x : poly[i].p, {}};
         // The new vertex lies on every line through both ends of the edge it cuts.

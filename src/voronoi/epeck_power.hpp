@@ -28,12 +28,13 @@ class ExactWeights {
  private:
   const LevelInput& in_;
   int j_;
-  std::vector<EFT> x_, y_, sq_norm_;
+  std::vector<EFT> x_, y_;
   std::vector<std::optional<EWPoint>> cache_;
   std::vector<EPoint> scaled_region_;
 };
 
-// Neighbour ids whose radical axis passes through a clipped vertex.
+// Lines through a clipped vertex: neighbour ids u >= 0 (radical axis with u) and Q's edges
+// e as -1-e.
 using Tags = boost::container::small_vector<int, 4>;
 struct TaggedVertex {
   EPoint p;
@@ -41,7 +42,7 @@ struct TaggedVertex {
 };
 
 // Q ∩ { pow(., c) <= pow(., u) for every u in neighbors }, exact, in scaled coordinates, each
-// vertex tagged with the neighbours whose radical axis passes through it. Empty when the
+// vertex tagged with the lines through it (see Tags). Empty when the
 // intersection has no interior.
 std::vector<TaggedVertex> clip_power_cell(ExactWeights& w, int c, const std::vector<int>& neighbors);
 

@@ -77,15 +77,22 @@ OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order)
 
   // N_i: agents sharing a cell with i, and members of cells adjacent to a cell of P_i.
   neighbors_.assign(n, {});
+  std::vector<int> stamp(n, -1);
   for (int i = 0; i < n; ++i) {
     auto& nb = neighbors_[i];
+    stamp[i] = i;
+    auto add_members = [&](int c) {
+      for (int t : cells_[c].sites)
+        if (stamp[t] != i) {
+          stamp[t] = i;
+          nb.push_back(t);
+        }
+    };
     for (int c : cells_of_[i]) {
-      nb.insert(nb.end(), cells_[c].sites.begin(), cells_[c].sites.end());
-      for (int d : adjacency_[c]) nb.insert(nb.end(), cells_[d].sites.begin(), cells_[d].sites.end());
+      add_members(c);
+      for (int d : adjacency_[c]) add_members(d);
     }
     std::sort(nb.begin(), nb.end());
-    nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
-    nb.erase(std::remove(nb.begin(), nb.end(), i), nb.end());
   }
 }
 
