@@ -3,7 +3,7 @@
 # Idempotent: packages already present are left alone. Run as root (or with sudo).
 set -euo pipefail
 packages=(
-  g++ cmake ninja-build ccache pkg-config
+  g++ cmake ninja-build ccache pkg-config python3
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-dev libboost-math-dev libtbb-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
