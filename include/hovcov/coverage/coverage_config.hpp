@@ -1,0 +1,26 @@
+#pragma once
+/// @file
+/// Tolerances and defaults of the coverage module (same `hovcov::config` namespace as
+/// hovcov/config.hpp, so that no literal hides in the algorithm).
+#include <cstddef>
+
+namespace hovcov::config {
+
+/// Default requested relative accuracy of `coverage::evaluate` (smooth integrands).
+inline constexpr double coverage_default_rel_tol = 1e-10;
+
+/// Default cap on the elements of one cell's adaptive subdivision; reaching it leaves the cell
+/// unconverged (reported in the statistics, never an exception).
+inline constexpr int coverage_default_max_elements_per_cell = 20000;
+
+/// Default degrees of the tensor Gauss-Legendre rules of the adaptive cell integration (8 x 8
+/// and 11 x 11 nodes): the high rule's result is kept, |high - low| estimates the error. High
+/// degrees pay off: at 1e-13 on distance costs they need ~30x fewer elements than 7/11.
+inline constexpr int coverage_default_low_degree = 15;
+inline constexpr int coverage_default_high_degree = 21;
+
+/// Closed-form cells are cheap: below this many cells the evaluation runs on the calling thread
+/// (the results are the same either way).
+inline constexpr std::size_t coverage_parallel_min_closed_form_cells = 512;
+
+}  // namespace hovcov::config

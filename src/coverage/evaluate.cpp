@@ -1,0 +1,550 @@
+#include "hovcov/coverage/evaluate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <string>
+#include <utility>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "cell_pieces.hpp"
+#include "hovcov/error.hpp"
+#include "hovcov/quadrature/fan_triangulation.hpp"
+#include "hovcov/quadrature/polygon_moments.hpp"
+#include "hovcov/quadrature/raster_clipping.hpp"
+#include "hovcov/quadrature/triangle_rule.hpp"
+
+namespace hovcov::coverage {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kTiny = std::numeric_limits<double>::min();
+
+// A quadrature element: the part s in [s0, s1], v in [v0, v1] of the fan triangle (a, b, c) in
+// its collapsed (Duffy) coordinates q = a + s ((1-v)(b-a) + v (c-a)), Jacobian 2|abc| s. A cone
+// singularity at a (a site) is smooth in (s, v), and refinement splits the (s, v) rectangle, so
+// every element keeps the singular apex as its collapsed corner. phi is the density's constant
+// value on it (uniform, or a raster pixel), NaN when phi must be evaluated per node.
+struct Element {
+  Vec2 a, e1, e2;  // apex, b - a, c - a
+  double jacobian; // 2 |abc|
+  double s0, s1, v0, v1;
+  double phi;
+};
+
+// Gauss-Legendre on [0, 1] with n nodes (exact to degree 2n - 1), used as a tensor rule on the
+// (s, v) rectangles.
+struct LineRule {
+  std::vector<double> x, w;
+  int degree = 0;
+  std::size_t size() const { return x.size() * x.size(); }  // nodes of the tensor rule
+};
+LineRule line_rule(int degree) {
+  LineRule r;
+  gauss_jacobi_01((degree + 2) / 2, 0, r.x, r.w);
+  r.degree = 2 * static_cast<int>(r.x.size()) - 1;
+  return r;
+}
+
+// What the adaptive path integrates over a cell (components, in this order):
+//   moments (sum_sq, smooth phi): H, mass, first moment about `origin` (x, y)
+//   general:                      the same, then for each t of T the gradient part (x, y)
+enum class Integrand { moments, general };
+
+struct Context {
+  const OrderKDiagram& diagram;
+  const Density& density;
+  const CostFunction& cost;
+  const EvaluateOptions& options;
+  Quadrature method;
+  Integrand integrand;
+  int k;
+  int m;                          // components of the integrand
+  const LineRule* low;
+  const LineRule* high;
+  const RasterGrid* raster;       // pixel pieces when set
+  double uniform_phi;             // NaN unless phi is uniform
+};
+
+// One cell as the integrand sees it.
+struct CellFrame {
+  Points sites;  // p_t, t in T (T's order)
+  Vec2 origin;   // the first moment is taken about it (accuracy)
+};
+
+struct Scratch {
+  std::vector<double> d, df, lo;
+};
+
+// The result of one cell, in its slot.
+struct CellResult {
+  double H = 0, mass = 0;
+  Vec2 first = Vec2::Zero();
+  double err_H = 0, err_mass = 0;
+  long evaluations = 0, elements = 0, pieces = 0;
+  bool converged = true;
+};
+
+// Adds w * phi(q) * integrand(q) to out[0..m).
+inline void accumulate(const Context& ctx, const CellFrame& frame, const Vec2& q, double phi,
+                       double w, double* out, Scratch& s) {
+  if (phi == 0) return;
+  const double wp = w * phi;
+  const Vec2 r = q - frame.origin;
+  const int k = ctx.k;
+  if (ctx.integrand == Integrand::moments) {
+    double h = 0;
+    for (int t = 0; t < k; ++t) h += (q - frame.sites[t]).squaredNorm();
+    out[0] += wp * 0.5 * h;
+  } else {
+    for (int t = 0; t < k; ++t) s.d[t] = (frame.sites[t] - q).norm();
+    const double f = ctx.cost.value_and_gradient(std::span<const double>(s.d.data(), k),
+                                                 std::span<double>(s.df.data(), k));
+    out[0] += wp * f;
+    for (int t = 0; t < k; ++t) {
+      const double d = s.d[t];
+      if (!(d > 0)) continue;  // q = p_t: the unit vector is taken as 0 (measure zero)
+      const Vec2 g = (wp * s.df[t] / d) * (frame.sites[t] - q);
+      out[4 + 2 * t] += g.x();
+      out[5 + 2 * t] += g.y();
+    }
+  }
+  out[1] += wp;
+  out[2] += wp * r.x();
+  out[3] += wp * r.y();
+}
+
+// out[0..m) = the tensor rule applied on the element.
+void integrate_element(const Context& ctx, const CellFrame& frame, const LineRule& rule,
+                       const Element& el, double* out, Scratch& s) {
+  std::fill(out, out + ctx.m, 0.0);
+  const bool constant = !std::isnan(el.phi);
+  const double hs = el.s1 - el.s0, hv = el.v1 - el.v0;
+  const std::size_t n = rule.x.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double sv = el.s0 + hs * rule.x[i];
+    const double wi = rule.w[i] * sv;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double v = el.v0 + hv * rule.x[j];
+      const Vec2 q = el.a + sv * ((1.0 - v) * el.e1 + v * el.e2);
+      accumulate(ctx, frame, q, constant ? el.phi : ctx.density.value(q), wi * rule.w[j], out, s);
+    }
+  }
+  const double scale = el.jacobian * hs * hv;
+  for (int i = 0; i < ctx.m; ++i) out[i] *= scale;
+}
+
+// Fans a convex piece from a site of T inside it (cone singularity at the collapsed vertex), or
+// from its first corner.
+void fan_piece(const Context& ctx, const CellFrame& frame, const Points& piece, double phi,
+               std::vector<Element>& out) {
+  Vec2 apex = piece[0];
+  if (ctx.integrand == Integrand::general)
+    for (const Vec2& p : frame.sites)
+      if (convex_polygon_contains(piece, p)) {
+        apex = p;
+        break;
+      }
+  for (const Triangle& t : fan_triangulation(piece, apex)) {
+    const Vec2 e1 = t[1] - t[0], e2 = t[2] - t[0];
+    out.push_back({t[0], e1, e2, std::abs(e1.x() * e2.y() - e1.y() * e2.x()), 0, 1, 0, 1, phi});
+  }
+}
+
+// The start triangles of a cell: bisector cuts (general integrand), pixel pieces (raster), fans.
+long start_triangles(const Context& ctx, const OrderKCell& cell, const CellFrame& frame,
+                     std::vector<Element>& out) {
+  std::vector<Points> pieces;
+  if (ctx.integrand == Integrand::general)
+    pieces = detail::cut_by_bisectors(cell.polygon, frame.sites);
+  else
+    pieces.push_back(cell.polygon);
+  long count = 0;
+  for (const Points& piece : pieces) {
+    if (ctx.raster) {
+      for_each_raster_piece(*ctx.raster, piece, [&](int row, int col, const Points& pixel_piece) {
+        const double phi = ctx.raster->at(row, col);
+        if (phi == 0) return;
+        ++count;
+        fan_piece(ctx, frame, pixel_piece, phi, out);
+      });
+    } else {
+      ++count;
+      fan_piece(ctx, frame, piece, ctx.uniform_phi, out);
+    }
+  }
+  return count;
+}
+
+// Work of an adaptive cell between the two passes.
+struct CellWork {
+  std::vector<Element> tris;
+  std::vector<double> high;   // #tris * m: the high rule on each start element
+  std::vector<double> pilot;  // m: their sum
+  long pieces = 0;
+};
+
+CellFrame make_frame(const Context& ctx, const OrderKCell& cell) {
+  CellFrame f;
+  f.sites.reserve(cell.sites.size());
+  for (int i : cell.sites) f.sites.push_back(ctx.diagram.sites()[static_cast<std::size_t>(i)]);
+  f.origin = cell.centroid;
+  return f;
+}
+
+// Pass 1: triangles and the high rule on each.
+void prepare_cell(const Context& ctx, const OrderKCell& cell, CellWork& work) {
+  const CellFrame frame = make_frame(ctx, cell);
+  Scratch s{std::vector<double>(ctx.k), std::vector<double>(ctx.k), {}};
+  work.pilot.assign(static_cast<std::size_t>(ctx.m), 0.0);
+  if (cell.polygon.size() < 3) return;  // one-point cell, see integrate_cell
+  work.pieces = start_triangles(ctx, cell, frame, work.tris);
+  work.high.resize(work.tris.size() * static_cast<std::size_t>(ctx.m));
+  for (std::size_t i = 0; i < work.tris.size(); ++i) {
+    double* v = &work.high[i * static_cast<std::size_t>(ctx.m)];
+    integrate_element(ctx, frame, *ctx.high, work.tris[i], v, s);
+    for (int j = 0; j < ctx.m; ++j) work.pilot[static_cast<std::size_t>(j)] += v[j];
+  }
+}
+
+// Sums over all cells of |pilot| per quantity: the global magnitudes behind the floors.
+struct Magnitudes {
+  double H = 0, mass = 0, gradient = 0;
+};
+
+double bbox_diameter(const Points& p) {
+  if (p.empty()) return 0.0;
+  Vec2 lo = p[0], hi = p[0];
+  for (const Vec2& v : p) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  return (hi - lo).norm();
+}
+
+// Pass 2: global adaptive refinement of one cell (see the header for the scales).
+void integrate_cell(const Context& ctx, const OrderKCell& cell, CellWork& work,
+                    const Magnitudes& mag, CellResult& res, Vec2* gradient) {
+  const CellFrame frame = make_frame(ctx, cell);
+  const int m = ctx.m, k = ctx.k;
+  const auto M = static_cast<std::size_t>(m);
+  Scratch s{std::vector<double>(k), std::vector<double>(k), std::vector<double>(M)};
+  std::vector<double> value(M, 0.0), err(M, 0.0);
+
+  if (cell.polygon.size() < 3) {
+    // Narrower than the rounding: one point, the exact area at the exact centroid.
+    accumulate(ctx, frame, cell.centroid, ctx.density.value(cell.centroid), cell.area,
+               value.data(), s);
+    res.evaluations = 1;
+  } else {
+    const double share = cell.area / ctx.diagram.region().area();
+    const double L = std::max(bbox_diameter(cell.polygon), kTiny);
+    const std::vector<double>& P = work.pilot;
+    std::vector<double> scale(M);
+    scale[0] = std::max({std::abs(P[0]), mag.H * share, kTiny});
+    scale[1] = std::max({std::abs(P[1]), mag.mass * share, kTiny});
+    scale[2] = scale[3] = std::max({std::abs(P[2]), std::abs(P[3]), scale[1] * L});
+    if (ctx.integrand == Integrand::general) {
+      double g = 0;
+      for (std::size_t j = 4; j < M; ++j) g = std::max(g, std::abs(P[j]));
+      g = std::max({g, scale[0] / L, mag.gradient * share, kTiny});
+      for (std::size_t j = 4; j < M; ++j) scale[j] = g;
+    }
+
+    std::vector<Element>& tris = work.tris;
+    std::vector<double>& high = work.high;
+    std::vector<double> errs(high.size());
+    std::vector<double> keys(tris.size());
+    std::vector<char> alive(tris.size(), 1);
+    // Low rule, error and key of triangle i, whose high values are in place.
+    auto assess = [&](std::size_t i) {
+      integrate_element(ctx, frame, *ctx.low, tris[i], s.lo.data(), s);
+      double key = 0;
+      for (std::size_t j = 0; j < M; ++j) {
+        const double e = std::abs(high[i * M + j] - s.lo[j]);
+        errs[i * M + j] = e;
+        key = std::max(key, e / scale[j]);
+      }
+      keys[i] = key;
+      res.evaluations += static_cast<long>(ctx.low->size() + ctx.high->size());
+    };
+    using Entry = std::pair<double, std::size_t>;
+    // Largest key first; equal keys: the older triangle first (deterministic).
+    auto less = [](const Entry& x, const Entry& y) {
+      return x.first < y.first || (x.first == y.first && x.second > y.second);
+    };
+    std::priority_queue<Entry, std::vector<Entry>, decltype(less)> heap(less);
+    double total = 0;
+    for (std::size_t i = 0; i < tris.size(); ++i) {
+      assess(i);
+      total += keys[i];
+      heap.emplace(keys[i], i);
+    }
+    auto exact_total = [&] {
+      double t = 0;
+      for (std::size_t i = 0; i < tris.size(); ++i)
+        if (alive[i]) t += keys[i];
+      return t;
+    };
+    const double target = ctx.options.rel_tol;
+    long live = static_cast<long>(tris.size());
+    while (!heap.empty() && live + 3 <= ctx.options.max_elements_per_cell) {
+      if (!(total > target)) {
+        total = exact_total();  // running sums drift; decide on the exact one
+        if (!(total > target)) break;
+      }
+      const std::size_t i = heap.top().second;
+      heap.pop();
+      alive[i] = 0;
+      total -= keys[i];
+      const Element t = tris[i];
+      const double sm = 0.5 * (t.s0 + t.s1), vm = 0.5 * (t.v0 + t.v1);
+      for (const Element& child : {Element{t.a, t.e1, t.e2, t.jacobian, t.s0, sm, t.v0, vm, t.phi},
+                                   Element{t.a, t.e1, t.e2, t.jacobian, t.s0, sm, vm, t.v1, t.phi},
+                                   Element{t.a, t.e1, t.e2, t.jacobian, sm, t.s1, t.v0, vm, t.phi},
+                                   Element{t.a, t.e1, t.e2, t.jacobian, sm, t.s1, vm, t.v1, t.phi}}) {
+        const std::size_t c = tris.size();
+        tris.push_back(child);
+        high.resize(high.size() + M);
+        errs.resize(errs.size() + M);
+        keys.push_back(0);
+        alive.push_back(1);
+        integrate_element(ctx, frame, *ctx.high, child, &high[c * M], s);
+        assess(c);
+        total += keys[c];
+        heap.emplace(keys[c], c);
+      }
+      live += 3;
+      total = std::max(total, 0.0);
+    }
+    res.converged = !(exact_total() > target);
+    res.elements = live;
+    res.pieces = work.pieces;
+    for (std::size_t i = 0; i < tris.size(); ++i) {
+      if (!alive[i]) continue;
+      for (std::size_t j = 0; j < M; ++j) {
+        value[j] += high[i * M + j];
+        err[j] += errs[i * M + j];
+      }
+    }
+    work = CellWork{};  // release the memory early
+  }
+
+  res.H = value[0];
+  res.mass = value[1];
+  const Vec2 first_about_origin(value[2], value[3]);
+  res.first = first_about_origin + res.mass * frame.origin;
+  res.err_H = err[0];
+  res.err_mass = err[1];
+  const double err_first = std::max(err[2], err[3]);
+  for (int t = 0; t < k; ++t) {
+    Vec2& g = gradient[2 * t];
+    Vec2& ge = gradient[2 * t + 1];  // error estimate per coordinate
+    if (ctx.integrand == Integrand::general) {
+      g = Vec2(value[4 + 2 * t], value[5 + 2 * t]);
+      ge = Vec2(err[4 + 2 * t], err[5 + 2 * t]);
+    } else {
+      // sum_sq: integral of (p_t - q) phi = M (p_t - origin) - first about origin.
+      const Vec2 rel = frame.sites[t] - frame.origin;
+      g = res.mass * rel - first_about_origin;
+      ge = (res.err_mass * rel.cwiseAbs()).array() + err_first;
+    }
+  }
+}
+
+// Closed forms: moments of the cell about its centroid (polygon or pixel pieces), then
+// H = 1/2 sum_t integral |q - p_t|^2 phi, gradient_t = M (p_t - o) - first about o.
+void closed_form_cell(const Context& ctx, const OrderKCell& cell, CellResult& res,
+                      Vec2* gradient) {
+  const Vec2 o = cell.centroid;
+  PolygonMoments mom;
+  if (cell.polygon.size() < 3) {
+    const double phi = ctx.density.value(o);
+    mom.area = phi * cell.area;  // a point mass at the centroid
+  } else {
+    if (ctx.raster) {
+      for_each_raster_piece(*ctx.raster, cell.polygon, [&](int row, int col, const Points& piece) {
+        const double phi = ctx.raster->at(row, col);
+        if (phi == 0) return;
+        Points p(piece);
+        for (Vec2& v : p) v -= o;
+        mom += polygon_moments(p).scaled(phi);
+        ++res.pieces;
+      });
+    } else {
+      Points shifted(cell.polygon);
+      for (Vec2& v : shifted) v -= o;
+      mom = polygon_moments(shifted).scaled(ctx.uniform_phi);
+      res.pieces = 1;
+    }
+  }
+  double H = 0;
+  for (int t = 0; t < ctx.k; ++t) {
+    const Vec2 rel = ctx.diagram.sites()[static_cast<std::size_t>(cell.sites[t])] - o;
+    H += mom.polar_about(rel);
+    gradient[2 * t] = mom.area * rel - mom.first;
+    gradient[2 * t + 1] = Vec2::Zero();
+  }
+  res.H = 0.5 * H;
+  res.mass = mom.area;
+  res.first = mom.first + mom.area * o;
+}
+
+// Runs body(i) for i in [0, n), in parallel when it pays; each i writes only its own slots.
+template <class Body>
+void for_each_cell(std::size_t n, int threads, std::size_t serial_below, std::size_t grain,
+                   const Body& body) {
+  if (threads == 1 || n < serial_below) {
+    for (std::size_t i = 0; i < n; ++i) body(i);
+    return;
+  }
+  auto run = [&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
+                      });
+  };
+  if (threads == 0) {
+    run();
+  } else {
+    tbb::task_arena arena(threads);
+    arena.execute(run);
+  }
+}
+
+void validate(const OrderKDiagram& diagram, const CostFunction& cost, const EvaluateOptions& o) {
+  cost.check_order(diagram.order());
+  if (!(o.rel_tol >= 0))
+    throw InvalidInput("coverage::evaluate: rel_tol = " + std::to_string(o.rel_tol) +
+                       " must be >= 0");
+  if (o.threads < 0)
+    throw InvalidInput("coverage::evaluate: threads = " + std::to_string(o.threads) +
+                       " must be >= 0 (0: oneTBB's default)");
+  if (o.max_elements_per_cell < 1)
+    throw InvalidInput("coverage::evaluate: max_elements_per_cell = " +
+                       std::to_string(o.max_elements_per_cell) + " must be >= 1");
+  const int max_degree = config::max_triangle_rule_degree;
+  if (o.low_degree < 1 || o.high_degree > max_degree ||
+      line_rule(o.high_degree).degree <= line_rule(o.low_degree).degree)
+    throw InvalidInput("coverage::evaluate: high_degree " + std::to_string(o.high_degree) +
+                       " must give a rule of higher degree than low_degree " +
+                       std::to_string(o.low_degree) + " (degrees 1.." +
+                       std::to_string(max_degree) + ")");
+}
+
+}  // namespace
+
+const char* to_string(Quadrature method) {
+  switch (method) {
+    case Quadrature::polygon_moments: return "polygon_moments";
+    case Quadrature::raster_moments: return "raster_moments";
+    case Quadrature::adaptive: return "adaptive";
+  }
+  return "adaptive";
+}
+
+Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const CostFunction& cost,
+                    const EvaluateOptions& options) {
+  validate(diagram, cost, options);
+  const int n = diagram.num_sites(), k = diagram.order();
+  const auto& cells = diagram.cells();
+  const std::size_t nc = cells.size();
+
+  const bool uniform = density.is_uniform();
+  const RasterGrid* raster = uniform ? nullptr : density.raster_grid();
+  Quadrature method = Quadrature::adaptive;
+  if (options.closed_forms && cost.is_sum_sq() && uniform) method = Quadrature::polygon_moments;
+  if (options.closed_forms && cost.is_sum_sq() && raster) method = Quadrature::raster_moments;
+  const Integrand integrand = cost.is_sum_sq() ? Integrand::moments : Integrand::general;
+  const LineRule low = line_rule(options.low_degree), high = line_rule(options.high_degree);
+  const Context ctx{diagram,
+                    density,
+                    cost,
+                    options,
+                    method,
+                    integrand,
+                    k,
+                    integrand == Integrand::moments ? 4 : 4 + 2 * k,
+                    &low,
+                    &high,
+                    raster,
+                    uniform ? density.value(diagram.region().centroid()) : kNaN};
+
+  std::vector<CellResult> slots(nc);
+  // Per cell and t: the gradient part and its error estimate (2 Vec2 per member).
+  const auto K2 = static_cast<std::size_t>(2 * k);
+  Points grad_slots(nc * K2, Vec2::Zero());
+
+  if (method != Quadrature::adaptive) {
+    for_each_cell(nc, options.threads, config::coverage_parallel_min_closed_form_cells, 64,
+                  [&](std::size_t c) { closed_form_cell(ctx, cells[c], slots[c], &grad_slots[c * K2]); });
+  } else {
+    std::vector<CellWork> work(nc);
+    for_each_cell(nc, options.threads, 2, 1,
+                  [&](std::size_t c) { prepare_cell(ctx, cells[c], work[c]); });
+    Magnitudes mag;  // serial, in cell order
+    for (const CellWork& w : work) {
+      mag.H += std::abs(w.pilot[0]);
+      mag.mass += std::abs(w.pilot[1]);
+      double g = 0;
+      for (std::size_t j = 4; j < w.pilot.size(); ++j) g = std::max(g, std::abs(w.pilot[j]));
+      mag.gradient += g;
+    }
+    for_each_cell(nc, options.threads, 2, 1, [&](std::size_t c) {
+      integrate_cell(ctx, cells[c], work[c], mag, slots[c], &grad_slots[c * K2]);
+    });
+  }
+
+  // Deterministic reduction: serial, in cell order.
+  Evaluation ev;
+  ev.stats.method = method;
+  ev.gradient.assign(static_cast<std::size_t>(n), Vec2::Zero());
+  ev.mass_W.assign(static_cast<std::size_t>(n), 0.0);
+  ev.centroid_W.assign(static_cast<std::size_t>(n), Vec2::Zero());
+  ev.cell_H.resize(nc);
+  ev.cell_mass.resize(nc);
+  ev.cell_mass_centroid.resize(nc);
+  Points first_W(static_cast<std::size_t>(n), Vec2::Zero()), geometric_W(first_W),
+      grad_err(first_W);
+  std::vector<double> area_W(static_cast<std::size_t>(n), 0.0), mass_err(area_W);
+  for (std::size_t c = 0; c < nc; ++c) {
+    const CellResult& r = slots[c];
+    const OrderKCell& cell = cells[c];
+    ev.H += r.H;
+    ev.error.H += r.err_H;
+    ev.cell_H[c] = r.H;
+    ev.cell_mass[c] = r.mass;
+    ev.cell_mass_centroid[c] = r.mass > 0 ? Vec2(r.first / r.mass) : cell.centroid;
+    ev.stats.evaluations += r.evaluations;
+    ev.stats.elements += r.elements;
+    ev.stats.pieces += r.pieces;
+    ev.stats.unconverged_cells += r.converged ? 0 : 1;
+    for (int t = 0; t < k; ++t) {
+      const auto i = static_cast<std::size_t>(cell.sites[t]);
+      ev.gradient[i] += grad_slots[c * K2 + 2 * static_cast<std::size_t>(t)];
+      grad_err[i] += grad_slots[c * K2 + 2 * static_cast<std::size_t>(t) + 1];
+      ev.mass_W[i] += r.mass;
+      mass_err[i] += r.err_mass;
+      first_W[i] += r.first;
+      area_W[i] += cell.area;
+      geometric_W[i] += cell.area * cell.centroid;
+    }
+  }
+  for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+    if (ev.mass_W[i] > 0)
+      ev.centroid_W[i] = first_W[i] / ev.mass_W[i];
+    else if (area_W[i] > 0)
+      ev.centroid_W[i] = geometric_W[i] / area_W[i];
+    else
+      ev.centroid_W[i] = diagram.sites()[i];
+    ev.error.mass_W = std::max(ev.error.mass_W, mass_err[i]);
+    ev.error.gradient = std::max(ev.error.gradient, grad_err[i].maxCoeff());
+  }
+  return ev;
+}
+
+}  // namespace hovcov::coverage

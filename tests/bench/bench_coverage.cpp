@@ -1,0 +1,136 @@
+// BM_Evaluate/n/k/cost/density: one coverage::evaluate on the configuration of BM_OrderK/n/k
+// (same site generator and seed, unit square), beside BM_OrderK/n/k itself (registered here for
+// the configurations below). BM_Evaluate runs on one thread (threads = 1), like the build, and
+// both are compared in CPU time. cost: 0 sum_sq, 1 sum, 2 pnorm(3), 3 max, 4 bistatic_radar;
+// density: 0 uniform, 1 gaussian mixture, 2 raster (64 x 64). rel_tol = 1e-8 (the target's
+// "Gaussian mixture at 1e-8"); closed forms need none. Counters: `x_build` = evaluation time /
+// CPU time of building the same diagram (measured beside the benchmark loop, median of 5),
+// `elements`, `cells`.
+// BM_EvaluateThreads/n/k/cost/density/threads: the same with a fixed thread count (task_arena),
+// in real (wall) time; its x_build compares wall time with the build's CPU time.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <memory>
+#include <random>
+
+#include "hovcov/hovcov.hpp"
+
+namespace {
+
+hovcov::Points uniform_sites(int n, std::uint64_t seed = 20261214) {  // as bench_order_k.cpp
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  hovcov::Points p(n);
+  for (auto& q : p) q = hovcov::Vec2(u(rng), u(rng));
+  return p;
+}
+
+const hovcov::ConvexPolygon& unit_square() {
+  static const hovcov::ConvexPolygon q({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  return q;
+}
+
+std::unique_ptr<hovcov::CostFunction> bench_cost(int id) {
+  switch (id) {
+    case 0: return std::make_unique<hovcov::SumSqCost>();
+    case 1: return std::make_unique<hovcov::SumCost>();
+    case 2: return std::make_unique<hovcov::PNormCost>(3.0);
+    case 3: return std::make_unique<hovcov::MaxCost>();
+    default: return std::make_unique<hovcov::BistaticRadarCost>(1e-3, 1e-4);
+  }
+}
+
+std::unique_ptr<hovcov::Density> bench_density(int id) {
+  using namespace hovcov;
+  if (id == 0) return std::make_unique<UniformDensity>();
+  if (id == 1) {
+    GaussianComponent a, b, c;
+    a.weight = 0.5; a.mean = Vec2(0.3, 0.35); a.cov << 0.02, 0.005, 0.005, 0.03;
+    b.weight = 0.3; b.mean = Vec2(0.75, 0.7); b.cov << 0.01, 0.0, 0.0, 0.02;
+    c.weight = 0.2; c.mean = Vec2(0.5, 0.9); c.cov << 0.05, -0.01, -0.01, 0.01;
+    return std::make_unique<GaussianMixture>(std::vector<GaussianComponent>{a, b, c});
+  }
+  RasterGrid g;
+  g.width = g.height = 64;
+  g.lower = Vec2(0, 0);
+  g.upper = Vec2(1, 1);
+  for (int r = 0; r < 64; ++r)
+    for (int col = 0; col < 64; ++col)
+      g.values.push_back(1.0 + 0.5 * std::sin(0.2 * r) * std::cos(0.15 * col));
+  return std::make_unique<RasterDensity>(g);
+}
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// CPU seconds of one build (the build is single-threaded), median of 5.
+double build_seconds(const hovcov::Points& sites, int k) {
+  std::vector<double> t;
+  for (int rep = 0; rep < 5; ++rep) {
+    const double t0 = thread_cpu_seconds();
+    hovcov::OrderKDiagram d(sites, unit_square(), k);
+    benchmark::DoNotOptimize(d.cells().size());
+    t.push_back(thread_cpu_seconds() - t0);
+  }
+  std::sort(t.begin(), t.end());
+  return t[2];
+}
+
+void run_evaluate(benchmark::State& state, int threads) {
+  const int n = static_cast<int>(state.range(0)), k = static_cast<int>(state.range(1));
+  const auto cost = bench_cost(static_cast<int>(state.range(2)));
+  const auto density = bench_density(static_cast<int>(state.range(3)));
+  const auto sites = uniform_sites(n);
+  const hovcov::OrderKDiagram diagram(sites, unit_square(), k);
+  hovcov::coverage::EvaluateOptions o;
+  o.rel_tol = 1e-8;
+  o.threads = threads;
+  long elements = 0;
+  for (auto _ : state) {
+    const auto ev = hovcov::coverage::evaluate(diagram, *density, *cost, o);
+    elements = ev.stats.elements;
+    benchmark::DoNotOptimize(ev.H);
+  }
+  state.counters["cells"] = static_cast<double>(diagram.cells().size());
+  state.counters["elements"] = static_cast<double>(elements);
+  // build / (seconds per iteration), inverted: seconds per iteration / build seconds.
+  state.counters["x_build"] = benchmark::Counter(build_seconds(sites, k),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_Evaluate(benchmark::State& state) { run_evaluate(state, 1); }
+void BM_EvaluateThreads(benchmark::State& state) {
+  run_evaluate(state, static_cast<int>(state.range(4)));
+}
+
+// BM_OrderK/n/k for the configurations here (the same function as bench_order_k.cpp's).
+void BM_OrderK_here(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), k = static_cast<int>(state.range(1));
+  const auto sites = uniform_sites(n);
+  std::size_t cells = 0;
+  for (auto _ : state) {
+    hovcov::OrderKDiagram d(sites, unit_square(), k);
+    cells = d.cells().size();
+    benchmark::DoNotOptimize(cells);
+  }
+  state.counters["cells"] = static_cast<double>(cells);
+}
+
+}  // namespace
+
+BENCHMARK(BM_OrderK_here)->Name("BM_OrderK")->Args({50, 2})->Args({1000, 2})->Args({10000, 2})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Evaluate)
+    ->ArgsProduct({{50}, {2}, {0, 1, 2, 3, 4}, {0, 1, 2}})
+    ->ArgsProduct({{1000}, {1, 2, 3}, {0, 3}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EvaluateThreads)
+    ->ArgsProduct({{10000}, {2}, {0, 1, 3}, {0, 1}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
