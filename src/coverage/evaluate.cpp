@@ -155,14 +155,25 @@ void fan_piece(const Context& ctx, const CellFrame& frame, const Points& piece, 
   }
 }
 
+// The cell's polygon rotated to start at its lexicographically smallest corner, so that the
+// quadrature does not depend on where the diagram happened to start the outline.
+Points canonical_outline(const Points& polygon) {
+  Points out(polygon);
+  const auto first = std::min_element(out.begin(), out.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  std::rotate(out.begin(), first, out.end());
+  return out;
+}
+
 // The start triangles of a cell: bisector cuts (general integrand), pixel pieces (raster), fans.
 long start_triangles(const Context& ctx, const OrderKCell& cell, const CellFrame& frame,
                      std::vector<Element>& out) {
   std::vector<Points> pieces;
   if (ctx.integrand == Integrand::general)
-    pieces = detail::cut_by_bisectors(cell.polygon, frame.sites);
+    pieces = detail::cut_by_bisectors(canonical_outline(cell.polygon), frame.sites);
   else
-    pieces.push_back(cell.polygon);
+    pieces.push_back(canonical_outline(cell.polygon));
   long count = 0;
   for (const Points& piece : pieces) {
     if (ctx.raster) {
@@ -367,7 +378,7 @@ void closed_form_cell(const Context& ctx, const OrderKCell& cell, CellResult& re
     mom.area = phi * cell.area;  // a point mass at the centroid
   } else {
     if (ctx.raster) {
-      for_each_raster_piece(*ctx.raster, cell.polygon, [&](int row, int col, const Points& piece) {
+      for_each_raster_piece(*ctx.raster, canonical_outline(cell.polygon), [&](int row, int col, const Points& piece) {
         const double phi = ctx.raster->at(row, col);
         if (phi == 0) return;
         Points p(piece);
@@ -376,7 +387,7 @@ void closed_form_cell(const Context& ctx, const OrderKCell& cell, CellResult& re
         ++res.pieces;
       });
     } else {
-      Points shifted(cell.polygon);
+      Points shifted = canonical_outline(cell.polygon);
       for (Vec2& v : shifted) v -= o;
       mom = polygon_moments(shifted).scaled(ctx.uniform_phi);
       res.pieces = 1;

@@ -2,6 +2,7 @@
 // Each case reports  rel_err = max_{i,coord} |dH/dp_i - FD| / max_{i,coord} |dH/dp_i|.
 #include <cstdio>
 #include <tuple>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -31,8 +32,14 @@ TEST_P(GradientFd, MatchesCentralDifferencesOfH) {
   const auto cost = make_test_cost(cost_kind);
   EvaluateOptions o;
   o.rel_tol = 1e-13;
-  for (std::uint64_t seed : {11u, 12u}) {
-    const Points p = random_agents(num_agents, seed);
+  // The radar's P_D (Boost's noncentral chi-square) costs ~1 us per point: fewer agents, one
+  // seed and 1e-11 keep the case near ten seconds.
+  const bool radar = cost_kind == CostKind::bistatic_radar;
+  if (radar) o.rel_tol = 1e-11;
+  const std::vector<std::uint64_t> seeds = radar ? std::vector<std::uint64_t>{11u}
+                                                 : std::vector<std::uint64_t>{11u, 12u};
+  for (std::uint64_t seed : seeds) {
+    const Points p = random_agents(radar ? 5 : num_agents, seed);
     const auto ev = evaluate(OrderKDiagram(p, unit_square(), k), *density, *cost, o);
     ASSERT_TRUE(ev.stats.converged());
     Points fd(p.size(), Vec2::Zero());
