@@ -27,3 +27,27 @@ if(hovcov_io_sources)
   target_link_libraries(hovcov_io PUBLIC hovcov_core
     PRIVATE yaml-cpp nlohmann_json::nlohmann_json hovcov_warnings)
 endif()
+
+# hovcov::render: OSMesa off-screen figures written as PNG (+ OSMesa, libpng, FreeType). Files are
+# written through hovcov::io's whole-or-nothing output helper.
+file(GLOB_RECURSE hovcov_render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+if(hovcov_render_sources AND TARGET hovcov_io)
+  add_library(hovcov_render ${hovcov_render_sources})
+  add_library(hovcov::render ALIAS hovcov_render)
+  set_target_properties(hovcov_render PROPERTIES OUTPUT_NAME hovcov_render EXPORT_NAME render)
+  target_link_libraries(hovcov_render PUBLIC hovcov_core
+    PRIVATE hovcov_io PkgConfig::OSMESA PNG::PNG Freetype::Freetype hovcov_warnings)
+  # The label font (fonts-dejavu-core), located now; FigureStyle::font_path overrides it.
+  find_file(HOVCOV_RENDER_FONT DejaVuSans.ttf
+    PATHS /usr/share/fonts/truetype/dejavu /usr/share/fonts/dejavu /usr/share/fonts/TTF
+          /usr/local/share/fonts /opt/homebrew/share/fonts
+    DOC "TrueType font for figure labels")
+  if(NOT HOVCOV_RENDER_FONT)
+    message(WARNING "DejaVuSans.ttf not found (install fonts-dejavu-core or set HOVCOV_RENDER_FONT): "
+      "the cost plot will fail with 'no font' unless FigureStyle::font_path is set")
+    set(hovcov_render_font "")
+  else()
+    set(hovcov_render_font ${HOVCOV_RENDER_FONT})
+  endif()
+  target_compile_definitions(hovcov_render PRIVATE HOVCOV_RENDER_FONT="${hovcov_render_font}")
+endif()

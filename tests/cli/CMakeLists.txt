@@ -15,7 +15,7 @@ function(hovcov_cli_test name)
 endfunction()
 
 foreach(case help version usage same_agents explicit_agents missing_scenario unwritable_json
-        broken_scenario not_yet)
+        broken_scenario not_yet partition_png)
   hovcov_cli_test(${case} ${case})
 endforeach()
 

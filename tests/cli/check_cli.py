@@ -357,11 +357,86 @@ def case_broken_scenario(cli, a):
             cli.expect(2, cmd, path, stderr=pattern)
 
 
-def case_not_yet(cli, a):
+def png_info(path):
+    """Checks a PNG file's structure (signature, chunk CRCs, IHDR, the pixel data's size) and
+    returns (width, height, colour type)."""
+    import struct
+    import zlib
+    with open(path, "rb") as f:
+        data = f.read()
+    check(data[:8] == b"\x89PNG\r\n\x1a\n", f"{path}: no PNG signature")
+    pos, chunks, idat = 8, [], b""
+    while pos < len(data):
+        check(pos + 8 <= len(data), f"{path}: truncated chunk header")
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        (crc,) = struct.unpack(">I", data[pos + 8 + length:pos + 12 + length])
+        check(zlib.crc32(kind + body) == crc, f"{path}: bad CRC in {kind}")
+        chunks.append(kind)
+        if kind == b"IHDR":
+            width, height, depth, colour, _, _, interlace = struct.unpack(">IIBBBBB", body)
+        if kind == b"IDAT":
+            idat += body
+        pos += 12 + length
+    check(chunks[0] == b"IHDR" and chunks[-1] == b"IEND", f"{path}: chunks {chunks}")
+    check(b"tIME" not in chunks, f"{path}: has a time stamp")
+    channels = {0: 1, 2: 3, 4: 2, 6: 4}[colour]
+    check(depth == 8 and interlace == 0, f"{path}: depth {depth}, interlace {interlace}")
+    raw = zlib.decompress(idat)
+    check(len(raw) == height * (1 + channels * width), f"{path}: pixel data of {len(raw)} bytes")
+    return width, height, colour
+
+
+def case_partition_png(cli, a):
     scenario = os.path.join(a.data, "paper_order2_50.yaml")
     png = os.path.join(cli.work, "p.png")
-    cli.expect(1, "partition", scenario, "--png", png, stderr="rendering")
-    check(not os.path.exists(png), "--png left a file")
+    out, _ = cli.expect(0, "partition", scenario, "--png", png)
+    check(out == "", "--png alone wrote to stdout")
+    width, height, _ = png_info(png)
+    check((width, height) == (1024, 1024), f"size {width}x{height}, expected 1024x1024")
+    check(sorted(os.listdir(cli.work)) == ["p.png"], f"files left: {os.listdir(cli.work)}")
+    # The same input gives the same bytes; --json - still goes to stdout beside --png.
+    png2 = os.path.join(cli.work, "q.png")
+    out, _ = cli.expect(0, "partition", scenario, "--png", png2, "--json", "-")
+    json.loads(out)
+    with open(png, "rb") as f1, open(png2, "rb") as f2:
+        check(f1.read() == f2.read(), "two renders of the same scenario differ")
+    # ... whatever the environment asks of Mesa's threads or driver (the renderer pins both).
+    png3 = os.path.join(cli.work, "r.png")
+    env = dict(os.environ, LP_NUM_THREADS="4", GALLIUM_DRIVER="softpipe")
+    proc = subprocess.run([cli.exe, "partition", scenario, "--png", png3], env=env,
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=300)
+    check(proc.returncode == 0, f"render with LP_NUM_THREADS=4: {proc.stderr.decode()}")
+    with open(png, "rb") as f1, open(png3, "rb") as f3:
+        check(f1.read() == f3.read(), "the bytes depend on LP_NUM_THREADS / GALLIUM_DRIVER")
+    for f in (png2, png3):
+        os.remove(f)
+    # Unwritable destinations: exit 3 and no file, no temporary left behind.
+    target_dir = os.path.join(cli.work, "unwritable")
+    os.makedirs(target_dir)
+    missing = os.path.join(target_dir, "missing", "p.png")
+    cli.expect(3, "partition", scenario, "--png", missing, stderr=f"{missing}: cannot write")
+    check(not os.path.exists(os.path.dirname(missing)), "created the missing directory")
+    as_dir = os.path.join(target_dir, "is_a_dir")
+    os.makedirs(as_dir)
+    cli.expect(3, "partition", scenario, "--png", as_dir, stderr="cannot write")
+    check(os.path.isdir(as_dir) and not os.listdir(as_dir), "the directory was changed")
+    if os.geteuid() != 0:  # root writes anywhere
+        read_only = os.path.join(target_dir, "read_only")
+        os.makedirs(read_only)
+        os.chmod(read_only, 0o555)
+        try:
+            cli.expect(3, "partition", scenario, "--png", os.path.join(read_only, "p.png"),
+                       stderr="cannot write")
+            check(not os.listdir(read_only), f"files left: {os.listdir(read_only)}")
+        finally:
+            os.chmod(read_only, 0o755)
+    check(sorted(os.listdir(target_dir)) in (["is_a_dir"], ["is_a_dir", "read_only"]),
+          f"files left behind: {os.listdir(target_dir)}")
+
+
+def case_not_yet(cli, a):
+    scenario = os.path.join(a.data, "paper_order2_50.yaml")
     cli.expect(1, "evaluate", scenario, stderr="not implemented")
     cli.expect(1, "run", scenario, "--out", os.path.join(cli.work, "run_out"), stderr="not implemented")
 

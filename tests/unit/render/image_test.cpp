@@ -1,0 +1,119 @@
+// Tests of hovcov/render/image.hpp: PNG round trip, deterministic bytes, whole-or-nothing files.
+#include "hovcov/render/image.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "hovcov/error.hpp"
+#include "hovcov/io/error.hpp"
+
+namespace hovcov::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+Image test_pattern(int w, int h) {
+  Image im(w, h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      im.set(x, y, {static_cast<std::uint8_t>(x * 7), static_cast<std::uint8_t>(y * 3),
+                    static_cast<std::uint8_t>((x ^ y) & 0xff)});
+    }
+  }
+  return im;
+}
+
+// The chunk types of a PNG byte string, in order.
+std::vector<std::string> chunk_types(const std::string& png) {
+  std::vector<std::string> types;
+  std::size_t pos = 8;
+  while (pos + 8 <= png.size()) {
+    const auto byte = [&](std::size_t i) { return static_cast<std::uint32_t>(static_cast<unsigned char>(png[i])); };
+    const std::uint32_t length = byte(pos) << 24 | byte(pos + 1) << 16 | byte(pos + 2) << 8 | byte(pos + 3);
+    types.push_back(png.substr(pos + 4, 4));
+    pos += 12 + length;
+  }
+  return types;
+}
+
+TEST(Image, FillAndAccess) {
+  Image im(3, 2, {1, 2, 3});
+  EXPECT_EQ(im.width(), 3);
+  EXPECT_EQ(im.height(), 2);
+  EXPECT_EQ(im.at(2, 1), (Rgb{1, 2, 3}));
+  im.set(1, 0, {9, 8, 7});
+  EXPECT_EQ(im.at(1, 0), (Rgb{9, 8, 7}));
+  EXPECT_EQ(im.pixels().size(), 18u);
+  EXPECT_THROW(Image(0, 5), InvalidInput);
+  EXPECT_THROW(Image(5, 16385), InvalidInput);
+}
+
+TEST(Image, PngRoundTripIsExact) {
+  const Image im = test_pattern(37, 23);
+  const std::string png = encode_png(im);
+  ASSERT_GT(png.size(), 8u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  const Image back = decode_png(png);
+  ASSERT_EQ(back.width(), 37);
+  ASSERT_EQ(back.height(), 23);
+  EXPECT_EQ(back.pixels(), im.pixels());
+}
+
+TEST(Image, PngBytesAreDeterministicAndCarryNoTimeStamp) {
+  const Image im = test_pattern(64, 64);
+  const std::string a = encode_png(im);
+  const std::string b = encode_png(test_pattern(64, 64));
+  EXPECT_EQ(a, b);
+  const auto types = chunk_types(a);
+  ASSERT_FALSE(types.empty());
+  EXPECT_EQ(types.front(), "IHDR");
+  EXPECT_EQ(types.back(), "IEND");
+  for (const auto& t : types) {
+    EXPECT_NE(t, "tIME");
+    EXPECT_NE(t, "tEXt");
+  }
+}
+
+TEST(Image, DecodeRejectsGarbage) {
+  EXPECT_THROW(decode_png("not a png"), InvalidInput);
+  std::string truncated = encode_png(test_pattern(16, 16));
+  truncated.resize(truncated.size() / 2);
+  EXPECT_THROW(decode_png(truncated), InvalidInput);
+}
+
+class PngFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("hovcov_png_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(PngFile, WritesTheEncodedBytes) {
+  const Image im = test_pattern(20, 10);
+  const fs::path p = dir_ / "a.png";
+  write_png(p.string(), im);
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_EQ(ss.str(), encode_png(im));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), {}), 1);
+}
+
+TEST_F(PngFile, UnwritableLeavesNothing) {
+  const fs::path missing = dir_ / "missing" / "a.png";
+  EXPECT_THROW(write_png(missing.string(), test_pattern(4, 4)), io::IoError);
+  EXPECT_FALSE(fs::exists(missing.parent_path()));
+  EXPECT_THROW(write_png(dir_.string(), test_pattern(4, 4)), io::IoError);  // a directory
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), {}), 0);
+}
+
+}  // namespace
+}  // namespace hovcov::render
