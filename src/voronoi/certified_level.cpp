@@ -22,6 +22,7 @@
 #include <numeric>
 
 #include "epeck_power.hpp"
+#include "insert_in_hilbert_order.hpp"
 #include "hovcov/config.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
 
@@ -59,14 +60,36 @@ I power_side(const IWeighted& p, const IWeighted& q, const IWeighted& r, const I
   return dpx * (dqy * drz - dqz * dry) - dpy * (dqx * drz - dqz * drx) + dpz * (dqx * dry - dqy * drx);
 }
 
-// Power centre of p, q, r (CGAL's weighted_circumcenterC2, translated to p).
-void power_center(const IWeighted& p, const IWeighted& q, const IWeighted& r, I& x, I& y) {
-  const I qx = q.x - p.x, qy = q.y - p.y, rx = r.x - p.x, ry = r.y - p.y;
-  const I a = CGAL::square(qx) + CGAL::square(qy) - (q.w - p.w);
-  const I b = CGAL::square(rx) + CGAL::square(ry) - (r.w - p.w);
-  const I den = 2 * (qx * ry - qy * rx);
-  x = p.x + (a * ry - b * qy) / den;
-  y = p.y + (b * qx - a * rx) / den;
+// s_u - s_c from the tuples, so that their common members cancel exactly.
+void tuple_difference(const Candidates& cand, const Points& pos, int u, int c, I& ex, I& ey) {
+  const int j = cand.j;
+  const int *a = cand.tuple(u), *b = cand.tuple(c);
+  ex = I(0), ey = I(0);
+  int i = 0, k = 0;
+  while (i < j || k < j) {
+    if (k == j || (i < j && a[i] < b[k])) {
+      ex += pos[a[i]].x(), ey += pos[a[i]].y(), ++i;
+    } else if (i == j || b[k] < a[i]) {
+      ex -= pos[b[k]].x(), ey -= pos[b[k]].y(), ++k;
+    } else {
+      ++i, ++k;
+    }
+  }
+}
+
+// Power centre of candidates a, b, c relative to s_a (CGAL's weighted_circumcenterC2 translated
+// to a), with s_b - s_a and s_c - s_a taken from the tuples; also their orientation.
+void local_power_center(const Candidates& cand, const Points& pos, const std::vector<IWeighted>& w, int a,
+                        int b, int c, I& orientation, I& x, I& y) {
+  I qx, qy, rx, ry;
+  tuple_difference(cand, pos, b, a, qx, qy);
+  tuple_difference(cand, pos, c, a, rx, ry);
+  const I da = CGAL::square(qx) + CGAL::square(qy) - (w[b].w - w[a].w);
+  const I db = CGAL::square(rx) + CGAL::square(ry) - (w[c].w - w[a].w);
+  orientation = qx * ry - qy * rx;
+  const I den = 2 * orientation;
+  x = (da * ry - db * qy) / den;
+  y = (db * qx - da * rx) / den;
 }
 
 // True when the lifted points of the four candidates are coplanar for every position of the
@@ -107,23 +130,6 @@ bool identically_coplanar(const Candidates& cand, const int (&ids)[4]) {
     ++rank;
   }
   return rank < 4;
-}
-
-// s_u - s_c from the tuples, so that their common members cancel exactly.
-void tuple_difference(const Candidates& cand, const Points& pos, int u, int c, I& ex, I& ey) {
-  const int j = cand.j;
-  const int *a = cand.tuple(u), *b = cand.tuple(c);
-  ex = I(0), ey = I(0);
-  int i = 0, k = 0;
-  while (i < j || k < j) {
-    if (k == j || (i < j && a[i] < b[k])) {
-      ex += pos[a[i]].x(), ey += pos[a[i]].y(), ++i;
-    } else if (i == j || b[k] < a[i]) {
-      ex -= pos[b[k]].x(), ey -= pos[b[k]].y(), ++k;
-    } else {
-      ++i, ++k;
-    }
-  }
 }
 
 // A line n . y = h in coordinates y = x - s_c local to the clipped cell.
@@ -272,7 +278,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     input.emplace_back(RT::Weighted_point(RT::Bare_point(CGAL::median(e.x), CGAL::median(e.y)), CGAL::median(e.w)), c);
   }
   RT rt;
-  rt.insert(input.begin(), input.end());
+  insert_in_hilbert_order(rt, input);
   if (rt.dimension() != 2) HOVCOV_UNCERTAIN("not two-dimensional");
 
   // Every candidate must be a vertex or a hidden vertex exactly once.
@@ -308,10 +314,12 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     CGAL::Protect_FPU_rounding<true> upward;
     auto E = [&](RT::Vertex_handle v) -> const IWeighted& { return exact[v->info()]; };
     for (auto f : rt.finite_face_handles()) {
-      const IWeighted &a = E(f->vertex(0)), &b = E(f->vertex(1)), &c = E(f->vertex(2));
-      if (certain_sign(orient(a.x, a.y, b.x, b.y, c.x, c.y)) != 1) HOVCOV_UNCERTAIN("face orientation");
-      I x, y;
-      power_center(a, b, c, x, y);
+      const int a = f->vertex(0)->info();
+      I orientation, x, y;
+      local_power_center(in.candidates, pos, exact, a, f->vertex(1)->info(), f->vertex(2)->info(), orientation, x, y);
+      if (certain_sign(orientation) != 1) HOVCOV_UNCERTAIN("face orientation");
+      x += exact[a].x;
+      y += exact[a].y;
       cx[f->info()] = x;
       cy[f->info()] = y;
       bool in_q = true;

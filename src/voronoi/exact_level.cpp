@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "epeck_power.hpp"
+#include "insert_in_hilbert_order.hpp"
 
 namespace hovcov::detail {
 namespace {
@@ -82,7 +83,7 @@ LevelCells exact_level(const LevelInput& in) {
     std::vector<std::pair<EWPoint, int>> input;
     input.reserve(m);
     for (int c = 0; c < m; ++c) input.emplace_back(weights(c), c);
-    rt.insert(input.begin(), input.end());
+    insert_in_hilbert_order(rt, input);
   }
   std::vector<RT::Vertex_handle> vertex_of(m);
   for (auto v : rt.finite_vertex_handles()) vertex_of[v->info()] = v;

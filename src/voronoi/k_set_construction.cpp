@@ -5,6 +5,7 @@
 #include "k_set_construction.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <numeric>
 
 #include "level.hpp"
@@ -32,41 +33,56 @@ Locations group_locations(const Points& sites) {
   return loc;
 }
 
+// Order-independent hash of a multiset of locations (sum of per-location random keys), so that
+// the candidates' deduplication sorts integers instead of tuples.
+std::uint64_t location_key(int loc) {
+  std::uint64_t z = static_cast<std::uint64_t>(loc) + 0x9E3779B97F4A7C15ull;  // splitmix64
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
 Candidates next_candidates(const Candidates& cand, const LevelCells& level, const Locations& loc,
                            const std::vector<std::vector<int>>& delaunay) {
-  const int j = cand.j;
-  Candidates next;
-  next.j = j + 1;
-  std::vector<int> tuple(j + 1);
-  auto emit = [&](const int* t, int added) {
-    std::merge(t, t + j, &added, &added + 1, tuple.begin());
-    next.flat.insert(next.flat.end(), tuple.begin(), tuple.end());
+  const int j = cand.j, w = j + 1;
+  std::vector<int> flat;
+  std::vector<std::pair<std::uint64_t, int>> keyed;  // (hash, index into flat / w)
+  auto emit = [&](const int* t, std::uint64_t hash, int added) {
+    const std::size_t at = flat.size();
+    flat.resize(at + w);
+    std::merge(t, t + j, &added, &added + 1, flat.begin() + static_cast<std::ptrdiff_t>(at));
+    keyed.emplace_back(hash + location_key(added), static_cast<int>(at / w));
   };
   for (int c = 0; c < cand.size(); ++c) {
     if (!level.has_cell[c]) continue;
     const int* t = cand.tuple(c);
+    std::uint64_t hash = 0;
+    for (int i = 0; i < j; ++i) hash += location_key(t[i]);
     for (int i = 0; i < j; ++i) {
       if (i + 1 < j && t[i + 1] == t[i]) continue;  // each distinct member once
       const int count = static_cast<int>(std::count(t, t + j, t[i]));
-      if (count < static_cast<int>(loc.members[t[i]].size())) emit(t, t[i]);
+      if (count < static_cast<int>(loc.members[t[i]].size())) emit(t, hash, t[i]);
       for (int u : delaunay[t[i]])
-        if (!std::binary_search(t, t + j, u)) emit(t, u);
+        if (!std::binary_search(t, t + j, u)) emit(t, hash, u);
     }
   }
-  const int m = next.size(), w = next.j;
-  std::vector<int> order(m);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return std::lexicographical_compare(next.tuple(a), next.tuple(a) + w, next.tuple(b), next.tuple(b) + w);
-  });
-  std::vector<int> flat;
-  flat.reserve(next.flat.size());
-  for (int i = 0; i < m; ++i) {
-    if (i > 0 && std::equal(next.tuple(order[i]), next.tuple(order[i]) + w, next.tuple(order[i - 1])))
-      continue;
-    flat.insert(flat.end(), next.tuple(order[i]), next.tuple(order[i]) + w);
+  std::sort(keyed.begin(), keyed.end());
+  Candidates next;
+  next.j = w;
+  next.flat.reserve(keyed.size() * w / 4);
+  auto tuple = [&](int i) { return flat.data() + static_cast<std::ptrdiff_t>(i) * w; };
+  for (std::size_t r = 0; r < keyed.size();) {
+    std::size_t e = r;
+    while (e < keyed.size() && keyed[e].first == keyed[r].first) ++e;
+    // Equal hashes: keep each distinct tuple once (a true collision keeps both).
+    for (std::size_t a = r; a < e; ++a) {
+      bool seen = false;
+      for (std::size_t b = r; b < a && !seen; ++b)
+        seen = std::equal(tuple(keyed[a].second), tuple(keyed[a].second) + w, tuple(keyed[b].second));
+      if (!seen) next.flat.insert(next.flat.end(), tuple(keyed[a].second), tuple(keyed[a].second) + w);
+    }
+    r = e;
   }
-  next.flat = std::move(flat);
   return next;
 }
 

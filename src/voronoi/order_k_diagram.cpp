@@ -53,6 +53,14 @@ OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order)
     OrderKCell cell;
     cell.sites = std::move(src.sites);
     cell.polygon = std::move(src.polygon);
+    // Canonical start (the lowest-leftmost corner), so that outputs do not depend on where the
+    // construction happened to start an outline.
+    std::rotate(cell.polygon.begin(),
+                std::min_element(cell.polygon.begin(), cell.polygon.end(),
+                                 [](const Vec2& a, const Vec2& b) {
+                                   return a.y() != b.y() ? a.y() < b.y() : a.x() < b.x();
+                                 }),
+                cell.polygon.end());
     if (src.moments) {
       cell.area = src.moments->first;
       cell.centroid = src.moments->second;

@@ -28,7 +28,8 @@
 /// Ties (coincident sites) follow MATH.md: the lower index is closer, so a cell's T contains the
 /// lowest-indexed copies of a coincident group. Sites on Q's boundary or outside Q are legal.
 ///
-/// Thread-safety: a constructed diagram is immutable; concurrent const calls are safe.
+/// Deterministic: the same input gives the same bits. Thread-safety: a constructed diagram is
+/// immutable; concurrent const calls are safe; concurrent constructions are independent.
 #include <string>
 #include <vector>
 
@@ -40,8 +41,8 @@ namespace hovcov {
 /// One order-k cell V(T) ∩ Q of positive area.
 struct OrderKCell {
   std::vector<int> sites;  ///< T: k agent indices, ascending
-  /// The exact corners rounded to double: convex, counter-clockwise, no closing repeat, no
-  /// collinear corners. Corners that round to the same double are merged, so a cell narrower
+  /// The exact corners rounded to double: convex, counter-clockwise from the lowest (then
+  /// leftmost) corner, no closing repeat, no collinear corners. Corners that round to the same double are merged, so a cell narrower
   /// than the rounding (about 1e-14 of Q's scale) can have fewer than 3 vertices.
   Points polygon;
   /// |V(T) ∩ Q| > 0 and its centroid: from the rounded polygon, or from the exact one for a cell

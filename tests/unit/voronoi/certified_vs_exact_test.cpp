@@ -2,10 +2,12 @@
 // must actually take the fast path and exactly degenerate ones the exact path.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
 
 #include "../../../src/voronoi/k_set_construction.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
+#include "hovcov/voronoi/order_k_diagram.hpp"
 
 namespace hovcov {
 namespace {
@@ -54,6 +56,35 @@ TEST(CertifiedVsExact, DegenerateGridFallsBackToExact) {
     for (int j = 0; j < 4; ++j) grid.emplace_back(0.125 + 0.25 * i, 0.125 + 0.25 * j);
   detail::build_order_k(grid, square.vertices(), 2);
   EXPECT_GT(detail::last_build_stats().exact_levels, 0);
+}
+
+}  // namespace
+}  // namespace hovcov
+
+namespace hovcov {
+namespace {
+
+// Bit-identical outputs for the same input, whatever ran before (CGAL's range insertion shuffles
+// with a global generator; the construction must not depend on it).
+TEST(Determinism, RepeatedBuildsAreBitIdentical) {
+  const ConvexPolygon square({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  for (int k : {1, 2, 4}) {
+    const Points sites = random_sites(800, 77 + k);
+    const OrderKDiagram first(sites, square, k);
+    const OrderKDiagram other(random_sites(500, 5), square, k);  // disturbs any global state
+    const OrderKDiagram again(sites, square, k);
+    ASSERT_EQ(first.cells().size(), again.cells().size());
+    for (std::size_t c = 0; c < first.cells().size(); ++c) {
+      const auto& a = first.cells()[c];
+      const auto& b = again.cells()[c];
+      ASSERT_EQ(a.sites, b.sites);
+      ASSERT_EQ(a.polygon.size(), b.polygon.size());
+      for (std::size_t i = 0; i < a.polygon.size(); ++i) ASSERT_TRUE(a.polygon[i] == b.polygon[i]);
+      ASSERT_EQ(std::memcmp(&a.area, &b.area, sizeof(double)), 0);
+      ASSERT_TRUE(a.centroid == b.centroid);
+    }
+    ASSERT_EQ(first.adjacency(), again.adjacency());
+  }
 }
 
 }  // namespace

@@ -1,0 +1,35 @@
+#pragma once
+// Internal: inserts weighted points into a CGAL regular triangulation in Hilbert order, without
+// the random shuffle that CGAL's range insertion does (its generator's state would make two
+// builds of the same input insert in different orders, and so start cell outlines differently).
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/hilbert_sort.h>
+#include <CGAL/property_map.h>
+
+#include <utility>
+#include <vector>
+
+namespace hovcov::detail {
+
+// `input[c] = (weighted point, c)`; every vertex (hidden ones too) gets info c.
+template <class RT>
+void insert_in_hilbert_order(RT& rt, const std::vector<std::pair<typename RT::Weighted_point, int>>& input) {
+  using Bare = typename RT::Bare_point;
+  std::vector<std::pair<Bare, int>> order;
+  order.reserve(input.size());
+  const auto bare = rt.geom_traits().construct_point_2_object();
+  for (const auto& [wp, c] : input) order.emplace_back(bare(wp), c);
+  using Map = CGAL::First_of_pair_property_map<std::pair<Bare, int>>;
+  CGAL::hilbert_sort(order.begin(), order.end(),
+                     CGAL::Spatial_sort_traits_adapter_2<typename RT::Geom_traits, Map>(Map(), rt.geom_traits()));
+  typename RT::Face_handle hint;
+  for (const auto& entry : order) {
+    const auto v = rt.insert(input[entry.second].first, hint);
+    if (v != typename RT::Vertex_handle()) {
+      v->info() = entry.second;
+      hint = v->face();
+    }
+  }
+}
+
+}  // namespace hovcov::detail
