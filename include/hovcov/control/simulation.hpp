@@ -1,0 +1,135 @@
+#pragma once
+/// @file
+/// simulate: integrate the closed loop dP/dt = controller(P) with Boost.Odeint and report every
+/// step to an observer. No I/O: observers decide what to keep.
+///
+/// In: the problem (region Q, order k, density phi, cost f, controller), the initial positions
+/// (#n by 2, inside Q), `IntegratorOptions`, `SimulationOptions`, an observer. Out: `SimulationResult`.
+///
+/// The state is an Eigen::VectorXd of 2n entries (x_0, y_0, x_1, y_1, ...). Steppers
+/// (boost::numeric::odeint, vector_space_algebra over Eigen):
+///   - euler:  fixed step dt (explicit Euler);
+///   - rk4:    fixed step dt (classical Runge-Kutta 4);
+///   - dopri5: controlled Dormand-Prince 5(4), absolute and relative error tolerance `tolerance`,
+///             first trial step dt; rejected trials are retried with the step odeint proposes.
+/// Every step ends exactly at t_end at the latest (the last step is shortened). After each
+/// accepted step every agent is projected onto Q (controller.hpp, `project_onto`).
+///
+/// Stop rule: at every step (t = 0 included) the right-hand side is evaluated at the current state
+/// (it is also the first Runge-Kutta stage of the next step, so it costs nothing extra); the run
+/// stops as `converged` when the largest agent speed max_i |dp_i/dt| is below `tolerance`, else at
+/// t_end, else when the observer returns false (`interrupted`), else after `max_steps`.
+///
+/// Observer: called once per step, step 0 being the initial state, with t, positions, H, the
+/// gradient norm (Euclidean norm of all 2n entries of dH/dp), the minimum separation, the largest
+/// speed, and (centralised mode) the diagram and evaluation at that state.
+///
+/// Decentralised mode (`Mode::decentralised`): every agent i computes its own velocity from its own
+/// local OrderKDiagram of {p_i} and the positions of its neighbour set only, taking from it only the
+/// cells of P_i (its gradient, or M_{W_i} and C_{W_i}), and its separation term from the same set.
+/// The neighbour sets are those the agents' local diagrams gave at the start of the current step
+/// (the previous step's N_i for the states inside the step), and the t = 0 sets come from one
+/// global diagram (the initial discovery). `NeighbourRule::paper` uses N_i (MATH.md,
+/// "Neighbours"); `NeighbourRule::two_hop` uses N_i ∪ (union over j in N_i of N_j), which is what
+/// a step that changes the diagram's topology needs (see decentralised.hpp). H and the gradient
+/// norm reported to the observer are then sums of the agents' local shares (each cell's H over its
+/// k owners), so they match the centralised values up to rounding; positions match exactly when
+/// the neighbour sets suffice.
+///
+/// Determinism: the diagram is deterministic; `coverage::evaluate` is bitwise the same for any
+/// thread count; the controller and the decentralised agents write per-agent slots. So the whole
+/// trajectory is bit for bit the same for any `threads`.
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "hovcov/control/controller.hpp"
+#include "hovcov/cost/cost_function.hpp"
+#include "hovcov/coverage/evaluate.hpp"
+#include "hovcov/density/density.hpp"
+#include "hovcov/geometry/convex_polygon.hpp"
+#include "hovcov/voronoi/order_k_diagram.hpp"
+
+namespace hovcov::control {
+
+enum class Method { euler, rk4, dopri5 };
+
+struct IntegratorOptions {
+  Method method = Method::rk4;
+  double dt = 0.05;          ///< step (first trial step for dopri5), > 0
+  double t_end = 50.0;       ///< > 0
+  double tolerance = 1e-8;   ///< dopri5 error tolerance; stop when max speed < it; > 0
+  long max_steps = std::numeric_limits<long>::max();  ///< safety limit, >= 1
+};
+
+enum class Mode { centralised, decentralised };
+enum class NeighbourRule { paper, two_hop };
+
+struct SimulationOptions {
+  /// Worker threads: 0 = oneTBB's default, n >= 1 a task_arena of n threads. Speed only.
+  int threads = 0;
+  Mode mode = Mode::centralised;
+  NeighbourRule neighbours = NeighbourRule::two_hop;
+  /// Options of coverage::evaluate (its `threads` is overridden by `threads` above).
+  coverage::EvaluateOptions evaluate;
+};
+
+/// What the closed loop is: Q, k, phi, f and the controller. phi and f are borrowed.
+struct Problem {
+  ConvexPolygon region;
+  int order = 1;
+  const Density* density = nullptr;
+  const CostFunction* cost = nullptr;
+  ControllerOptions controller;
+};
+
+/// One step as the observer sees it. References are valid during the call only.
+struct StepState {
+  long step = 0;                 ///< 0 = the initial state
+  double t = 0.0;
+  const Points& positions;       ///< #n by 2
+  const Points& velocities;      ///< #n by 2: dp_i/dt at this state
+  double H = 0.0;
+  double gradient_norm = 0.0;    ///< sqrt(sum_i |dH/dp_i|^2)
+  double min_separation = 0.0;
+  double max_speed = 0.0;        ///< max_i |dp_i/dt|
+  /// Centralised mode: the diagram and evaluation at this state; decentralised: nullptr.
+  const OrderKDiagram* diagram = nullptr;
+  const coverage::Evaluation* evaluation = nullptr;
+  /// Decentralised mode: the neighbour set each agent used for this state (global indices,
+  /// ascending, without the agent); centralised: nullptr.
+  const std::vector<std::vector<int>>* neighbour_sets = nullptr;
+};
+
+/// Return false to stop the run (reported as interrupted).
+using Observer = std::function<bool(const StepState&)>;
+
+struct SimulationResult {
+  Points final_positions;
+  double t_final = 0.0;
+  long steps = 0;             ///< accepted steps
+  long rejected_steps = 0;    ///< dopri5 trials rejected
+  long rhs_evaluations = 0;   ///< diagram builds + evaluations (centralised) / rounds (decentralised)
+  bool converged = false;
+  bool interrupted = false;
+  double H_initial = 0.0, H_final = 0.0;
+  double max_speed_final = 0.0;
+  double min_separation = 0.0; ///< smallest over all steps
+};
+
+/// @throws InvalidInput  bad options, null density/cost, a cost rejecting k, fewer than 2 agents,
+///                       an initial agent outside Q.
+SimulationResult simulate(const Problem& problem, const Points& initial,
+                          const IntegratorOptions& integrator, const SimulationOptions& options = {},
+                          const Observer& observer = {});
+
+/// The controller's velocities at `positions` (centralised), with the diagram and evaluation.
+struct Dynamics {
+  OrderKDiagram diagram;
+  coverage::Evaluation evaluation;
+  Points velocities;
+};
+Dynamics evaluate_dynamics(const Problem& problem, const Points& positions,
+                           const coverage::EvaluateOptions& options = {});
+
+}  // namespace hovcov::control

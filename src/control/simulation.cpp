@@ -1,0 +1,278 @@
+// simulate: the closed loop integrated with Boost.Odeint over an Eigen state (simulation.hpp).
+#include "hovcov/control/simulation.hpp"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <boost/numeric/odeint.hpp>
+#include <boost/numeric/odeint/external/eigen/eigen.hpp>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "hovcov/control/decentralised.hpp"
+#include "hovcov/error.hpp"
+
+namespace hovcov::control {
+
+namespace odeint = boost::numeric::odeint;
+using State = Eigen::VectorXd;
+
+namespace {
+
+Points to_points(const State& x) {
+  Points p(static_cast<std::size_t>(x.size() / 2));
+  for (std::size_t i = 0; i < p.size(); ++i) p[i] = Vec2(x[2 * i], x[2 * i + 1]);
+  return p;
+}
+State to_state(const Points& p) {
+  State x(2 * static_cast<Eigen::Index>(p.size()));
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    x[2 * i] = p[i].x();
+    x[2 * i + 1] = p[i].y();
+  }
+  return x;
+}
+
+void validate(const Problem& problem, const Points& initial, const IntegratorOptions& in,
+              const SimulationOptions& o) {
+  if (problem.density == nullptr || problem.cost == nullptr) {
+    throw InvalidInput("simulate: density and cost must be given");
+  }
+  validate(problem.controller);
+  problem.cost->check_order(problem.order);
+  if (initial.size() < 2) throw InvalidInput("simulate: at least 2 agents are needed");
+  for (std::size_t i = 0; i < initial.size(); ++i) {
+    if (!initial[i].allFinite() || !problem.region.contains(initial[i])) {
+      throw InvalidInput("simulate: initial agent " + std::to_string(i) + " is not inside the region");
+    }
+  }
+  if (!(in.dt > 0.0) || !std::isfinite(in.dt)) throw InvalidInput("integrator: dt must be finite and > 0");
+  if (!(in.t_end > 0.0) || !std::isfinite(in.t_end)) throw InvalidInput("integrator: t_end must be finite and > 0");
+  if (!(in.tolerance > 0.0) || !std::isfinite(in.tolerance)) {
+    throw InvalidInput("integrator: tolerance must be finite and > 0");
+  }
+  if (in.max_steps < 1) throw InvalidInput("integrator: max_steps must be >= 1");
+  if (o.threads < 0) throw InvalidInput("simulate: threads must be >= 0");
+}
+
+// Everything the right-hand side learnt at one state.
+struct Record {
+  State x;
+  Points positions;
+  Points velocities;
+  double H = 0.0;
+  double gradient_norm = 0.0;
+  std::optional<Dynamics> dynamics;             // centralised
+  std::vector<std::vector<int>> local_neighbours;  // decentralised: the local N_i
+  std::vector<std::vector<int>> used_sets;         // decentralised: the S_i used
+};
+
+class ClosedLoop {
+ public:
+  ClosedLoop(const Problem& problem, const SimulationOptions& options, const Points& initial)
+      : problem_(problem), options_(options) {
+    eval_options_ = options.evaluate;
+    eval_options_.threads = options.threads;
+    if (options.mode == Mode::decentralised) {
+      // Initial discovery: N_i of one global diagram at t = 0.
+      const OrderKDiagram global(initial, problem.region, problem.order);
+      std::vector<std::vector<int>> N(initial.size());
+      for (int i = 0; i < global.num_sites(); ++i) N[i] = global.neighbors(i);
+      sets_ = neighbour_sets(N, options.neighbours);
+    }
+  }
+
+  // The odeint system: dxdt = controller(x). Every evaluation is kept as the latest record.
+  void operator()(const State& x, State& dxdt, double /*t*/) {
+    ++evaluations_;
+    Record r = compute(x);
+    dxdt = to_state(r.velocities);
+    last_ = std::move(r);
+  }
+
+  // The record at x: the latest evaluation if it was at x with the current sets, else a new one.
+  const Record& at(const State& x) {
+    if (!last_ || last_->x.size() != x.size() || last_->x != x) {
+      ++evaluations_;
+      last_ = compute(x);
+    }
+    return *last_;
+  }
+
+  // Decentralised: the agents adopt the neighbour sets of the state `r` for the coming step.
+  void adopt_neighbours(const Record& r) {
+    if (options_.mode != Mode::decentralised) return;
+    sets_ = neighbour_sets(r.local_neighbours, options_.neighbours);
+    // `r` stays valid as the record of the step's start; it was computed with the old sets, so it
+    // must not be reused for a later state.
+    keep_ = std::move(*last_);
+    last_.reset();
+  }
+  const Record& kept() const { return keep_; }
+  long evaluations() const { return evaluations_; }
+
+ private:
+  Record compute(const State& x) const {
+    Record r;
+    r.x = x;
+    r.positions = to_points(x);
+    const int n = static_cast<int>(r.positions.size());
+    if (options_.mode == Mode::centralised) {
+      Dynamics d = evaluate_dynamics(problem_, r.positions, eval_options_);
+      r.H = d.evaluation.H;
+      double g2 = 0.0;
+      for (const auto& g : d.evaluation.gradient) g2 += g.squaredNorm();
+      r.gradient_norm = std::sqrt(g2);
+      r.velocities = d.velocities;
+      r.dynamics.emplace(std::move(d));
+      return r;
+    }
+    std::vector<LocalResult> local(n);
+    coverage::EvaluateOptions one = eval_options_;
+    one.threads = 1;
+    tbb::parallel_for(0, n, [&](int i) {
+      local[i] = local_agent_step(problem_, r.positions, i, sets_[i], one);
+    });
+    r.velocities.resize(n);
+    r.local_neighbours.resize(n);
+    double g2 = 0.0;
+    for (int i = 0; i < n; ++i) {
+      r.velocities[i] = local[i].velocity;
+      r.H += local[i].H_share;
+      g2 += local[i].gradient.squaredNorm();
+      r.local_neighbours[i] = std::move(local[i].neighbours);
+    }
+    r.gradient_norm = std::sqrt(g2);
+    r.used_sets = sets_;
+    return r;
+  }
+
+  const Problem& problem_;
+  const SimulationOptions& options_;
+  coverage::EvaluateOptions eval_options_;
+  std::vector<std::vector<int>> sets_;
+  std::optional<Record> last_;
+  Record keep_;
+  long evaluations_ = 0;
+};
+
+double max_speed(const Points& v) {
+  double m = 0.0;
+  for (const auto& vi : v) m = std::max(m, vi.norm());
+  return m;
+}
+
+SimulationResult run(const Problem& problem, const Points& initial, const IntegratorOptions& in,
+                     const SimulationOptions& options, const Observer& observer) {
+  using Algebra = odeint::vector_space_algebra;
+  odeint::euler<State, double, State, double, Algebra> euler;
+  odeint::runge_kutta4<State, double, State, double, Algebra> rk4;
+  auto dopri5 = odeint::make_controlled(in.tolerance, in.tolerance,
+                                        odeint::runge_kutta_dopri5<State, double, State, double, Algebra>());
+
+  ClosedLoop loop(problem, options, initial);
+  SimulationResult result;
+  State x = to_state(initial);
+  double t = 0.0, dt = in.dt;
+  // Ends within a relative rounding of t_end are t_end (fixed steps that do not divide it exactly).
+  const double t_eps = 1e-12 * std::max(1.0, in.t_end);
+  for (long step = 0;; ++step) {
+    const Record* r = &loop.at(x);
+    loop.adopt_neighbours(*r);
+    if (options.mode == Mode::decentralised) r = &loop.kept();
+    const double speed = max_speed(r->velocities);
+    const double sep = min_separation(r->positions);
+    if (step == 0) {
+      result.H_initial = r->H;
+      result.min_separation = sep;
+    }
+    result.min_separation = std::min(result.min_separation, sep);
+    result.H_final = r->H;
+    result.max_speed_final = speed;
+    result.t_final = t;
+    result.steps = step;
+    bool keep_going = true;
+    if (observer) {
+      const StepState s{step, t, r->positions, r->velocities, r->H, r->gradient_norm, sep, speed,
+                        r->dynamics ? &r->dynamics->diagram : nullptr,
+                        r->dynamics ? &r->dynamics->evaluation : nullptr,
+                        options.mode == Mode::decentralised ? &r->used_sets : nullptr};
+      keep_going = observer(s);
+    }
+    if (speed < in.tolerance) {
+      result.converged = true;
+      break;
+    }
+    if (t >= in.t_end - t_eps) break;
+    if (!keep_going) {
+      result.interrupted = true;
+      break;
+    }
+    if (step >= in.max_steps) break;
+
+    const State dxdt = to_state(r->velocities);
+    const double h = std::min(dt, in.t_end - t);
+    switch (in.method) {
+      case Method::euler:
+        euler.do_step(std::ref(loop), x, dxdt, t, h);
+        t = (in.t_end - (t + h) <= t_eps) ? in.t_end : t + h;
+        break;
+      case Method::rk4:
+        rk4.do_step(std::ref(loop), x, dxdt, t, h);
+        t = (in.t_end - (t + h) <= t_eps) ? in.t_end : t + h;
+        break;
+      case Method::dopri5: {
+        State out(x.size()), dxdt_out(x.size());
+        double trial = h;
+        for (;;) {
+          double tt = t;
+          const auto res = dopri5.try_step(std::ref(loop), x, dxdt, tt, out, dxdt_out, trial);
+          if (res == odeint::success) {
+            t = (in.t_end - tt <= t_eps) ? in.t_end : tt;
+            dt = trial;  // the step odeint proposes next
+            x = out;
+            break;
+          }
+          ++result.rejected_steps;
+          if (!(trial > 0.0) || trial < 1e-14 * std::max(1.0, in.t_end)) {
+            throw InvalidInput("dopri5: step size underflow at t = " + std::to_string(t));
+          }
+        }
+        break;
+      }
+    }
+    for (Eigen::Index i = 0; i < x.size() / 2; ++i) {
+      const Vec2 q = project_onto(problem.region, Vec2(x[2 * i], x[2 * i + 1]));
+      x[2 * i] = q.x();
+      x[2 * i + 1] = q.y();
+    }
+  }
+  result.final_positions = to_points(x);
+  result.rhs_evaluations = loop.evaluations();
+  return result;
+}
+
+}  // namespace
+
+Dynamics evaluate_dynamics(const Problem& problem, const Points& positions,
+                           const coverage::EvaluateOptions& options) {
+  OrderKDiagram diagram(positions, problem.region, problem.order);
+  coverage::Evaluation e = coverage::evaluate(diagram, *problem.density, *problem.cost, options);
+  Points v = velocities(problem.controller, positions, e);
+  return Dynamics{std::move(diagram), std::move(e), std::move(v)};
+}
+
+SimulationResult simulate(const Problem& problem, const Points& initial,
+                          const IntegratorOptions& integrator, const SimulationOptions& options,
+                          const Observer& observer) {
+  validate(problem, initial, integrator, options);
+  if (options.threads == 0) return run(problem, initial, integrator, options, observer);
+  tbb::task_arena arena(options.threads);
+  SimulationResult result;
+  arena.execute([&] { result = run(problem, initial, integrator, options, observer); });
+  return result;
+}
+
+}  // namespace hovcov::control
