@@ -1,11 +1,17 @@
 // hovcov-sim partition: the order-k partition of the scenario's initial positions, as JSON
-// and/or as a PNG picture (the paper's Fig. 4a).
+// and/or as a PNG picture (the paper's Fig. 4a), with each cell's mass and mass centroid under
+// the scenario's density.
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
+#include "hovcov/cost/sum_sq.hpp"
+#include "hovcov/coverage/evaluate.hpp"
 #include "hovcov/io/output_file.hpp"
 #include "hovcov/io/partition_json.hpp"
 #include "hovcov/io/scenario_loader.hpp"
+#include "hovcov/io/scenario_objects.hpp"
 #include "hovcov/render/figures.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
 
@@ -25,19 +31,38 @@ CLI::App* add_partition(CLI::App& app, PartitionOptions& options) {
   return cmd;
 }
 
+namespace {
+
+// Cell masses under phi. The uniform density (phi = 1) gives mass = area and mass centroid =
+// centroid exactly: partition_json's empty list. Otherwise coverage::evaluate's cell masses; the
+// cost does not enter them, and sum_sq takes the cheapest path (exact for rasters).
+std::vector<io::CellMass> cell_masses(const OrderKDiagram& diagram, const Density& density) {
+  if (density.is_uniform() && density.value(Vec2::Zero()) == 1.0) return {};
+  const coverage::Evaluation e = coverage::evaluate(diagram, density, SumSqCost());
+  std::vector<io::CellMass> masses(diagram.cells().size());
+  for (std::size_t c = 0; c < masses.size(); ++c) {
+    masses[c] = io::CellMass{e.cell_mass[c], e.cell_mass_centroid[c]};
+  }
+  return masses;
+}
+
+}  // namespace
+
 int run_partition(const PartitionOptions& options) {
   const io::Scenario scenario = io::load_scenario(options.scenario);
-  if (scenario.density.type != io::DensityType::uniform) {
-    throw NotAvailable(options.scenario + ": density type '" +
-                       std::string(io::to_string(scenario.density.type)) +
-                       "' is not implemented yet (only uniform)");
-  }
+  const std::unique_ptr<Density> density = io::make_density(scenario);
+  io::make_cost(scenario);  // not used here, but a bad cost is a bad scenario for every command
   const OrderKDiagram diagram(scenario.agents.positions, scenario.region_polygon(), scenario.order);
   // Each file is written whole or not at all (temporary file, then rename): a failure (exit 3)
   // leaves no partial file. A uniform density is not shaded (it would be one flat tone).
-  if (!options.png.empty()) render::write_png(options.png, render::render_partition(diagram));
+  if (!options.png.empty()) {
+    render::PartitionPicture picture;
+    if (!density->is_uniform()) picture.density = density.get();
+    render::write_png(options.png, render::render_partition(diagram, {}, picture));
+  }
   if (!options.json.empty() || options.png.empty()) {
-    io::write_output(options.json.empty() ? "-" : options.json, io::partition_json(diagram));
+    io::write_output(options.json.empty() ? "-" : options.json,
+                     io::partition_json(diagram, cell_masses(diagram, *density)));
   }
   return 0;
 }

@@ -15,4 +15,16 @@ ScenarioError::ScenarioError(std::string file, int line, int column, std::string
 IoError::IoError(std::string path, const std::string& reason)
     : std::runtime_error(path + ": " + reason), path_(std::move(path)) {}
 
+IoError::IoError(std::string path, Text text)
+    : std::runtime_error(text.what), path_(std::move(path)) {}
+
+ScenarioInputError::ScenarioInputError(std::string path, std::string scenario_file, int line,
+                                       int column, std::string message)
+    : IoError(std::move(path), Text{scenario_file + ":" + std::to_string(line) + ":" +
+                                    std::to_string(column) + ": " + message}),
+      file_(std::move(scenario_file)),
+      line_(line),
+      column_(column),
+      message_(std::move(message)) {}
+
 }  // namespace hovcov::io

@@ -83,6 +83,10 @@ std::string describe(const YAML::Node& node) {
 
 bool mark_known(const YAML::Mark& m) { return m.line >= 0 && m.column >= 0; }
 
+SourceMark source_mark(const YAML::Mark& m) {
+  return mark_known(m) ? SourceMark{m.line + 1, m.column + 1} : SourceMark{};
+}
+
 // A value together with its key path and the place to report it at.
 struct Value {
   YAML::Node node;
@@ -434,20 +438,31 @@ DensitySpec read_density(const Reader& r, const Mapping& root, const Points& reg
   const std::optional<Value> value = root.find("density");
   if (!value) return spec;
   const Mapping density(r, *value, {"type", "components", "file", "bounds"});
+  spec.mark = source_mark(value->mark);
+  spec.type_mark = spec.components_mark = spec.file_mark = spec.bounds_mark = spec.mark;
   std::optional<Value> type_value = density.find("type");
   if (type_value) {
+    spec.type_mark = source_mark(type_value->mark);
     spec.type = static_cast<DensityType>(
         r.choice(*type_value, {"uniform", "gaussian_mixture", "raster"}));
   }
 
   if (const auto components = density.find("components")) {
+    spec.components_mark = source_mark(components->mark);
     const std::vector<Value> items = r.sequence(*components, "a list of {weight, mean, cov}");
     for (const Value& item : items) {
       const Mapping c(r, item, {"weight", "mean", "cov"});
       GaussianComponent g;
-      if (const auto w = c.find("weight")) g.weight = r.positive(*w);
-      g.mean = r.point(c.require("mean"));
+      g.mark = g.weight_mark = source_mark(item.mark);
+      if (const auto w = c.find("weight")) {
+        g.weight_mark = source_mark(w->mark);
+        g.weight = r.positive(*w);
+      }
+      const Value mean = c.require("mean");
+      g.mean_mark = source_mark(mean.mark);
+      g.mean = r.point(mean);
       const Value cov = c.require("cov");
+      g.cov_mark = source_mark(cov.mark);
       const std::string expected = "a 2x2 matrix [[a, b], [b, c]]";
       if (!cov.node.IsSequence() || cov.node.size() != 2) r.fail_got(cov, expected);
       const std::vector<Value> rows = r.sequence(cov, expected);
@@ -468,10 +483,12 @@ DensitySpec read_density(const Reader& r, const Mapping& root, const Points& reg
     if (spec.components.empty()) r.fail(*components, "needs at least one component");
   }
   if (const auto file = density.find("file")) {
+    spec.file_mark = source_mark(file->mark);
     const std::filesystem::path path(r.string(*file));
     spec.file = path.is_absolute() ? path : (r.base_dir() / path).lexically_normal();
   }
   if (const auto bounds = density.find("bounds")) {
+    spec.bounds_mark = source_mark(bounds->mark);
     const std::string expected = "[[xmin, ymin], [xmax, ymax]]";
     if (!bounds->node.IsSequence() || bounds->node.size() != 2) r.fail_got(*bounds, expected);
     const Points corners = r.points(*bounds, expected);
@@ -496,7 +513,10 @@ CostSpec read_cost(const Reader& r, const Mapping& root, int order) {
   const std::optional<Value> value = root.find("cost");
   if (!value) return spec;
   const Mapping cost(r, *value, {"type", "p", "K", "pfa"});
+  spec.mark = source_mark(value->mark);
+  spec.type_mark = spec.p_mark = spec.K_mark = spec.pfa_mark = spec.mark;
   if (const auto type = cost.find("type")) {
+    spec.type_mark = source_mark(type->mark);
     spec.type = static_cast<CostType>(
         r.choice(*type, {"sum_sq", "sum", "pnorm", "max", "bistatic_radar"}));
     if (spec.type == CostType::bistatic_radar && order != 2) {
@@ -504,11 +524,16 @@ CostSpec read_cost(const Reader& r, const Mapping& root, int order) {
     }
   }
   if (const auto p = cost.find("p")) {
+    spec.p_mark = source_mark(p->mark);
     spec.p = r.number(*p);
     if (!(spec.p >= 1.0)) r.fail_got(*p, "a number >= 1");
   }
-  if (const auto K = cost.find("K")) spec.K = r.positive(*K);
+  if (const auto K = cost.find("K")) {
+    spec.K_mark = source_mark(K->mark);
+    spec.K = r.positive(*K);
+  }
   if (const auto pfa = cost.find("pfa")) {
+    spec.pfa_mark = source_mark(pfa->mark);
     spec.pfa = r.number(*pfa);
     if (!(spec.pfa > 0.0 && spec.pfa < 1.0)) r.fail_got(*pfa, "a probability in (0, 1)");
   }

@@ -1,5 +1,5 @@
 # CLI tests: check_cli.py runs the built hovcov-sim and checks exit statuses, stderr and the
-# partition JSON's invariants. One ctest case per check (and per data scenario).
+# partition and evaluate JSON's invariants. One ctest case per check (and per data scenario).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 set(hovcov_cli_check ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.py)
@@ -15,7 +15,8 @@ function(hovcov_cli_test name)
 endfunction()
 
 foreach(case help version usage same_agents explicit_agents missing_scenario unwritable_json
-        broken_scenario not_yet partition_png)
+        broken_scenario not_yet partition_png evaluate_explicit partition_density
+        broken_density_cost missing_raster)
   hovcov_cli_test(${case} ${case})
 endforeach()
 
@@ -25,4 +26,6 @@ foreach(scenario ${hovcov_cli_scenarios})
   get_filename_component(stem ${scenario} NAME_WE)
   hovcov_cli_test(partition_file.${stem} partition_file ${file})
   hovcov_cli_test(partition_stdout.${stem} partition_stdout ${file})
+  hovcov_cli_test(evaluate_file.${stem} evaluate_file ${file})
+  hovcov_cli_test(evaluate_stdout.${stem} evaluate_stdout ${file})
 endforeach()

@@ -102,8 +102,10 @@ def close(a, b, rel=1e-9, abs_tol=1e-12):
     return math.isclose(a, b, rel_tol=rel, abs_tol=abs_tol)
 
 
-def check_partition(doc, expect_order=None, expect_region_area=None, samples=400):
-    """The contract of the partition document, and that it is the order-k Voronoi partition."""
+def check_partition(doc, expect_order=None, expect_region_area=None, samples=400, uniform=True):
+    """The contract of the partition document, and that it is the order-k Voronoi partition.
+    `uniform`: the scenario's density is phi = 1 (mass = area exactly), else masses are only
+    checked for sign and their centroids for lying in their cells."""
     check(isinstance(doc, dict), "document is not an object")
     check(set(doc) == {"order", "region", "sites", "cells", "neighbors"}, f"keys {sorted(doc)}")
     k = doc["order"]
@@ -152,9 +154,16 @@ def check_partition(doc, expect_order=None, expect_region_area=None, samples=400
               f"{what}: centroid {cell['centroid']} but its polygon's is {centroid}")
         for v in poly:
             check(inside_convex(region, v, 1e-9 * scale * scale), f"{what}: vertex {v} outside Q")
-        # The uniform density (the only one partition supports so far): mass is area.
-        check(cell["mass"] == cell["area"], f"{what}: mass {cell['mass']} != area")
-        check(cell["mass_centroid"] == cell["centroid"], f"{what}: mass_centroid != centroid")
+        if uniform:  # phi = 1: mass is area
+            check(cell["mass"] == cell["area"], f"{what}: mass {cell['mass']} != area")
+            check(cell["mass_centroid"] == cell["centroid"], f"{what}: mass_centroid != centroid")
+        else:
+            m, mc = cell["mass"], cell["mass_centroid"]
+            check(isinstance(m, float) and math.isfinite(m) and m >= 0, f"{what}: mass {m}")
+            check(len(mc) == 2 and all(math.isfinite(c) for c in mc), f"{what}: mass_centroid {mc}")
+            if m > 0:  # phi >= 0 on a convex cell: its centre of mass lies in it
+                check(inside_convex(poly, mc, 1e-9 * scale * scale),
+                      f"{what}: mass_centroid {mc} outside the cell")
         # The cell's own centroid has exactly its T as k nearest sites.
         nearest, gap = k_nearest(sites, centroid, k)
         if gap > 1e-9 * scale:
@@ -202,6 +211,15 @@ def scenario_order(path):
     return int(m.group(1)) if m else None
 
 
+def scenario_density(path):
+    """The density type of a scenario file (block or flow style), 'uniform' when not given."""
+    with open(path) as f:
+        text = f.read()
+    m = re.search(r"^density:\s*\{[^}]*\btype:\s*(\w+)", text, re.M) or \
+        re.search(r"^density:[^\n]*\n(?:[ \t]+[^\n]*\n|[ \t]*#[^\n]*\n)*?[ \t]+type:\s*(\w+)", text, re.M)
+    return m.group(1) if m else "uniform"
+
+
 def load_json(text, what):
     check(not re.search(r"-0\.0(?![0-9])", text), f"{what}: negative zero written")
     try:
@@ -245,7 +263,8 @@ def case_partition_file(cli, a):
     out, err = cli.expect(0, "partition", scenario, "--json", dest)
     check(out == "", f"stdout not empty with --json FILE: {out[:200]!r}")
     with open(dest) as f:
-        check_partition(load_json(f.read(), dest), scenario_order(scenario), expect_region_area=1.0)
+        check_partition(load_json(f.read(), dest), scenario_order(scenario), expect_region_area=1.0,
+                        uniform=scenario_density(scenario) == "uniform")
     leftovers = [e for e in os.listdir(cli.work) if e.startswith(".")]
     check(not leftovers, f"temporary files left: {leftovers}")
 
@@ -253,7 +272,8 @@ def case_partition_file(cli, a):
 def case_partition_stdout(cli, a):
     scenario = os.path.join(a.data, a.arg)
     out, err = cli.expect(0, "partition", scenario, "--json", "-")
-    check_partition(load_json(out, "stdout"), scenario_order(scenario), expect_region_area=1.0)
+    check_partition(load_json(out, "stdout"), scenario_order(scenario), expect_region_area=1.0,
+                    uniform=scenario_density(scenario) == "uniform")
     default_out, _ = cli.expect(0, "partition", scenario)  # stdout is the default
     check(default_out == out, "partition without --json differs from --json -")
     again, _ = cli.expect(0, "partition", scenario, "--json", "-")
@@ -437,8 +457,285 @@ def case_partition_png(cli, a):
 
 def case_not_yet(cli, a):
     scenario = os.path.join(a.data, "paper_order2_50.yaml")
-    cli.expect(1, "evaluate", scenario, stderr="not implemented")
     cli.expect(1, "run", scenario, "--out", os.path.join(cli.work, "run_out"), stderr="not implemented")
+
+
+# ---- evaluate ----------------------------------------------------------------------------------
+
+def scenario_cost(path):
+    """The cost type of a scenario file, 'sum_sq' when not given."""
+    with open(path) as f:
+        text = f.read()
+    m = re.search(r"^cost:\s*\{[^}]*\btype:\s*(\w+)", text, re.M) or \
+        re.search(r"^cost:[^\n]*\n(?:[ \t]+[^\n]*\n|[ \t]*#[^\n]*\n)*?[ \t]+type:\s*(\w+)", text, re.M)
+    return m.group(1) if m else "sum_sq"
+
+
+def finite_point(p):
+    return isinstance(p, list) and len(p) == 2 and all(
+        isinstance(c, (int, float)) and not isinstance(c, bool) and math.isfinite(c) for c in p)
+
+
+def check_evaluate(doc, part, cost, region_area=None, rel=1e-7):
+    """The contract of the evaluate document, against the partition of the same scenario:
+    one entry per agent at its position, N_i as in the partition, M_{W_i} = the mass of the cells
+    of agent i (so sum M_W = k * the mass of Q), and for sum_sq the gradient M_W (p_i - C_W)."""
+    check(isinstance(doc, dict) and list(doc) == ["H", "agents"], f"keys {list(doc)}")
+    H = doc["H"]
+    check(isinstance(H, float) and math.isfinite(H), f"H = {H!r}")
+    agents = doc["agents"]
+    sites, k = part["sites"], part["order"]
+    check(len(agents) == len(sites), f"{len(agents)} agent entries for {len(sites)} agents")
+    cells_of = [[] for _ in sites]
+    for cell in part["cells"]:
+        for i in cell["sites"]:
+            cells_of[i].append(cell)
+    total_mass = sum(c["mass"] for c in part["cells"])
+    scale = max(1.0, max(abs(c) for p in sites for c in p))
+    for i, a in enumerate(agents):
+        what = f"agent {i}"
+        check(list(a) == ["position", "gradient", "mass_W", "centroid_W", "neighbors"],
+              f"{what}: keys {list(a)}")
+        check(a["position"] == sites[i], f"{what}: position {a['position']} != site {sites[i]}")
+        check(finite_point(a["gradient"]), f"{what}: gradient {a['gradient']}")
+        check(finite_point(a["centroid_W"]), f"{what}: centroid_W {a['centroid_W']}")
+        m = a["mass_W"]
+        check(isinstance(m, float) and math.isfinite(m) and m >= 0, f"{what}: mass_W {m!r}")
+        expected = sum(c["mass"] for c in cells_of[i])
+        check(close(m, expected, rel=rel, abs_tol=rel * total_mass),
+              f"{what}: mass_W {m}, its cells' masses sum to {expected}")
+        nb = a["neighbors"]
+        check(all(isinstance(j, int) and 0 <= j < len(sites) for j in nb), f"{what}: neighbors {nb}")
+        check(all(nb[x] < nb[x + 1] for x in range(len(nb) - 1)), f"{what}: neighbors not ascending")
+        check(nb == part["neighbors"][i], f"{what}: neighbors {nb}, partition says {part['neighbors'][i]}")
+        if cost == "sum_sq":  # MATH.md: dH/dp_i = M_W (p_i - C_W)
+            for d in range(2):
+                g = m * (sites[i][d] - a["centroid_W"][d])
+                check(close(a["gradient"][d], g, rel=1e-6, abs_tol=1e-9 * total_mass * scale),
+                      f"{what}: gradient {a['gradient']} but M_W (p - C_W) = {g} in coordinate {d}")
+    sum_w = sum(a["mass_W"] for a in agents)
+    check(close(sum_w, k * total_mass, rel=rel), f"sum of mass_W {sum_w}, k * mass of Q = {k * total_mass}")
+    if region_area is not None:
+        check(close(sum_w, k * region_area, rel=1e-9), f"sum of mass_W {sum_w}, k |Q| = {k * region_area}")
+    if cost in ("sum_sq", "sum", "pnorm", "max"):
+        check(H >= 0, f"H = {H} < 0 for a cost f >= 0")
+    elif cost == "bistatic_radar":  # f = -P_D in [-1, 0]
+        check(-total_mass * (1 + 1e-9) <= H <= 0, f"H = {H} outside [-mass of Q, 0]")
+    return doc
+
+
+def evaluate_against_partition(cli, scenario, *evaluate_args):
+    out, _ = cli.expect(0, "partition", scenario, "--json", "-")
+    part = load_json(out, "partition")
+    out, err = cli.expect(0, "evaluate", scenario, *evaluate_args)
+    return part, out
+
+
+def case_evaluate_file(cli, a):
+    scenario = os.path.join(a.data, a.arg)
+    dest = os.path.join(cli.work, a.arg + ".json")
+    part, out = evaluate_against_partition(cli, scenario, "--json", dest)
+    check(out == "", f"stdout not empty with --json FILE: {out[:200]!r}")
+    with open(dest) as f:
+        text = f.read()
+    uniform = scenario_density(scenario) == "uniform"
+    check_evaluate(load_json(text, dest), part, scenario_cost(scenario),
+                   region_area=1.0 if uniform else None)
+    leftovers = [e for e in os.listdir(cli.work) if e.startswith(".")]
+    check(not leftovers, f"temporary files left: {leftovers}")
+    # Overwriting an existing file replaces it whole.
+    with open(dest, "w") as f:
+        f.write("old content that is longer than nothing\n" * 1000)
+    cli.expect(0, "evaluate", scenario, "--json", dest)
+    with open(dest) as f:
+        check(f.read() == text, "rewriting an existing file gave different content")
+
+
+def case_evaluate_stdout(cli, a):
+    scenario = os.path.join(a.data, a.arg)
+    part, out = evaluate_against_partition(cli, scenario, "--json", "-")
+    uniform = scenario_density(scenario) == "uniform"
+    check_evaluate(load_json(out, "stdout"), part, scenario_cost(scenario),
+                   region_area=1.0 if uniform else None)
+    default_out, _ = cli.expect(0, "evaluate", scenario)  # stdout is the default
+    check(default_out == out, "evaluate without --json differs from --json -")
+
+
+def case_evaluate_explicit(cli, a):
+    # Four agents at the centres of the unit squares of [0,2]^2, order 1, sum_sq, uniform: each
+    # W_i is its square, M_W = 1, C_W = the agent, gradient 0, H = 4 * 1/2 * (1/6) = 1/3.
+    path = os.path.join(cli.work, "corners.yaml")
+    with open(path, "w") as f:
+        f.write("region:\n  polygon: [[0, 0], [2, 0], [2, 2], [0, 2]]\n"
+                "order: 1\n"
+                "agents:\n  positions: [[0.5, 0.5], [1.5, 0.5], [1.5, 1.5], [0.5, 1.5]]\n")
+    out, _ = cli.expect(0, "evaluate", path)
+    doc = load_json(out, path)
+    check(close(doc["H"], 1 / 3, rel=1e-12), f"H = {doc['H']}, expected 1/3")
+    for i, ag in enumerate(doc["agents"]):
+        check(close(ag["mass_W"], 1.0, rel=1e-12), f"agent {i}: mass_W {ag['mass_W']}")
+        check(all(abs(g) < 1e-12 for g in ag["gradient"]), f"agent {i}: gradient {ag['gradient']}")
+        check(all(close(c, p, abs_tol=1e-12) for c, p in zip(ag["centroid_W"], ag["position"])),
+              f"agent {i}: centroid_W {ag['centroid_W']}")
+    check([ag["neighbors"] for ag in doc["agents"]] == [[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]],
+          "neighbors")
+    # Unwritable destination: exit 3, nothing left behind.
+    missing = os.path.join(cli.work, "missing", "e.json")
+    cli.expect(3, "evaluate", path, "--json", missing, stderr=f"{missing}: cannot write")
+    with open("/dev/full", "w") as full:
+        cli.expect(3, "evaluate", path, "--json", "-", stdout=full, stderr="cannot write")
+
+
+# ---- densities and costs -----------------------------------------------------------------------
+
+def write_file(cli, name, content):
+    path = os.path.join(cli.work, name)
+    with open(path, "wb" if isinstance(content, bytes) else "w") as f:
+        f.write(content)
+    return path
+
+
+def pgm_mass(path, lower, upper, region_lo, region_hi):
+    """Integral of phi = grey / maxval of an ASCII PGM spanning lower..upper over an
+    axis-aligned region (each pixel clipped to it)."""
+    with open(path) as f:
+        words = [w for line in f for w in line.split("#")[0].split()]
+    check(words[0] == "P2", "not P2")
+    w, h, maxval = int(words[1]), int(words[2]), int(words[3])
+    values = [int(v) for v in words[4:4 + w * h]]
+    px, py = (upper[0] - lower[0]) / w, (upper[1] - lower[1]) / h
+    total = 0.0
+    for row in range(h):
+        y1 = upper[1] - row * py
+        y0 = y1 - py
+        oy = max(0.0, min(y1, region_hi[1]) - max(y0, region_lo[1]))
+        for col in range(w):
+            x0 = lower[0] + col * px
+            ox = max(0.0, min(x0 + px, region_hi[0]) - max(x0, region_lo[0]))
+            total += values[row * w + col] / maxval * ox * oy
+    return total
+
+
+def case_partition_density(cli, a):
+    # A Gaussian mixture well inside a large region: the cell masses sum to the total weight
+    # (the tails beyond 25 standard deviations are far below the tolerance).
+    path = write_file(cli, "gauss.yaml",
+                      "region:\n  polygon: [[-5, -5], [5, -5], [5, 5], [-5, 5]]\n"
+                      "order: 2\nagents:\n  random: {count: 25, seed: 4}\n"
+                      "density:\n  type: gaussian_mixture\n  components:\n"
+                      "    - {weight: 0.6, mean: [0.5, -0.5], cov: [[0.04, 0.01], [0.01, 0.09]]}\n"
+                      "    - {weight: 0.4, mean: [-1, 1], cov: [[0.16, 0], [0, 0.04]]}\n")
+    out, _ = cli.expect(0, "partition", path)
+    doc = check_partition(load_json(out, path), 2, expect_region_area=100.0, uniform=False)
+    total = sum(c["mass"] for c in doc["cells"])
+    check(close(total, 1.0, rel=1e-7), f"Gaussian cell masses sum to {total}, expected 1")
+    check(any(c["mass"] != c["area"] for c in doc["cells"]), "masses equal areas")
+    out, _ = cli.expect(0, "evaluate", path)
+    check_evaluate(load_json(out, "evaluate"), doc, "sum_sq")
+    # A raster covering part of the region (phi = 0 outside its bounds): the masses sum to the
+    # integral of the pixels over the region; and the committed towns raster over the unit square.
+    pgm = write_file(cli, "stripes.pgm", "P2\n# test\n4 3\n10\n0 1 2 3\n4 5 6 7\n8 9 10 0\n")
+    path = write_file(cli, "raster.yaml",
+                      "region:\n  polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]\n"
+                      "order: 1\nagents:\n  random: {count: 12, seed: 9}\n"
+                      "density: {type: raster, file: stripes.pgm, bounds: [[0.25, -0.5], [1.75, 0.75]]}\n")
+    out, _ = cli.expect(0, "partition", path)
+    doc = check_partition(load_json(out, path), 1, expect_region_area=1.0, uniform=False)
+    total = sum(c["mass"] for c in doc["cells"])
+    expected = pgm_mass(pgm, (0.25, -0.5), (1.75, 0.75), (0, 0), (1, 1))
+    check(close(total, expected, rel=1e-9), f"raster cell masses sum to {total}, expected {expected}")
+    out, _ = cli.expect(0, "evaluate", path)
+    check_evaluate(load_json(out, "evaluate"), doc, "sum_sq")
+    towns = os.path.join(os.path.dirname(a.data), "densities", "towns_64.pgm")
+    out, _ = cli.expect(0, "partition", os.path.join(a.data, "supermarkets_order2.yaml"))
+    doc = check_partition(load_json(out, "supermarkets"), 2, expect_region_area=1.0, uniform=False)
+    total = sum(c["mass"] for c in doc["cells"])
+    expected = pgm_mass(towns, (0, 0), (1, 1), (0, 0), (1, 1))
+    check(close(total, expected, rel=1e-9), f"towns cell masses sum to {total}, expected {expected}")
+
+
+DENSITY_HEAD = HEAD + "order: 2\n"
+
+
+def located(path, line, col, fragment):
+    return re.compile("^hovcov-sim: error: " + re.escape(path) + f":{line}:{col}: " +
+                      re.escape(fragment))
+
+
+def case_broken_density_cost(cli, a):
+    mixture = "density:\n  type: gaussian_mixture\n  components:\n" \
+              "    - {weight: 1, mean: [0.5, 0.5], cov: [[0.1, 0], [0, 0.1]]}\n"
+    write_file(cli, "truncated.pgm", "P2\n4 4\n255\n1 2 3\n")
+    write_file(cli, "negative.pgm", "P2\n2 2\n255\n1 -2 3 4\n")
+    write_file(cli, "zero.pgm", "P2\n2 2\n255\n0 0 0 0\n")
+    write_file(cli, "above_max.pgm", "P2\n2 2\n10\n1 2 3 11\n")
+    write_file(cli, "binary_short.pgm", b"P5\n4 4\n255\n\x01\x02")
+    write_file(cli, "text.pgm", "just some text, not an image\n")
+    raster = "density: {type: raster, file: %s}\n"
+    # (file, text, line, the text at the reported column on that line, message fragment)
+    cases = [
+        ("neg_weight.yaml", mixture + "    - {weight: -0.5, mean: [0.2, 0.2], cov: [[0.1, 0], [0, 0.1]]}\n",
+         10, "-0.5", "density.components[1].weight: must be a positive number (got -0.5)"),
+        ("cov_asym.yaml", mixture + "    - {mean: [0.2, 0.2], cov: [[0.1, 0.02], [0, 0.1]]}\n",
+         10, "[[0.1, 0.02]", "density.components[1].cov: must be symmetric"),
+        ("cov_indef.yaml", mixture + "    - {mean: [0.2, 0.2], cov: [[0.1, 0.2], [0.2, 0.1]]}\n",
+         10, "[[0.1, 0.2]", "density.components[1].cov: must be positive definite"),
+        ("cov_neg.yaml", mixture + "    - {mean: [0.2, 0.2], cov: [[-1, 0], [0, -1]]}\n",
+         10, "[[-1, 0]", "density.components[1].cov: must be positive definite"),
+        ("raster_truncated.yaml", raster % "truncated.pgm", 6, "truncated.pgm", "density.file: "),
+        ("raster_negative.yaml", raster % "negative.pgm", 6, "negative.pgm", "density.file: "),
+        ("raster_zero.yaml", raster % "zero.pgm", 6, "zero.pgm", "density.file: "),
+        ("raster_above_max.yaml", raster % "above_max.pgm", 6, "above_max.pgm", "density.file: "),
+        ("raster_binary_short.yaml", raster % "binary_short.pgm", 6, "binary_short.pgm", "density.file: "),
+        ("raster_text.yaml", raster % "text.pgm", 6, "text.pgm", "density.file: "),
+        ("p_small.yaml", "cost: {type: pnorm, p: 0.5}\n", 6, "0.5", "cost.p: must be a number >= 1"),
+        ("pfa_one.yaml", "cost: {type: bistatic_radar, K: 1.0e-3, pfa: 1}\n", 6, "1}",
+         "cost.pfa: must be a probability in (0, 1)"),
+        ("pfa_zero.yaml", "cost: {type: bistatic_radar, pfa: 0}\n", 6, "0}",
+         "cost.pfa: must be a probability in (0, 1)"),
+        ("K_zero.yaml", "cost: {type: bistatic_radar, K: 0}\n", 6, "0}", "cost.K: must be a positive number"),
+        ("K_negative.yaml", "cost:\n  type: bistatic_radar\n  K: -1.0e-3\n", 8, "-1.0e-3",
+         "cost.K: must be a positive number"),
+    ]
+    for name, text, line, needle, fragment in cases:
+        path = write_file(cli, name, DENSITY_HEAD + text)
+        col = (DENSITY_HEAD + text).split("\n")[line - 1].index(needle) + 1
+        for cmd in ("partition", "evaluate"):
+            cli.expect(2, cmd, path, stderr=located(path, line, col, fragment))
+    # Bistatic radar with k != 2 (the order is checked against the cost's type).
+    for order in (1, 3):
+        text = HEAD + f"order: {order}\ncost: {{type: bistatic_radar}}\n"
+        path = write_file(cli, f"radar_k{order}.yaml", text)
+        for cmd in ("partition", "evaluate"):
+            cli.expect(2, cmd, path, stderr=located(path, 6, 14, f"cost.type: bistatic_radar needs order 2"))
+    # The messages of bad raster content name the image and say what is wrong with it.
+    path = os.path.join(cli.work, "raster_zero.yaml")
+    cli.expect(2, "evaluate", path, stderr="every pixel is zero")
+
+
+def case_missing_raster(cli, a):
+    # A raster the scenario names that cannot be read is an input failure (exit 3, like an
+    # unreadable scenario), reported at the key: FILE:LINE:COL: density.file: ...
+    raster = "density:\n  type: raster\n  file: %s\n"
+    path = write_file(cli, "missing.yaml", DENSITY_HEAD + raster % "no_such.pgm")
+    for cmd in ("partition", "evaluate"):
+        cli.expect(3, cmd, path, stderr=re.compile(
+            "^hovcov-sim: error: " + re.escape(path) + r":8:9: density\.file: .*" +
+            re.escape(os.path.join(cli.work, "no_such.pgm")) + ".*No such file"))
+    os.makedirs(os.path.join(cli.work, "a_dir.pgm"))
+    path = write_file(cli, "dir.yaml", DENSITY_HEAD + raster % "a_dir.pgm")
+    cli.expect(3, "evaluate", path, stderr=located(path, 8, 9, "density.file: "))
+    if os.geteuid() != 0:
+        locked = write_file(cli, "locked.pgm", "P2\n1 1\n1\n1\n")
+        os.chmod(locked, 0)
+        path = write_file(cli, "locked.yaml", DENSITY_HEAD + raster % "locked.pgm")
+        cli.expect(3, "evaluate", path, stderr=located(path, 8, 9, "density.file: "))
+    # The path is relative to the scenario's directory, not to the working directory.
+    sub = os.path.join(cli.work, "sub")
+    os.makedirs(sub)
+    write_file(cli, "sub/ok.pgm", "P2\n2 1\n1\n1 0\n")
+    write_file(cli, "sub/ok.yaml", DENSITY_HEAD + raster % "ok.pgm")
+    cli.expect(0, "evaluate", os.path.join("sub", "ok.yaml"), cwd=cli.work)
 
 
 CASES = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}

@@ -2,7 +2,8 @@
 /// @file
 /// The exceptions of hovcov::io: a bad scenario (with its location) and an input/output failure.
 ///
-/// The CLI maps them to exit statuses (INTERFACES.md): ScenarioError -> 2, IoError -> 3.
+/// The CLI maps them to exit statuses (INTERFACES.md): ScenarioError -> 2, IoError (and its
+/// ScenarioInputError) -> 3.
 #include <stdexcept>
 #include <string>
 
@@ -35,8 +36,35 @@ class IoError : public std::runtime_error {
   IoError(std::string path, const std::string& reason);
   const std::string& path() const { return path_; }
 
+ protected:
+  /// For subclasses that compose `what()` themselves.
+  struct Text {
+    std::string what;
+  };
+  IoError(std::string path, Text text);
+
  private:
   std::string path_;
+};
+
+/// An input file that a scenario names (the raster of `density.file`) cannot be read: missing,
+/// a directory, no permission. An input/output failure (exit 3) like an unreadable scenario, but
+/// located like a ScenarioError: `what()` is `FILE:LINE:COL: message`, FILE:LINE:COL the key in
+/// the scenario, the message starting with the key path; `path()` is the unreadable file.
+class ScenarioInputError : public IoError {
+ public:
+  ScenarioInputError(std::string path, std::string scenario_file, int line, int column,
+                     std::string message);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  int line_;
+  int column_;
+  std::string message_;
 };
 
 }  // namespace hovcov::io

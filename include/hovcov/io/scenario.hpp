@@ -16,6 +16,15 @@
 
 namespace hovcov::io {
 
+/// Where a value stands in the scenario file (1-based line and column), kept so that checks made
+/// after loading (io/scenario_objects.hpp: building the density and cost) can report the key's
+/// place. A key the file leaves out has the place of its enclosing mapping (1:1 when that is
+/// missing too).
+struct SourceMark {
+  int line = 1;
+  int column = 1;
+};
+
 /// How the initial agent positions were given.
 enum class AgentSource { positions, random };
 
@@ -35,6 +44,10 @@ struct GaussianComponent {
   double weight = 1.0;                                  ///< > 0
   Vec2 mean = Vec2::Zero();
   Eigen::Matrix2d cov = Eigen::Matrix2d::Identity();  ///< symmetric positive definite
+  SourceMark mark;         ///< the component `{weight, mean, cov}` itself
+  SourceMark weight_mark;  ///< `weight` (the component's mark when defaulted)
+  SourceMark mean_mark;    ///< `mean`
+  SourceMark cov_mark;     ///< `cov`
 };
 
 /// `density:` (default uniform, phi = 1).
@@ -46,6 +59,11 @@ struct DensitySpec {
   /// raster: where the image lies, [lower-left, upper-right]; default the region's bounding box.
   Vec2 bounds_min = Vec2::Zero();
   Vec2 bounds_max = Vec2::Ones();
+  SourceMark mark;             ///< the `density:` value (1:1 when the key is missing)
+  SourceMark type_mark;        ///< `density.type`
+  SourceMark components_mark;  ///< `density.components`
+  SourceMark file_mark;        ///< `density.file`
+  SourceMark bounds_mark;      ///< `density.bounds`
 };
 
 enum class CostType { sum_sq, sum, pnorm, max, bistatic_radar };
@@ -56,6 +74,11 @@ struct CostSpec {
   double p = 4.0;      ///< pnorm exponent, >= 1
   double K = 1.0e-3;   ///< bistatic_radar: SNR constant, > 0
   double pfa = 1.0e-4; ///< bistatic_radar: false-alarm probability, in (0, 1)
+  SourceMark mark;      ///< the `cost:` value (1:1 when the key is missing)
+  SourceMark type_mark; ///< `cost.type`
+  SourceMark p_mark;    ///< `cost.p`
+  SourceMark K_mark;    ///< `cost.K`
+  SourceMark pfa_mark;  ///< `cost.pfa`
 };
 
 enum class ControllerType { gradient, centroid };

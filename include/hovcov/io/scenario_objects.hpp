@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// The library objects a loaded scenario describes: its density phi and its cost f.
+///
+/// `load_scenario` checks every key it can on its own; these functions build the objects and
+/// report what only building them finds (a raster image that is missing or bad) and, for specs
+/// made or changed in code, every library rejection (a negative weight, a covariance that is
+/// not symmetric positive definite, p < 1, K <= 0, pfa outside (0, 1), radar with k != 2), at
+/// the offending key's place in the scenario (the marks kept in DensitySpec / CostSpec):
+///   - ScenarioError (exit 2) `FILE:LINE:COL: density.components[1].cov: ...`, for bad values
+///     and for raster content that is not a usable image (corrupt, truncated, not PGM/PNG,
+///     every pixel zero): `density.file: image 'PATH': ...`;
+///   - ScenarioInputError, an IoError (exit 3), located the same way, when the raster file
+///     cannot be read at all (missing, a directory, no permission): like an unreadable
+///     scenario file, it is an input failure rather than a wrong value.
+///
+/// Usage (e.g. in a CLI command):
+///   const io::Scenario s = io::load_scenario(path);
+///   const std::unique_ptr<Density> phi = io::make_density(s);
+///   const std::unique_ptr<CostFunction> f = io::make_cost(s);
+///   coverage::evaluate(OrderKDiagram(s.agents.positions, s.region_polygon(), s.order), *phi, *f);
+/// Both objects are immutable and safe to share between threads.
+#include <filesystem>
+#include <memory>
+
+#include "hovcov/cost/cost_function.hpp"
+#include "hovcov/density/density.hpp"
+#include "hovcov/io/error.hpp"
+#include "hovcov/io/scenario.hpp"
+
+namespace hovcov::io {
+
+/// phi of `density:`: UniformDensity, GaussianMixture or RasterDensity (the image
+/// `spec.file`, already resolved against the scenario's directory by the loader, spanning
+/// `spec.bounds_min`..`spec.bounds_max`).
+/// @param[in] spec           the scenario's density spec
+/// @param[in] scenario_file  the scenario file, for the messages (Scenario::source)
+/// @throws ScenarioError       a bad value or raster content (see the file comment)
+/// @throws ScenarioInputError  the raster file cannot be read
+std::unique_ptr<Density> make_density(const DensitySpec& spec,
+                                      const std::filesystem::path& scenario_file);
+
+/// f of `cost:` (hovcov::make_cost), checked against the order k.
+/// @param[in] spec           the scenario's cost spec
+/// @param[in] order          k; the cost must accept it (bistatic_radar: k = 2)
+/// @param[in] scenario_file  the scenario file, for the messages (Scenario::source)
+/// @throws ScenarioError  a bad parameter or an order the cost rejects (at `cost.type`)
+std::unique_ptr<CostFunction> make_cost(const CostSpec& spec, int order,
+                                        const std::filesystem::path& scenario_file);
+
+/// make_density(scenario.density, scenario.source).
+std::unique_ptr<Density> make_density(const Scenario& scenario);
+/// make_cost(scenario.cost, scenario.order, scenario.source).
+std::unique_ptr<CostFunction> make_cost(const Scenario& scenario);
+
+}  // namespace hovcov::io

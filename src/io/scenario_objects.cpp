@@ -1,0 +1,148 @@
+#include "hovcov/io/scenario_objects.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hovcov/cost/make_cost.hpp"
+#include "hovcov/density/gaussian_mixture.hpp"
+#include "hovcov/density/grey_image.hpp"
+#include "hovcov/density/raster_density.hpp"
+#include "hovcov/density/uniform_density.hpp"
+#include "hovcov/error.hpp"
+
+namespace hovcov::io {
+namespace {
+
+[[noreturn]] void fail(const std::filesystem::path& file, const SourceMark& mark,
+                       const std::string& message) {
+  throw ScenarioError(file.string(), mark.line, mark.column, message);
+}
+
+std::string text(double x) {
+  std::ostringstream s;
+  s.precision(17);
+  s << x;
+  return s.str();
+}
+
+// The library's message without its own prefix ("gaussian_mixture: component 0: ..."), which the
+// key path replaces.
+std::string reason(const InvalidInput& e, const std::string& prefix) {
+  std::string m = e.what();
+  if (m.rfind(prefix, 0) == 0) m.erase(0, prefix.size());
+  return m;
+}
+
+std::unique_ptr<Density> make_mixture(const DensitySpec& spec, const std::filesystem::path& file) {
+  if (spec.components.empty()) {
+    fail(file, spec.components_mark, "density.components: needs at least one component");
+  }
+  std::vector<hovcov::GaussianComponent> components;
+  for (std::size_t c = 0; c < spec.components.size(); ++c) {
+    const GaussianComponent& g = spec.components[c];
+    const std::string key = "density.components[" + std::to_string(c) + "]";
+    if (!std::isfinite(g.weight) || g.weight < 0.0) {
+      fail(file, g.weight_mark,
+           key + ".weight: must be a finite number >= 0 (got " + text(g.weight) + ")");
+    }
+    if (!g.mean.allFinite()) fail(file, g.mean_mark, key + ".mean: must be finite");
+    // The library's own test of the covariance (its symmetry tolerance, positive definiteness),
+    // on this component alone so that the key can be named.
+    try {
+      const GaussianMixture one({hovcov::GaussianComponent{1.0, g.mean, g.cov}});
+    } catch (const InvalidInput& e) {
+      fail(file, g.cov_mark, key + ".cov: " + reason(e, "gaussian_mixture: component 0: "));
+    }
+    components.push_back(hovcov::GaussianComponent{g.weight, g.mean, g.cov});
+  }
+  try {
+    return std::make_unique<GaussianMixture>(std::move(components));
+  } catch (const InvalidInput& e) {  // every weight zero
+    fail(file, spec.components_mark, "density.components: " + reason(e, "gaussian_mixture: "));
+  }
+}
+
+std::unique_ptr<Density> make_raster(const DensitySpec& spec, const std::filesystem::path& file) {
+  if (spec.file.empty()) fail(file, spec.mark, "density.file: required key is missing (type raster)");
+  const Vec2& lo = spec.bounds_min;
+  const Vec2& hi = spec.bounds_max;
+  if (!lo.allFinite() || !hi.allFinite() || !(lo.x() < hi.x()) || !(lo.y() < hi.y())) {
+    fail(file, spec.bounds_mark,
+         "density.bounds: must be [[xmin, ymin], [xmax, ymax]] with xmin < xmax and ymin < ymax");
+  }
+  try {
+    return std::make_unique<RasterDensity>(RasterDensity::from_file(spec.file, lo, hi));
+  } catch (const FileReadError& e) {
+    throw ScenarioInputError(spec.file.string(), file.string(), spec.file_mark.line,
+                             spec.file_mark.column, std::string("density.file: ") + e.what());
+  } catch (const InvalidInput& e) {
+    fail(file, spec.file_mark, std::string("density.file: ") + e.what());
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<Density> make_density(const DensitySpec& spec,
+                                      const std::filesystem::path& scenario_file) {
+  switch (spec.type) {
+    case DensityType::uniform:
+      return std::make_unique<UniformDensity>();
+    case DensityType::gaussian_mixture:
+      return make_mixture(spec, scenario_file);
+    case DensityType::raster:
+      return make_raster(spec, scenario_file);
+  }
+  fail(scenario_file, spec.type_mark, "density.type: unknown value");
+}
+
+std::unique_ptr<CostFunction> make_cost(const CostSpec& spec, int order,
+                                        const std::filesystem::path& scenario_file) {
+  hovcov::CostSpec lib;
+  lib.type = std::string(to_string(spec.type));
+  // The parameter the library would reject, named by its key.
+  SourceMark blame = spec.type_mark;
+  std::string key = "cost.type";
+  if (spec.type == CostType::pnorm) {
+    if (!(spec.p >= 1.0) || !std::isfinite(spec.p)) {
+      fail(scenario_file, spec.p_mark, "cost.p: must be a finite number >= 1 (got " + text(spec.p) + ")");
+    }
+    lib.p = spec.p;
+    blame = spec.p_mark;
+    key = "cost.p";
+  }
+  if (spec.type == CostType::bistatic_radar) {
+    if (!(spec.K > 0.0) || !std::isfinite(spec.K)) {
+      fail(scenario_file, spec.K_mark, "cost.K: must be a finite positive number (got " + text(spec.K) + ")");
+    }
+    if (!(spec.pfa > 0.0 && spec.pfa < 1.0)) {
+      fail(scenario_file, spec.pfa_mark,
+           "cost.pfa: must be a probability in (0, 1) (got " + text(spec.pfa) + ")");
+    }
+    lib.K = spec.K;
+    lib.pfa = spec.pfa;
+  }
+  std::unique_ptr<CostFunction> cost;
+  try {
+    cost = hovcov::make_cost(lib);
+  } catch (const InvalidInput& e) {
+    fail(scenario_file, blame, key + ": " + e.what());
+  }
+  try {
+    cost->check_order(order);
+  } catch (const InvalidInput& e) {
+    fail(scenario_file, spec.type_mark, "cost.type: " + std::string(e.what()));
+  }
+  return cost;
+}
+
+std::unique_ptr<Density> make_density(const Scenario& scenario) {
+  return make_density(scenario.density, scenario.source);
+}
+
+std::unique_ptr<CostFunction> make_cost(const Scenario& scenario) {
+  return make_cost(scenario.cost, scenario.order, scenario.source);
+}
+
+}  // namespace hovcov::io
