@@ -379,11 +379,15 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   }
 
   // A degenerate power vertex inside or near Q would need the exact path's cluster handling.
-  for (int f : degenerate_faces)
-    if (!outside[f]) HOVCOV_UNCERTAIN("degenerate power vertex near Q");
+  std::vector<char> degenerate(face_count, 0);
+  for (int f : degenerate_faces) {
+    if (in.final_level && !outside[f]) HOVCOV_UNCERTAIN("degenerate power vertex near Q");
+    degenerate[f] = 1;
+  }
 
   LevelCells out;
   out.has_cell.assign(m, 0);
+  out.interior.assign(m, 0);
   if (in.final_level) {
     out.polygon.assign(m, {});
     out.moments.assign(m, std::nullopt);
@@ -417,8 +421,15 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     bool interior = true;
     {
       auto fc = rt.incident_faces(v), done = fc;
-      do interior = !rt.is_infinite(fc) && inside[fc->info()];
+      do interior = !rt.is_infinite(fc) && inside[fc->info()] && !degenerate[fc->info()];
       while (interior && ++fc != done);
+    }
+    if (!in.final_level) {
+      // Between levels a superset of the cells in Q suffices: every vertex of the certified
+      // triangulation (its power cell has interior, though perhaps outside Q).
+      out.has_cell[c] = 1;
+      out.interior[c] = interior;
+      continue;
     }
     if (interior) {
       // Certified: the power cell has interior, lies strictly inside Q, and touches every

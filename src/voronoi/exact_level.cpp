@@ -97,6 +97,7 @@ LevelCells exact_level(const LevelInput& in) {
 
   LevelCells out;
   out.has_cell.assign(m, 0);
+  out.interior.assign(m, 0);  // not used: the next level takes the full Delaunay rule
   if (in.final_level) {
     out.polygon.assign(m, {});
     out.moments.assign(m, std::nullopt);
@@ -150,6 +151,10 @@ LevelCells exact_level(const LevelInput& in) {
   for (int c = 0; c < m; ++c) {
     const auto v = vertex_of[c];
     if (v == RT::Vertex_handle()) continue;
+    if (!in.final_level) {
+      out.has_cell[c] = 1;  // between levels a superset of the cells in Q suffices
+      continue;
+    }
     // Interior cell: every incident face finite with its centre strictly inside Q; the cell is
     // then the polygon of centres and touches every triangulation neighbour.
     std::vector<int> faces;

@@ -53,11 +53,48 @@ Candidates next_candidates(const Candidates& cand, const LevelCells& level, cons
     std::merge(t, t + j, &added, &added + 1, flat.begin() + static_cast<std::ptrdiff_t>(at));
     keyed.emplace_back(hash + location_key(added), static_cast<int>(at / w));
   };
+  std::vector<int> added;
   for (int c = 0; c < cand.size(); ++c) {
     if (!level.has_cell[c]) continue;
     const int* t = cand.tuple(c);
     std::uint64_t hash = 0;
     for (int i = 0; i < j; ++i) hash += location_key(t[i]);
+    // A cell whose whole power cell lies inside Q is the true order-j cell V(T). For U = T + s
+    // with a cell there, s's region in Vor(S \ T) meets V(T) but cannot lie inside it (s itself
+    // is not in V(T)), so it crosses the boundary of V(T) along an edge shared with a
+    // neighbour T - a + b, where s = b. So the new members of T's neighbours suffice, with
+    // the extra copies of coincident members.
+    if (level.interior[c]) {
+      added.clear();
+      bool single_swaps = true;
+      for (int u : level.empty_circle_neighbors[c]) {
+        const int* tu = cand.tuple(u);
+        int extra = -1, extras = 0;
+        for (int a = 0, b = 0; a < j || b < j;) {
+          if (b == j || (a < j && tu[a] < t[b])) {
+            extra = tu[a++];
+            ++extras;
+          } else if (a == j || t[b] < tu[a]) {
+            ++b;
+          } else {
+            ++a, ++b;
+          }
+        }
+        if (extras != 1) single_swaps = false;
+        added.push_back(extra);
+      }
+      if (single_swaps) {
+        // ... and one more copy of a coincident member (that copy does lie in V(T)).
+        for (int i = 0; i < j; ++i)
+          if ((i + 1 == j || t[i + 1] != t[i]) &&
+              static_cast<int>(std::count(t, t + j, t[i])) < static_cast<int>(loc.members[t[i]].size()))
+            added.push_back(t[i]);
+        std::sort(added.begin(), added.end());
+        added.erase(std::unique(added.begin(), added.end()), added.end());
+        for (int s : added) emit(t, hash, s);
+        continue;
+      }
+    }
     for (int i = 0; i < j; ++i) {
       if (i + 1 < j && t[i + 1] == t[i]) continue;  // each distinct member once
       const int count = static_cast<int>(std::count(t, t + j, t[i]));
@@ -110,7 +147,9 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
   std::vector<std::vector<int>> delaunay;
   for (int j = 1;; ++j) {
     LevelCells level = run_level({loc, cand, region_ccw, j == k}, force_exact);
-    if (j == 1) delaunay = std::move(level.empty_circle_neighbors);
+    stats.candidates.push_back(cand.size());
+    stats.cells.push_back(static_cast<int>(std::count(level.has_cell.begin(), level.has_cell.end(), 1)));
+    if (j == 1) delaunay = level.empty_circle_neighbors;
     if (j < k) {
       cand = next_candidates(cand, level, loc, delaunay);
       continue;

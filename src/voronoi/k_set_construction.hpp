@@ -25,6 +25,7 @@ struct BuildStats {
   int certified_levels = 0;  // fast path, certified
   int exact_levels = 0;      // exact fallback
   const char* fallback_reason = "";  // the first uncertain certificate of the last fallback
+  std::vector<int> candidates, cells;  // per level: candidate j-sets inserted, cells kept
 };
 const BuildStats& last_build_stats();
 

@@ -22,9 +22,11 @@ Points random_sites(int n, std::uint64_t seed) {
 
 TEST(CertifiedVsExact, SameCellsPolygonsAndAdjacency) {
   const ConvexPolygon square({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
-  for (int trial = 0; trial < 40; ++trial) {
-    const int n = 5 + trial * 3;
-    const int k = 1 + trial % 5;
+  // The last trials are large enough for many cells to lie inside Q, where the fast path takes
+  // its candidates from the neighbouring cells rather than from the Delaunay rule.
+  for (int trial = 0; trial < 42; ++trial) {
+    const int n = trial < 40 ? 5 + trial * 3 : 300;
+    const int k = trial < 40 ? 1 + trial % 5 : 4 + trial % 2;
     if (k >= n) continue;
     const Points sites = random_sites(n, 1000 + trial);
     const auto fast = detail::build_order_k(sites, square.vertices(), k);
