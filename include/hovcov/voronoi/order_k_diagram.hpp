@@ -11,7 +11,10 @@
 /// distinct site locations; level j inserts the candidate j-sets (a level-(j-1) cell plus one
 /// Delaunay neighbour of a member, or one more copy of a coincident member) as weighted points
 /// (s_T = sum p_t, w_T = |s_T|^2 - j sum |p_t|^2) into a CGAL Regular_triangulation_2 and clips
-/// each power cell to Q.
+/// each power cell to Q. A level-(j-1) cell whose whole power cell lies strictly inside Q takes
+/// fewer candidates: T + b for the new member b of each neighbour cell T - a + b (the region of
+/// the j-th nearest site crosses the boundary of V(T), since that site is not in V(T)).
+/// Between levels a superset of the cells is enough, so every triangulation vertex is kept.
 ///
 /// Exactness. Everything that decides combinatorics is exact for the given doubles: sums,
 /// weights, power centres and clipping are CGAL Epeck (lazy exact rationals behind interval
