@@ -217,11 +217,15 @@ SimulationResult run(const Problem& problem, const Points& initial, const Integr
     switch (in.method) {
       case Method::euler:
         euler.do_step(std::ref(loop), x, dxdt, t, h);
-        t = (in.t_end - (t + h) <= t_eps) ? in.t_end : t + h;
+        // Fixed steps: t = (step + 1) dt, not a running sum (no drift in the written times).
+        t = std::min(in.t_end, static_cast<double>(step + 1) * in.dt);
+        if (in.t_end - t <= t_eps) t = in.t_end;
         break;
       case Method::rk4:
         rk4.do_step(std::ref(loop), x, dxdt, t, h);
-        t = (in.t_end - (t + h) <= t_eps) ? in.t_end : t + h;
+        // Fixed steps: t = (step + 1) dt, not a running sum (no drift in the written times).
+        t = std::min(in.t_end, static_cast<double>(step + 1) * in.dt);
+        if (in.t_end - t <= t_eps) t = in.t_end;
         break;
       case Method::dopri5: {
         State out(x.size()), dxdt_out(x.size());
