@@ -462,8 +462,8 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
         CGAL::Protect_FPU_rounding<true> upward;
         clipped = interval_clip(in, exact, qx, qy, c, neighbors[c], empty);
         if (clipped && !empty && in.final_level)
-          for (const IVertex& v : *clipped) {
-            const I x = (v.x + exact[c].x) / j, y = (v.y + exact[c].y) / j;
+          for (const IVertex& corner : *clipped) {
+            const I x = (corner.x + exact[c].x) / j, y = (corner.y + exact[c].y) / j;
             const double mx = CGAL::median(x), my = CGAL::median(y);
             tight &= x.sup() - x.inf() <= tol * (std::abs(mx) + scale) && y.sup() - y.inf() <= tol * (std::abs(my) + scale);
             rounded.emplace_back(mx, my);
@@ -473,8 +473,8 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       if (clipped && tight) {
         out.has_cell[c] = 1;
         if (!in.final_level) continue;
-        for (const IVertex& v : *clipped)
-          for (int u : v.tags)
+        for (const IVertex& corner : *clipped)
+          for (int u : corner.tags)
             if (u >= 0) out.touching.emplace_back(std::min(c, u), std::max(c, u));
         // Corners only: the interval clip keeps no vertex in the middle of an edge, since a
         // vertex on an axis is uncertain and sent to the exact path.
