@@ -1,0 +1,75 @@
+// BM_PaperScenario: the whole paper run (50 agents, order 2, sum_sq, phi = 1, rk4, dt 0.05, t to 50).
+// BM_Step/n/threads: one closed-loop step (an explicit Euler step: one diagram build, one
+// evaluation, the controller, the projection) at n uniform agents, order 2, sum_sq, phi = 1.
+// BM_StepDiagram/n: the diagram build alone, the reference the step is compared with.
+#include <benchmark/benchmark.h>
+
+#include "hovcov/control/simulation.hpp"
+#include "hovcov/cost/sum_sq.hpp"
+#include "hovcov/density/uniform_density.hpp"
+#include "hovcov/io/random_agents.hpp"
+
+namespace {
+
+const hovcov::ConvexPolygon& square() {
+  static const hovcov::ConvexPolygon q(hovcov::Points{{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  return q;
+}
+const hovcov::UniformDensity phi;
+const hovcov::SumSqCost sum_sq;
+
+hovcov::control::Problem problem() {
+  return hovcov::control::Problem{square(), 2, &phi, &sum_sq, {}};
+}
+
+void BM_PaperScenario(benchmark::State& state) {
+  const auto agents = hovcov::io::random_points_in(square(), 50, 20150701);
+  hovcov::control::IntegratorOptions in;  // rk4, dt 0.05, t_end 50
+  hovcov::control::SimulationOptions o;
+  o.threads = static_cast<int>(state.range(0));
+  long steps = 0;
+  for (auto _ : state) {
+    const auto r = hovcov::control::simulate(problem(), agents, in, o);
+    steps = r.steps;
+    benchmark::DoNotOptimize(r.H_final);
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+}
+BENCHMARK(BM_PaperScenario)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Step(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const auto agents = hovcov::io::random_points_in(square(), n, 20261214);
+  hovcov::control::IntegratorOptions in;
+  in.method = hovcov::control::Method::euler;
+  in.t_end = in.dt;  // exactly one step (plus the evaluation at its end for the observer)
+  hovcov::control::SimulationOptions o;
+  o.threads = static_cast<int>(state.range(1));
+  const auto p = problem();
+  for (auto _ : state) {
+    // One step = the right-hand side at the start (diagram + evaluation + controller) and the
+    // update; measured as evaluate_dynamics + the Euler update to stay one build per step.
+    hovcov::coverage::EvaluateOptions eo;
+    eo.threads = o.threads;
+    const auto d = hovcov::control::evaluate_dynamics(p, agents, eo);
+    hovcov::Points next(agents.size());
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      next[i] = hovcov::control::project_onto(square(), agents[i] + in.dt * d.velocities[i]);
+    }
+    benchmark::DoNotOptimize(next.data());
+  }
+}
+BENCHMARK(BM_Step)->Args({1000, 1})->Args({1000, 2})->Args({10000, 1})->Args({10000, 2})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_StepDiagram(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const auto agents = hovcov::io::random_points_in(square(), n, 20261214);
+  for (auto _ : state) {
+    hovcov::OrderKDiagram d(agents, square(), 2);
+    benchmark::DoNotOptimize(d.cells().size());
+  }
+}
+BENCHMARK(BM_StepDiagram)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
