@@ -439,7 +439,10 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       auto fc = rt.incident_faces(v), done = fc;
       do out.polygon[c].push_back(rounded_center(fc));
       while (++fc != done);
-      for (int u : neighbors[c]) out.touching.emplace_back(std::min(c, u), std::max(c, u));
+      // Each pair from its lower index only: an interior neighbour reports it likewise, and a
+      // clipped neighbour reports it from the tags of the corners it shares with this cell.
+      for (int u : neighbors[c])
+        if (c < u) out.touching.emplace_back(c, u);
       if (tiny(out.polygon[c])) {
         // Too small for its rounded centres: take the exact ones.
         if (!weights) weights.emplace(in);

@@ -173,11 +173,17 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
       cell.moments = level.moments[c];
       result.cells.push_back(std::move(cell));
     }
+    // Per-cell lists (short) rather than one global sort of all pairs.
+    result.adjacency.assign(result.cells.size(), {});
     for (auto [a, b] : level.touching)
-      if (a != b && cell_of[a] >= 0 && cell_of[b] >= 0)
-        result.adjacent.emplace_back(std::min(cell_of[a], cell_of[b]), std::max(cell_of[a], cell_of[b]));
-    std::sort(result.adjacent.begin(), result.adjacent.end());
-    result.adjacent.erase(std::unique(result.adjacent.begin(), result.adjacent.end()), result.adjacent.end());
+      if (a != b && cell_of[a] >= 0 && cell_of[b] >= 0) {
+        result.adjacency[cell_of[a]].push_back(cell_of[b]);
+        result.adjacency[cell_of[b]].push_back(cell_of[a]);
+      }
+    for (auto& adj : result.adjacency) {
+      std::sort(adj.begin(), adj.end());
+      adj.erase(std::unique(adj.begin(), adj.end()), adj.end());
+    }
     return result;
   }
 }

@@ -17,7 +17,7 @@ struct KSetCell {
 
 struct KSetResult {
   std::vector<KSetCell> cells;
-  std::vector<std::pair<int, int>> adjacent;  // cell index pairs (a < b), closed cells touch
+  std::vector<std::vector<int>> adjacency;  // per cell: the cells its closure touches, ascending
 };
 
 // How the levels of the last build on this thread were decided (for tests and benchmarks).

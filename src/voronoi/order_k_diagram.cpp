@@ -72,11 +72,11 @@ OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order)
     cells_.push_back(std::move(cell));
   }
   adjacency_.assign(cells_.size(), {});
-  for (auto [a, b] : raw.adjacent) {
-    adjacency_[rank[a]].push_back(rank[b]);
-    adjacency_[rank[b]].push_back(rank[a]);
+  for (std::size_t a = 0; a < raw.adjacency.size(); ++a) {
+    auto& adj = adjacency_[rank[a]];
+    for (int b : raw.adjacency[a]) adj.push_back(rank[b]);
+    std::sort(adj.begin(), adj.end());
   }
-  for (auto& adj : adjacency_) std::sort(adj.begin(), adj.end());
 
   const int n = num_sites();
   cells_of_.assign(n, {});

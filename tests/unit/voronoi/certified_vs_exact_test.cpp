@@ -47,7 +47,7 @@ TEST(CertifiedVsExact, SameCellsPolygonsAndAdjacency) {
       for (std::size_t i = 0; i < a.size(); ++i)
         EXPECT_LE((a[i] - b[(i + shift) % b.size()]).norm(), 1e-13) << "cell " << c << " vertex " << i;
     }
-    EXPECT_EQ(fast.adjacent, exact.adjacent) << "n=" << n << " k=" << k;
+    EXPECT_EQ(fast.adjacency, exact.adjacency) << "n=" << n << " k=" << k;
   }
 }
 
