@@ -15,7 +15,7 @@ function(hovcov_cli_test name)
 endfunction()
 
 foreach(case help version usage same_agents explicit_agents missing_scenario unwritable_json
-        broken_scenario not_yet partition_png evaluate_explicit partition_density
+        broken_scenario partition_png evaluate_explicit partition_density
         broken_density_cost missing_raster)
   hovcov_cli_test(${case} ${case})
 endforeach()

@@ -455,11 +455,6 @@ def case_partition_png(cli, a):
           f"files left behind: {os.listdir(target_dir)}")
 
 
-def case_not_yet(cli, a):
-    scenario = os.path.join(a.data, "paper_order2_50.yaml")
-    cli.expect(1, "run", scenario, "--out", os.path.join(cli.work, "run_out"), stderr="not implemented")
-
-
 # ---- evaluate ----------------------------------------------------------------------------------
 
 def scenario_cost(path):
@@ -702,6 +697,9 @@ def case_broken_density_cost(cli, a):
         col = (DENSITY_HEAD + text).split("\n")[line - 1].index(needle) + 1
         for cmd in ("partition", "evaluate"):
             cli.expect(2, cmd, path, stderr=located(path, line, col, fragment))
+        run_out = os.path.join(cli.work, "run_" + name)
+        cli.expect(2, "run", path, "--out", run_out, "--quiet", stderr=located(path, line, col, fragment))
+        check(not os.path.exists(run_out), f"run of a broken scenario created {run_out}")
     # Bistatic radar with k != 2 (the order is checked against the cost's type).
     for order in (1, 3):
         text = HEAD + f"order: {order}\ncost: {{type: bistatic_radar}}\n"
@@ -718,7 +716,7 @@ def case_missing_raster(cli, a):
     # unreadable scenario), reported at the key: FILE:LINE:COL: density.file: ...
     raster = "density:\n  type: raster\n  file: %s\n"
     path = write_file(cli, "missing.yaml", DENSITY_HEAD + raster % "no_such.pgm")
-    for cmd in ("partition", "evaluate"):
+    for cmd in ("partition", "evaluate", "run"):
         cli.expect(3, cmd, path, stderr=re.compile(
             "^hovcov-sim: error: " + re.escape(path) + r":8:9: density\.file: .*" +
             re.escape(os.path.join(cli.work, "no_such.pgm")) + ".*No such file"))
