@@ -17,21 +17,12 @@
 #include <random>
 
 #include "hovcov/hovcov.hpp"
+#include "bench_sites.hpp"
 
 namespace {
 
-hovcov::Points uniform_sites(int n, std::uint64_t seed = 20261214) {  // as bench_order_k.cpp
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  hovcov::Points p(n);
-  for (auto& q : p) q = hovcov::Vec2(u(rng), u(rng));
-  return p;
-}
-
-const hovcov::ConvexPolygon& unit_square() {
-  static const hovcov::ConvexPolygon q({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
-  return q;
-}
+using hovcov::bench::uniform_sites;
+using hovcov::bench::unit_square;
 
 std::unique_ptr<hovcov::CostFunction> bench_cost(int id) {
   switch (id) {

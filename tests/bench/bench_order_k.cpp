@@ -11,21 +11,12 @@
 
 #include "../../src/voronoi/level.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
+#include "bench_sites.hpp"
 
 namespace {
 
-hovcov::Points uniform_sites(int n, std::uint64_t seed = 20261214) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  hovcov::Points p(n);
-  for (auto& q : p) q = hovcov::Vec2(u(rng), u(rng));
-  return p;
-}
-
-const hovcov::ConvexPolygon& unit_square() {
-  static const hovcov::ConvexPolygon q({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
-  return q;
-}
+using hovcov::bench::uniform_sites;
+using hovcov::bench::unit_square;
 
 void BM_OrderK(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), k = static_cast<int>(state.range(1));

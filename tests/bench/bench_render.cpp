@@ -11,23 +11,14 @@
 
 #include "hovcov/render/figures.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
+#include "bench_sites.hpp"
 
 namespace {
 
+using hovcov::bench::uniform_sites;
+using hovcov::bench::unit_square;
+
 constexpr int kOrder = 2;
-
-hovcov::Points uniform_sites(int n, std::uint64_t seed = 20261214) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  hovcov::Points p(static_cast<std::size_t>(n));
-  for (auto& q : p) q = hovcov::Vec2(u(rng), u(rng));
-  return p;
-}
-
-const hovcov::ConvexPolygon& unit_square() {
-  static const hovcov::ConvexPolygon q({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
-  return q;
-}
 
 // An order-2 diagram of uniform sites has about 3n cells; n is chosen for ~`cells` cells.
 int sites_for(int cells) { return std::max(3, (cells + 2) / 3); }
