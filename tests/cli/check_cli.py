@@ -736,6 +736,105 @@ def case_missing_raster(cli, a):
     cli.expect(0, "evaluate", os.path.join("sub", "ok.yaml"), cwd=cli.work)
 
 
+# ---- run -----------------------------------------------------------------------------------------
+RUN_SCENARIO = """region:
+  polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]
+order: 2
+agents:
+  random: {count: 30, seed: 11}
+density: {type: uniform}
+cost: {type: sum_sq}
+controller: {type: gradient, gain: 1.0}
+integrator: {method: rk4, dt: 0.05, t_end: %s}
+output: {dir: out, every: 1, png: %s}
+"""
+
+
+def read_csv(path):
+    import csv
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    check(len(rows) >= 2, f"{path}: no data rows")
+    return rows[0], rows[1:]
+
+
+def check_run_dir(out, agents, expect_interrupted=False):
+    """trajectory.csv, cost.csv and summary.json parse with standard readers and agree."""
+    header, traj = read_csv(os.path.join(out, "trajectory.csv"))
+    check(header == ["t", "agent", "x", "y"], f"trajectory.csv header {header}")
+    header, cost = read_csv(os.path.join(out, "cost.csv"))
+    check(header == ["t", "H", "grad_norm", "min_separation"], f"cost.csv header {header}")
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    steps = len(cost)
+    check(len(traj) == steps * agents, f"{len(traj)} trajectory rows for {steps} steps of {agents} agents")
+    for row in traj:
+        x, y = float(row[2]), float(row[3])
+        check(0 <= x <= 1 and 0 <= y <= 1, f"agent outside Q: {row}")
+    H = [float(r[1]) for r in cost]
+    check(all(math.isfinite(h) for h in H), "non-finite H")
+    for a, b in zip(H, H[1:]):
+        check(b <= a * (1 + 1e-12), f"H rose from {a} to {b}")
+    check(summary["interrupted"] is expect_interrupted, f"interrupted = {summary['interrupted']}")
+    check(close(summary["H_initial"], H[0]) and close(summary["H_final"], H[-1]), "summary H differs from cost.csv")
+    check(close(summary["t_final"], float(cost[-1][0])), "summary t_final differs from cost.csv")
+    for name in ("partition_initial.json", "partition_final.json"):
+        with open(os.path.join(out, name)) as f:
+            check_partition(json.load(f), expect_order=2, expect_region_area=1.0, samples=50)
+    return summary
+
+
+def case_run_outputs(cli, a):
+    scenario = write_file(cli, "run.yaml", RUN_SCENARIO % (1.0, "true"))
+    cli.expect(0, "run", scenario, "--quiet")
+    out = os.path.join(cli.work, "out")
+    summary = check_run_dir(out, 30)
+    check(summary["steps"] == 20, f"steps = {summary['steps']}, expected 20")
+    for name in ("partition_initial.png", "trajectories.png", "partition_final.png", "cost.png"):
+        with open(os.path.join(out, name), "rb") as f:
+            check(f.read(8) == b"\x89PNG\r\n\x1a\n", f"{name} is not a PNG")
+    leftovers = [n for n in os.listdir(out) if n.startswith(".") or n.endswith(".tmp")]
+    check(not leftovers, f"temporary files left: {leftovers}")
+
+
+def case_run_threads(cli, a):
+    scenario = write_file(cli, "run.yaml", RUN_SCENARIO % (1.0, "false"))
+    outputs = []
+    for threads in ("1", "2"):
+        out = os.path.join(cli.work, "out" + threads)
+        cli.expect(0, "run", scenario, "--quiet", "--threads", threads, "--out", out)
+        with open(os.path.join(out, "trajectory.csv"), "rb") as f1, open(os.path.join(out, "cost.csv"), "rb") as f2:
+            outputs.append((f1.read(), f2.read()))
+    check(outputs[0] == outputs[1], "--threads 1 and 2 wrote different trajectory.csv or cost.csv")
+
+
+def case_run_no_overwrite(cli, a):
+    scenario = write_file(cli, "run.yaml", RUN_SCENARIO % (0.2, "false"))
+    cli.expect(0, "run", scenario, "--quiet")
+    before = open(os.path.join(cli.work, "out", "cost.csv"), "rb").read()
+    cli.expect(3, "run", scenario, "--quiet")
+    check(open(os.path.join(cli.work, "out", "cost.csv"), "rb").read() == before, "refused run changed the outputs")
+    cli.expect(0, "run", scenario, "--quiet", "--force")
+
+
+def case_run_interrupt(cli, a):
+    import signal
+    import time
+    scenario = write_file(cli, "run.yaml", RUN_SCENARIO % (100000.0, "false"))
+    proc = subprocess.Popen([cli.exe, "run", scenario, "--quiet"], cwd=cli.work,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    time.sleep(2.0)
+    proc.send_signal(signal.SIGINT)
+    try:
+        out, err = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        raise Failure("run did not stop after SIGINT")
+    check(proc.returncode == 130, f"exit status {proc.returncode} after SIGINT, expected 130; stderr {err[-300:]!r}")
+    summary = check_run_dir(os.path.join(cli.work, "out"), 30, expect_interrupted=True)
+    check(summary["steps"] >= 1, "no step recorded before the interrupt")
+
+
 CASES = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}
 
 
