@@ -16,7 +16,8 @@ endfunction()
 
 foreach(case help version usage same_agents explicit_agents missing_scenario unwritable_json
         broken_scenario partition_png evaluate_explicit partition_density
-        broken_density_cost missing_raster run_outputs run_threads run_no_overwrite run_interrupt)
+        broken_density_cost missing_raster run_outputs run_threads run_no_overwrite run_interrupt
+        broken_values)
   hovcov_cli_test(${case} ${case})
 endforeach()
 
@@ -26,6 +27,7 @@ foreach(scenario ${hovcov_cli_scenarios})
   get_filename_component(stem ${scenario} NAME_WE)
   hovcov_cli_test(partition_file.${stem} partition_file ${file})
   hovcov_cli_test(partition_stdout.${stem} partition_stdout ${file})
+  hovcov_cli_test(run.${stem} run_scenario ${file})
   hovcov_cli_test(evaluate_file.${stem} evaluate_file ${file})
   hovcov_cli_test(evaluate_stdout.${stem} evaluate_stdout ${file})
 endforeach()

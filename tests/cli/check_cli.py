@@ -835,6 +835,55 @@ def case_run_interrupt(cli, a):
     check(summary["steps"] >= 1, "no step recorded before the interrupt")
 
 
+RANGE_HEAD = "region: {polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]}\nagents: {random: {count: 10, seed: 1}}\n"
+
+
+def case_broken_values(cli, a):
+    """Values out of range and wrong types: exit 2 at the value's line:column, naming the key."""
+    cases = [
+        ("dt_zero.yaml", "order: 2\nintegrator: {dt: 0}\n", 4, 18, "integrator.dt: must be a positive number"),
+        ("t_end_negative.yaml", "order: 2\nintegrator: {t_end: -1}\n", 4, 21, "integrator.t_end: must be a positive"),
+        ("method.yaml", "order: 2\nintegrator: {method: midpoint}\n", 4, 22, "integrator.method: unknown value 'midpoint'"),
+        ("order_type.yaml", "order: two\n", 3, 8, "order: must be an integer"),
+        ("order_zero.yaml", "order: 0\n", 3, 8, "order: must be an integer in 1..9 (got 0)"),
+        ("controller_type.yaml", "order: 2\ncontroller: {type: lloyd}\n", 4, 20, "controller.type: unknown value 'lloyd'"),
+        ("radius.yaml", "order: 2\ncontroller: {separation: {radius: -0.1}}\n", 4, 35,
+         "controller.separation.radius: must be a positive number"),
+        ("every.yaml", "order: 2\noutput: {every: 0}\n", 4, 17, "output.every: must be an integer >= 1"),
+        ("gain.yaml", "order: 2\ncontroller: {gain: -1}\n", 4, 20, "controller.gain: must be a positive number"),
+        ("max_speed.yaml", "order: 2\ncontroller: {max_speed: 0}\n", 4, 25, "controller.max_speed: must be a positive"),
+        ("png.yaml", "order: 2\noutput: {png: maybe}\n", 4, 15, "output.png: must be true or false"),
+        ("tolerance.yaml", "order: 2\nintegrator: {tolerance: -1}\n", 4, 25, "integrator.tolerance: must be a positive"),
+        ("density_type.yaml", "order: 2\ndensity: {type: fancy}\n", 4, 17, "density.type: unknown value 'fancy'"),
+        ("cost_type.yaml", "order: 2\ncost: {type: cubic}\n", 4, 14, "cost.type: unknown value 'cubic'"),
+    ]
+    for name, body, line, col, fragment in cases:
+        path = broken(cli, name, RANGE_HEAD + body)
+        pattern = re.compile("^hovcov-sim: error: " + re.escape(path) + f":{line}:{col}: " + re.escape(fragment))
+        for cmd in ("partition", "evaluate", "run"):
+            cli.expect(2, cmd, path, stderr=pattern)
+        check(not os.path.exists(os.path.join(cli.work, "out")), f"{name}: a refused run created its output")
+
+
+def case_run_scenario(cli, a):
+    """Each data scenario runs as shipped, shortened to two steps."""
+    text = open(os.path.join(a.data, a.arg)).read()
+    dt = re.search(r"^\s*dt:\s*([0-9.eE+-]+)", text, re.M)
+    step = float(dt.group(1)) if dt else 0.05
+    text = re.sub(r"^(\s*)t_end:\s*[0-9.eE+-]+", lambda m: f"{m.group(1)}t_end: {2 * step!r}", text, flags=re.M)
+    text = re.sub(r"^(\s*)dir:.*$", lambda m: f"{m.group(1)}dir: out", text, flags=re.M)
+    text = re.sub(r"^(\s*)png:.*$", lambda m: f"{m.group(1)}png: false", text, flags=re.M)
+    # Rasters are named relative to the scenario file: make them absolute for the copy.
+    text = re.sub(r"^(\s*)file:\s*(\S+)",
+                  lambda m: f"{m.group(1)}file: {os.path.abspath(os.path.join(a.data, m.group(2)))}", text, flags=re.M)
+    path = write_file(cli, a.arg, text)
+    cli.expect(0, "run", path, "--quiet", "--out", os.path.join(cli.work, "out"))
+    header, cost = read_csv(os.path.join(cli.work, "out", "cost.csv"))
+    check(len(cost) >= 2 and all(math.isfinite(float(r[1])) for r in cost), "cost.csv rows")
+    with open(os.path.join(cli.work, "out", "summary.json")) as f:
+        check(json.load(f)["interrupted"] is False, "summary")
+
+
 CASES = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}
 
 
