@@ -14,6 +14,8 @@
 #include <system_error>
 #include <vector>
 
+#include <unistd.h>
+
 #include "commands.hpp"
 #include "hovcov/config.hpp"
 #include "hovcov/control/simulation.hpp"
@@ -134,7 +136,8 @@ int run_run(const RunOptions& options) {
   std::vector<io::CellMass> initial_masses, final_masses;
   int frame = 0;
   const bool uniform = density->is_uniform();
-  const double report_every = integrator.t_end / 10.0;
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+  const double report_every = integrator.t_end / (terminal ? 100.0 : 10.0);
   double next_report = report_every;
 
   // A step is written when it is a multiple of `every`, and always the last one (written on
@@ -183,8 +186,17 @@ int run_run(const RunOptions& options) {
       final_masses = cell_masses(*s.evaluation);
     }
     if (!options.quiet && s.t >= next_report) {
-      std::cerr << "hovcov-sim: t = " << s.t << "  H = " << s.H << "  max speed = " << s.max_speed
-                << std::endl;
+      if (terminal) {
+        // A bar redrawn in place on a terminal; plain lines when stderr is a file or pipe.
+        const double done = integrator.t_end > 0 ? std::min(1.0, s.t / integrator.t_end) : 1.0;
+        const int filled = static_cast<int>(done * 30.0);
+        std::cerr << "\rhovcov-sim: [" << std::string(filled, '#') << std::string(30 - filled, '.') << "] "
+                  << static_cast<int>(done * 100.0) << "%  t = " << s.t << "  H = " << s.H << "   "
+                  << std::flush;
+      } else {
+        std::cerr << "hovcov-sim: t = " << s.t << "  H = " << s.H << "  max speed = " << s.max_speed
+                  << std::endl;
+      }
       while (next_report <= s.t) next_report += report_every;
     }
     return !g_stop.load();
@@ -235,6 +247,7 @@ int run_run(const RunOptions& options) {
   summary += std::string("  \"version\": ") + json_string(config::version) + "\n}\n";
   io::write_output((dir / "summary.json").string(), summary);
   if (!options.quiet) {
+    if (terminal) std::cerr << "\n";
     std::cerr << "hovcov-sim: " << result.steps << " steps, t = " << result.t_final
               << ", H " << result.H_initial << " -> " << result.H_final
               << (result.converged ? " (converged)" : "") << ", " << wall << " s, wrote " << d

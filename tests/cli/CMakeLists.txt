@@ -17,7 +17,7 @@ endfunction()
 foreach(case help version usage same_agents explicit_agents missing_scenario unwritable_json
         broken_scenario partition_png evaluate_explicit partition_density
         broken_density_cost missing_raster run_outputs run_threads run_no_overwrite run_interrupt
-        broken_values)
+        broken_values run_progress)
   hovcov_cli_test(${case} ${case})
 endforeach()
 

@@ -884,6 +884,37 @@ def case_run_scenario(cli, a):
         check(json.load(f)["interrupted"] is False, "summary")
 
 
+def case_run_progress(cli, a):
+    """Progress goes to stderr: a bar redrawn in place on a terminal, plain lines otherwise,
+    nothing with --quiet, and never anything on stdout."""
+    import pty
+    scenario = write_file(cli, "run.yaml", RUN_SCENARIO % (1.0, "false"))
+    code, out, err = cli.run("run", scenario, "--out", os.path.join(cli.work, "plain"))
+    check(code == 0 and out == "", f"plain run: exit {code}, stdout {out!r}")
+    check("\r" not in err and err.count("\n") >= 3 and "t = " in err, f"plain progress: {err!r}")
+    code, out, err = cli.run("run", scenario, "--quiet", "--out", os.path.join(cli.work, "quiet"))
+    check(code == 0 and out == "" and err == "", f"--quiet printed {out!r} {err!r}")
+    # On a terminal (a pseudo-terminal as stderr).
+    master, slave = pty.openpty()
+    proc = subprocess.Popen([cli.exe, "run", scenario, "--out", os.path.join(cli.work, "tty")],
+                            cwd=cli.work, stdout=subprocess.PIPE, stderr=slave)
+    os.close(slave)
+    chunks = []
+    while True:
+        try:
+            data = os.read(master, 4096)
+        except OSError:
+            break
+        if not data:
+            break
+        chunks.append(data)
+    proc.wait(timeout=120)
+    os.close(master)
+    tty = b"".join(chunks).decode(errors="replace")
+    check(proc.returncode == 0, f"terminal run: exit {proc.returncode}")
+    check("\r" in tty and "[#" in tty and "100%" in tty, f"no progress bar on a terminal: {tty[-300:]!r}")
+
+
 CASES = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}
 
 
