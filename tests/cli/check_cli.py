@@ -758,7 +758,7 @@ def read_csv(path):
     return rows[0], rows[1:]
 
 
-def check_run_dir(out, agents, expect_interrupted=False):
+def check_run_dir(out, agents, expect_interrupted=False, order=2, monotone=True, uniform=True):
     """trajectory.csv, cost.csv and summary.json parse with standard readers and agree."""
     header, traj = read_csv(os.path.join(out, "trajectory.csv"))
     check(header == ["t", "agent", "x", "y"], f"trajectory.csv header {header}")
@@ -774,13 +774,14 @@ def check_run_dir(out, agents, expect_interrupted=False):
     H = [float(r[1]) for r in cost]
     check(all(math.isfinite(h) for h in H), "non-finite H")
     for a, b in zip(H, H[1:]):
-        check(b <= a * (1 + 1e-12), f"H rose from {a} to {b}")
+        check(not monotone or b <= a + 1e-12 * abs(a), f"H rose from {a} to {b}")
     check(summary["interrupted"] is expect_interrupted, f"interrupted = {summary['interrupted']}")
     check(close(summary["H_initial"], H[0]) and close(summary["H_final"], H[-1]), "summary H differs from cost.csv")
     check(close(summary["t_final"], float(cost[-1][0])), "summary t_final differs from cost.csv")
     for name in ("partition_initial.json", "partition_final.json"):
         with open(os.path.join(out, name)) as f:
-            check_partition(json.load(f), expect_order=2, expect_region_area=1.0, samples=50)
+            check_partition(json.load(f), expect_order=order, expect_region_area=1.0, samples=50,
+                            uniform=uniform)
     return summary
 
 
@@ -799,13 +800,16 @@ def case_run_outputs(cli, a):
 
 def case_run_threads(cli, a):
     scenario = write_file(cli, "run.yaml", RUN_SCENARIO % (1.0, "false"))
+    scenario = write_file(cli, "run.yaml", RUN_SCENARIO % (1.0, "true"))
+    names = ("trajectory.csv", "cost.csv", "partition_initial.json", "partition_final.json",
+             "partition_initial.png", "trajectories.png", "partition_final.png", "cost.png")
     outputs = []
     for threads in ("1", "2"):
         out = os.path.join(cli.work, "out" + threads)
         cli.expect(0, "run", scenario, "--quiet", "--threads", threads, "--out", out)
-        with open(os.path.join(out, "trajectory.csv"), "rb") as f1, open(os.path.join(out, "cost.csv"), "rb") as f2:
-            outputs.append((f1.read(), f2.read()))
-    check(outputs[0] == outputs[1], "--threads 1 and 2 wrote different trajectory.csv or cost.csv")
+        outputs.append([open(os.path.join(out, n), "rb").read() for n in names])
+    for n, one, two in zip(names, *outputs):
+        check(one == two, f"--threads 1 and 2 wrote different {n}")
 
 
 def case_run_no_overwrite(cli, a):
@@ -878,10 +882,13 @@ def case_run_scenario(cli, a):
                   lambda m: f"{m.group(1)}file: {os.path.abspath(os.path.join(a.data, m.group(2)))}", text, flags=re.M)
     path = write_file(cli, a.arg, text)
     cli.expect(0, "run", path, "--quiet", "--out", os.path.join(cli.work, "out"))
-    header, cost = read_csv(os.path.join(cli.work, "out", "cost.csv"))
-    check(len(cost) >= 2 and all(math.isfinite(float(r[1])) for r in cost), "cost.csv rows")
-    with open(os.path.join(cli.work, "out", "summary.json")) as f:
-        check(json.load(f)["interrupted"] is False, "summary")
+    # trajectory.csv, cost.csv, summary.json and the partitions read back with csv and json.
+    uniform = scenario_density(os.path.join(a.data, a.arg)) == "uniform"
+    monotone = "separation" not in text  # the repulsion is not part of H
+    summary = check_run_dir(os.path.join(cli.work, "out"), len(json.loads(
+        cli.expect(0, "partition", path, "--json", "-")[0])["sites"]), order=scenario_order(path),
+        monotone=monotone, uniform=uniform)
+    check(summary["steps"] == 2, f"steps = {summary['steps']}, expected 2")
 
 
 def case_run_progress(cli, a):
