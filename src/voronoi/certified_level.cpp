@@ -451,7 +451,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
         do poly.push_back(circumcenter((*weights)(fc->vertex(0)->info()), (*weights)(fc->vertex(1)->info()),
                                        (*weights)(fc->vertex(2)->info())));
         while (++fc != done);
-        finish_final_cell(out, c, poly, j, scale, *weights);
+        finish_final_cell(out, c, poly, j, scale);
       }
       continue;
     }
@@ -497,7 +497,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       for (int u : tv.tags)
         if (u >= 0) out.touching.emplace_back(std::min(c, u), std::max(c, u));
     }
-    finish_final_cell(out, c, poly, j, scale, *weights);
+    finish_final_cell(out, c, poly, j, scale);
   }
   for (auto& nb : neighbors) std::sort(nb.begin(), nb.end());
   out.empty_circle_neighbors = std::move(neighbors);

@@ -125,8 +125,7 @@ Points round_polygon(const std::vector<EPoint>& poly, int j, double scale) {
   return out;
 }
 
-void finish_final_cell(LevelCells& out, int c, const std::vector<EPoint>& exact, int j, double scale,
-                       ExactWeights&) {
+void finish_final_cell(LevelCells& out, int c, const std::vector<EPoint>& exact, int j, double scale) {
   Points poly = round_polygon(exact, j, scale);
   poly.erase(std::unique(poly.begin(), poly.end()), poly.end());
   while (poly.size() > 1 && poly.back() == poly.front()) poly.pop_back();

@@ -60,8 +60,7 @@ Points round_polygon(const std::vector<EPoint>& poly, int j, double scale);
 // Stores candidate c's final polygon (rounded, consecutive duplicates merged) into `out`, and
 // its exact area and centroid when the rounded polygon cannot give them to about 1e-3 relative
 // (cells within ~1e3 rounding units of degenerate).
-void finish_final_cell(LevelCells& out, int c, const std::vector<EPoint>& exact, int j, double scale,
-                       ExactWeights& w);
+void finish_final_cell(LevelCells& out, int c, const std::vector<EPoint>& exact, int j, double scale);
 
 // The region's largest |coordinate|.
 double region_scale(const Points& region);

@@ -192,7 +192,7 @@ LevelCells exact_level(const LevelInput& in) {
   }
   if (in.final_level) {
     for (int c = 0; c < m; ++c)
-      if (out.has_cell[c]) finish_final_cell(out, c, exact_polygon[c], j, scale, weights);
+      if (out.has_cell[c]) finish_final_cell(out, c, exact_polygon[c], j, scale);
     out.touching = touching_pairs(weights, out.has_cell, exact_polygon, out.polygon, scale);
   }
   out.empty_circle_neighbors = std::move(neighbors);
