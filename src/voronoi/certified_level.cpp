@@ -151,8 +151,12 @@ std::optional<std::vector<IVertex>> interval_clip(const LevelInput& in, const st
   empty = false;
   const IWeighted& wc = exact[c];
   const int nq = static_cast<int>(qx.size());
-  std::vector<ILine> q_edge(nq);
-  std::vector<IVertex> poly, next;
+  // Scratch reused across the calls of a thread: this runs once per boundary cell.
+  thread_local std::vector<ILine> q_edge, axis_of;
+  thread_local std::vector<IVertex> poly, next;
+  thread_local std::vector<int> side;
+  q_edge.resize(nq);
+  poly.clear();
   for (int i = 0; i < nq; ++i) {
     const int i1 = (i + 1) % nq;
     const I ax = qx[i] - wc.x, ay = qy[i] - wc.y;
@@ -160,7 +164,7 @@ std::optional<std::vector<IVertex>> interval_clip(const LevelInput& in, const st
     q_edge[i] = {nx, ny, nx * ax + ny * ay};
     poly.push_back({ax, ay, {-1 - ((i + nq - 1) % nq), -1 - i}});
   }
-  std::vector<ILine> axis_of(neighbors.size());
+  axis_of.resize(neighbors.size());
   auto line_of_tag = [&](int t, std::size_t& slot) -> const ILine* {
     if (t < 0) return &q_edge[-1 - t];
     for (slot = 0; slot < neighbors.size(); ++slot)
@@ -174,7 +178,6 @@ std::optional<std::vector<IVertex>> interval_clip(const LevelInput& in, const st
     y = (a.nx * b.h - b.nx * a.h) / det;
     return true;
   };
-  std::vector<int> side;
   for (std::size_t slot_u = 0; slot_u < neighbors.size(); ++slot_u) {
     const int u = neighbors[slot_u];
     I ex, ey;
