@@ -59,22 +59,27 @@ Points to_pixels(const Points& world, const WorldFrame& frame) {
   return out;
 }
 
-// Sutherland-Hodgman: `poly` clipped to the convex ccw `region`.
+// Sutherland-Hodgman step: the part of convex `poly` where side(p) >= 0 (side affine).
+template <class Side>
+Points clip_half_plane(const Points& poly, const Side& side) {
+  Points next;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2& p = poly[i];
+    const Vec2& q = poly[(i + 1) % poly.size()];
+    const double sp = side(p), sq = side(q);
+    if (sp >= 0) next.push_back(p);
+    if ((sp >= 0) != (sq >= 0)) next.push_back(p + (q - p) * (sp / (sp - sq)));
+  }
+  return next;
+}
+
+// `poly` clipped to the convex ccw `region`.
 Points clip_to(const Points& poly, const Points& region) {
   Points out = poly;
   for (std::size_t e = 0; e < region.size() && !out.empty(); ++e) {
     const Vec2& a = region[e];
     const Vec2 d = region[(e + 1) % region.size()] - a;
-    auto side = [&](const Vec2& p) { return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()); };
-    Points next;
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      const Vec2& p = out[i];
-      const Vec2& q = out[(i + 1) % out.size()];
-      const double sp = side(p), sq = side(q);
-      if (sp >= 0) next.push_back(p);
-      if ((sp >= 0) != (sq >= 0)) next.push_back(p + (q - p) * (sp / (sp - sq)));
-    }
-    out = std::move(next);
+    out = clip_half_plane(out, [&](const Vec2& p) { return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()); });
   }
   return out;
 }
@@ -88,16 +93,7 @@ Points inset(const Points& poly, double d) {
     const double len = dir.norm();
     if (!(len > 0.0)) continue;
     const Vec2 n(-dir.y() / len, dir.x() / len);  // inward for ccw
-    auto side = [&](const Vec2& p) { return n.dot(p - a) - d; };
-    Points next;
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      const Vec2& p = out[i];
-      const Vec2& q = out[(i + 1) % out.size()];
-      const double sp = side(p), sq = side(q);
-      if (sp >= 0) next.push_back(p);
-      if ((sp >= 0) != (sq >= 0)) next.push_back(p + (q - p) * (sp / (sp - sq)));
-    }
-    out = std::move(next);
+    out = clip_half_plane(out, [&](const Vec2& p) { return n.dot(p - a) - d; });
   }
   return out;
 }

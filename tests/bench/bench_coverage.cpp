@@ -100,23 +100,9 @@ void BM_EvaluateThreads(benchmark::State& state) {
   run_evaluate(state, static_cast<int>(state.range(4)));
 }
 
-// BM_OrderK/n/k for the configurations here (the same function as bench_order_k.cpp's).
-void BM_OrderK_here(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0)), k = static_cast<int>(state.range(1));
-  const auto sites = uniform_sites(n);
-  std::size_t cells = 0;
-  for (auto _ : state) {
-    hovcov::OrderKDiagram d(sites, unit_square(), k);
-    cells = d.cells().size();
-    benchmark::DoNotOptimize(cells);
-  }
-  state.counters["cells"] = static_cast<double>(cells);
-}
-
 }  // namespace
 
-BENCHMARK(BM_OrderK_here)->Name("BM_OrderK")->Args({50, 2})->Args({1000, 2})->Args({10000, 2})
-    ->Unit(benchmark::kMillisecond);
+// BM_OrderK/50/2, /1000/2, /10000/2 of the same sites are registered in bench_order_k.cpp.
 BENCHMARK(BM_Evaluate)
     ->ArgsProduct({{50}, {2}, {0, 1, 2, 3, 4}, {0, 1, 2}})
     ->ArgsProduct({{1000}, {1, 2, 3}, {0, 3}, {0, 1}})

@@ -85,3 +85,5 @@ BENCHMARK(BM_OrderK)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BruteForceOrderK)->Args({20, 2})->Args({20, 3})->Args({60, 3})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OrderK)->Args({20, 2})->Args({20, 3})->Args({60, 3})->Unit(benchmark::kMillisecond);
+// The build that BM_Evaluate (bench_coverage.cpp) is compared with.
+BENCHMARK(BM_OrderK)->Args({50, 2})->Unit(benchmark::kMillisecond);
