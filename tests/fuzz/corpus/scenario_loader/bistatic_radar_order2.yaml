@@ -1,0 +1,28 @@
+# Bistatic radar (the paper, V.A): a point is watched by its two nearest agents (transmitter and
+# receiver); f = -P_D with SNR lambda = K / (d_1^2 d_2^2) and false-alarm probability pfa, so H is
+# minus the expected detected mass. With K = 1e-3 and pfa = 1e-4 (threshold -2 ln pfa = 18.4)
+# P_D falls from 1 next to the agents to 0.5 at d_1 d_2 ~ 0.0073 (about 0.085 from both) and to
+# pfa far away: over the unit square with 30 agents the detection probability varies visibly.
+region:
+  polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]
+order: 2
+agents:
+  random: {count: 30, seed: 5}
+density:
+  type: uniform
+cost:
+  type: bistatic_radar
+  K: 1.0e-3
+  pfa: 1.0e-4
+controller:
+  type: gradient
+  gain: 1.0
+integrator:
+  method: rk4
+  dt: 0.05
+  t_end: 30
+output:
+  dir: out/bistatic_radar_order2
+  every: 1
+  png: true
+  frames: false
