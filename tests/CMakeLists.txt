@@ -33,6 +33,9 @@ if(HOVCOV_BUILD_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt AND HOVCOV_BUILD_APPS)
     add_subdirectory(cli)
   endif()
+  if(HOVCOV_INSTALL AND HOVCOV_BUILD_APPS)
+    add_subdirectory(package)  # find_package(hovcov) against a temporary install
+  endif()
 endif()
 
 if(HOVCOV_BUILD_BENCH)
