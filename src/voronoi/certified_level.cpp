@@ -22,6 +22,7 @@
 #include <numeric>
 
 #include "epeck_power.hpp"
+#include "filtered_power_traits.hpp"
 #include "insert_in_hilbert_order.hpp"
 #include "hovcov/config.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
@@ -29,10 +30,10 @@
 namespace hovcov::detail {
 namespace {
 
-using Epick = CGAL::Epick;
-using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, Epick, CGAL::Regular_triangulation_vertex_base_2<Epick>>;
-using Fb = CGAL::Triangulation_face_base_with_info_2<int, Epick, CGAL::Regular_triangulation_face_base_2<Epick>>;
-using RT = CGAL::Regular_triangulation_2<Epick, CGAL::Triangulation_data_structure_2<Vb, Fb>>;
+using Traits = FilteredPowerTraits;  // Epick with a statically filtered power test
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, Traits, CGAL::Regular_triangulation_vertex_base_2<Traits>>;
+using Fb = CGAL::Triangulation_face_base_with_info_2<int, Traits, CGAL::Regular_triangulation_face_base_2<Traits>>;
+using RT = CGAL::Regular_triangulation_2<Traits, CGAL::Triangulation_data_structure_2<Vb, Fb>>;
 
 // Interval arithmetic without per-operation rounding-mode switches: callers hold a
 // CGAL::Protect_FPU_rounding<true> guard.
