@@ -1,7 +1,8 @@
 // hovcov-sim: parses the command line, runs one subcommand, and turns every failure into one
 // line on stderr and an exit status (INTERFACES.md): 0 ok, 2 bad usage or scenario, 3 input/output
-// failure, 1 anything else. Nothing escapes main, and SIGPIPE is ignored so that a closed stdout
-// is an I/O error (3) instead of a signal.
+// failure, 1 anything else. Nothing escapes main, and SIGPIPE and SIGXFSZ are ignored so that a
+// closed stdout or a file-size limit (ulimit -f) is an I/O error (3: EPIPE, EFBIG) instead of a
+// signal that kills the process with a file half written.
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -86,6 +87,7 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     const int status = run(argc, argv);
     if (status == exit_ok && std::fflush(stdout) != 0) return report("<stdout>: cannot write", exit_io);

@@ -11,13 +11,13 @@ set(hovcov_cli_args
 
 function(hovcov_cli_test name)
   add_test(NAME cli.${name} COMMAND Python3::Interpreter ${hovcov_cli_check} ${hovcov_cli_args} ${ARGN})
-  set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 300)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
 endfunction()
 
 foreach(case help version usage same_agents explicit_agents missing_scenario unwritable_json
         broken_scenario partition_png evaluate_explicit partition_density
         broken_density_cost missing_raster run_outputs run_threads run_no_overwrite run_interrupt
-        broken_values run_progress)
+        broken_values run_progress unwritable_out file_size_limit full_disk)
   hovcov_cli_test(${case} ${case})
 endforeach()
 

@@ -922,6 +922,109 @@ def case_run_progress(cli, a):
     check("\r" in tty and "[#" in tty and "100%" in tty, f"no progress bar on a terminal: {tty[-300:]!r}")
 
 
+# ---- output failures (issue 7): exit 3 and no partial file ---------------------------------------
+
+SKIP = 77  # ctest SKIP_RETURN_CODE: the case cannot run here (reported as skipped, not passed)
+
+
+class Skip(Exception):
+    pass
+
+
+def check_no_partial_files(out):
+    """Every file left in `out` is complete (parses whole); no temporary file is left."""
+    if not os.path.isdir(out):
+        return []
+    names = sorted(os.listdir(out))
+    check(not [n for n in names if n.startswith(".") or ".tmp" in n], f"temporary files left: {names}")
+    for n in names:
+        path = os.path.join(out, n)
+        data = open(path, "rb").read()
+        if n.endswith(".json"):
+            json.loads(data)
+        elif n.endswith(".csv"):
+            check(data.endswith(b"\n"), f"{n} ends mid-line")
+            read_csv(path)
+        elif n.endswith(".png"):
+            check(data.startswith(b"\x89PNG") and data.endswith(b"IEND\xaeB`\x82"), f"{n} is cut short")
+    return names
+
+
+BIG_PARTITION = ("region:\n  polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]\norder: 2\n"
+                 "agents:\n  random: {count: 2000, seed: 5}\n")
+
+
+def case_unwritable_out(cli, a):
+    """run --out under a path that cannot hold a directory: exit 3, nothing created."""
+    scenario = write_file(cli, "run.yaml", RUN_SCENARIO % (0.2, "false"))
+    blocker = write_file(cli, "a_file", "not a directory\n")
+    out = os.path.join(blocker, "out")
+    cli.expect(3, "run", scenario, "--quiet", "--out", out, stderr="cannot create the output directory")
+    check(open(blocker).read() == "not a directory\n", "the blocking file was changed")
+    if os.geteuid() != 0:  # root writes anywhere: the permission case needs an ordinary user
+        locked = os.path.join(cli.work, "locked")
+        os.makedirs(locked)
+        os.chmod(locked, 0o500)
+        cli.expect(3, "run", scenario, "--quiet", "--out", os.path.join(locked, "out"))
+        cli.expect(3, "partition", scenario, "--json", os.path.join(locked, "p.json"))
+        check(os.listdir(locked) == [], f"files left in the locked directory: {os.listdir(locked)}")
+        os.chmod(locked, 0o700)
+
+
+def limited(limit_bytes):
+    """A preexec_fn that caps the size of any file the child writes (RLIMIT_FSIZE, ulimit -f)."""
+    import resource
+
+    def set_limit():
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit_bytes, limit_bytes))
+    return set_limit
+
+
+def case_file_size_limit(cli, a):
+    """Files larger than RLIMIT_FSIZE: EFBIG must become exit 3 (not death by SIGXFSZ), no partial file."""
+    scenario = write_file(cli, "big.yaml", BIG_PARTITION)
+    target = os.path.join(cli.work, "p.json")
+    proc = subprocess.run([cli.exe, "partition", scenario, "--json", target], cwd=cli.work,
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=300,
+                          preexec_fn=limited(16384))
+    err = proc.stderr.decode()
+    check(proc.returncode == 3, f"exit status {proc.returncode} (negative: killed by signal), stderr: {err}")
+    check(ERROR_LINE.match(err) and "File too large" in err, f"stderr: {err!r}")
+    check(not os.path.exists(target), "a partial partition file was left")
+    check(sorted(os.listdir(cli.work)) == ["big.yaml"], f"files left: {os.listdir(cli.work)}")
+    # run: the CSVs and PNGs outgrow the limit part way through the outputs.
+    run_scenario = write_file(cli, "run.yaml", RUN_SCENARIO % (1.0, "true"))
+    out = os.path.join(cli.work, "out")
+    proc = subprocess.run([cli.exe, "run", run_scenario, "--quiet", "--out", out], cwd=cli.work,
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=300,
+                          preexec_fn=limited(20000))
+    err = proc.stderr.decode()
+    check(proc.returncode == 3, f"run: exit status {proc.returncode}, stderr: {err}")
+    names = check_no_partial_files(out)
+    check("summary.json" not in names, "summary.json written for a failed run")
+
+
+def case_full_disk(cli, a):
+    """A full file system (a 64 KiB tmpfs): ENOSPC gives exit 3 and no partial file."""
+    mnt = os.path.join(cli.work, "tiny")
+    os.makedirs(mnt)
+    if os.geteuid() != 0 or subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", mnt],
+                                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode != 0:
+        raise Skip("cannot mount a tmpfs here (needs root and mount permission)")
+    try:
+        scenario = write_file(cli, "big.yaml", BIG_PARTITION)
+        target = os.path.join(mnt, "p.json")
+        cli.expect(3, "partition", scenario, "--json", target, stderr="No space left on device")
+        check(os.listdir(mnt) == [], f"files left on the full disk: {os.listdir(mnt)}")
+        run_scenario = write_file(cli, "run.yaml", RUN_SCENARIO % (1.0, "true"))
+        out = os.path.join(mnt, "out")
+        cli.expect(3, "run", run_scenario, "--quiet", "--out", out, stderr="No space left on device")
+        names = check_no_partial_files(out)
+        check("summary.json" not in names, "summary.json written for a failed run")
+    finally:
+        subprocess.run(["umount", mnt])
+
+
 CASES = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}
 
 
@@ -942,6 +1045,10 @@ def main():
     except Failure as e:
         print(f"FAIL {a.case} {a.arg or ''}: {e}", file=sys.stderr)
         return 1
+    except Skip as e:
+        print(f"SKIP {a.case}: {e}", file=sys.stderr)
+        shutil.rmtree(work, ignore_errors=True)
+        return SKIP
     shutil.rmtree(work, ignore_errors=True)
     print(f"ok {a.case} {a.arg or ''}")
     return 0
