@@ -16,7 +16,7 @@ if(HOVCOV_BUILD_TESTS)
       if(sources)
         add_executable(unit_${module} ${sources})
         target_link_libraries(unit_${module} PRIVATE hovcov_core hovcov_test_support
-          GTest::gtest GTest::gtest_main CGAL::CGAL TBB::tbb hovcov_warnings)
+          GTest::gtest GTest::gtest_main CGAL::CGAL TBB::tbb PNG::PNG hovcov_warnings)
         if(TARGET hovcov_io)
           target_link_libraries(unit_${module} PRIVATE hovcov_io)
         endif()
