@@ -97,7 +97,7 @@ TEST(SumSq, ValueAndClosedFormHook) {
 TEST(PNorm, SpecialPoints) {
   EXPECT_THROW(PNormCost(0.5), InvalidInput);
   EXPECT_THROW(PNormCost(std::nan("")), InvalidInput);
-  EXPECT_THROW(PNormCost(std::numeric_limits<double>::infinity()), InvalidInput);
+  EXPECT_THROW(PNormCost{std::numeric_limits<double>::infinity()}, InvalidInput);  // braces: not a declaration
   // p = 2 is the Euclidean norm; p = 1 the sum.
   EXPECT_DOUBLE_EQ(PNormCost(2).value(std::vector<double>{3, 4}), 5.0);
   EXPECT_DOUBLE_EQ(PNormCost(1).value(std::vector<double>{3, 4, 1}), 8.0);
