@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "control_test_helpers.hpp"
@@ -123,7 +124,7 @@ TEST(MinSeparation, MatchesAllPairs) {
   for (int n : {2, 3, 10, 500}) {
     Points p(n);
     for (auto& q : p) q = Vec2(U(rng), U(rng) * 0.01);  // also a very flat cloud
-    double ref = INFINITY;
+    double ref = std::numeric_limits<double>::infinity();
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j) ref = std::min(ref, (p[i] - p[j]).norm());
     EXPECT_EQ(control::min_separation(p), ref) << n;

@@ -107,7 +107,7 @@ TEST(BistaticRadar, MonotoneInDistance) {
 TEST(BistaticRadar, BadParametersThrow) {
   EXPECT_THROW(BistaticRadarCost(0.0, 1e-3), InvalidInput);
   EXPECT_THROW(BistaticRadarCost(-1.0, 1e-3), InvalidInput);
-  EXPECT_THROW(BistaticRadarCost(INFINITY, 1e-3), InvalidInput);
+  EXPECT_THROW(BistaticRadarCost(std::numeric_limits<double>::infinity(), 1e-3), InvalidInput);
   EXPECT_THROW(BistaticRadarCost(1.0, 0.0), InvalidInput);
   EXPECT_THROW(BistaticRadarCost(1.0, 1.0), InvalidInput);
   EXPECT_THROW(BistaticRadarCost(1.0, std::nan("")), InvalidInput);
