@@ -10,6 +10,8 @@ endif()
 option(HOVCOV_BUILD_TESTS "Build the tests" ${HOVCOV_TOP_LEVEL})
 option(HOVCOV_BUILD_APPS "Build hovcov-sim" ${HOVCOV_TOP_LEVEL})
 option(HOVCOV_BUILD_BENCH "Build hovcov-bench" ${HOVCOV_TOP_LEVEL})
+option(HOVCOV_BUILD_EXAMPLES "Build apps/examples (run as tests)" ${HOVCOV_TOP_LEVEL})
+option(HOVCOV_INSTALL "Generate the install rules and the hovcov package config" ${HOVCOV_TOP_LEVEL})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -20,14 +22,29 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(HovcovCompilerSettings)
 include(HovcovDependencies)
 
+# Installed programs and libraries find hovcov's shared libraries next to them, wherever the
+# prefix is moved (the build tree uses CMake's absolute build RPATH).
+file(RELATIVE_PATH hovcov_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${hovcov_bin_to_lib}")
+
+# Before any add_test (apps/examples registers its examples as tests).
+if(HOVCOV_BUILD_TESTS OR HOVCOV_BUILD_BENCH OR HOVCOV_BUILD_EXAMPLES)
+  enable_testing()
+endif()
+
 add_subdirectory(src)
-if(HOVCOV_BUILD_APPS)
+if(HOVCOV_BUILD_APPS OR HOVCOV_BUILD_EXAMPLES)
   add_subdirectory(apps)
 endif()
 if(HOVCOV_BUILD_TESTS OR HOVCOV_BUILD_BENCH)
-  enable_testing()
   add_subdirectory(tests)
+endif()
+add_subdirectory(docs)
+
+if(HOVCOV_INSTALL)
+  include(HovcovInstall)
 endif()

@@ -40,6 +40,12 @@ foreach(h ${headers})
 endforeach()
 add_library(each_header_alone OBJECT ${header_sources})
 target_link_libraries(each_header_alone PRIVATE hovcov::core)
+# Eigen and the standard library parsed once: what matters here is that every hovcov header the
+# installed ones include is installed too (run_consumer.cmake has checked that nothing else is
+# included).
+target_precompile_headers(each_header_alone PRIVATE <Eigen/Core> <unsupported/Eigen/AutoDiff>
+  <algorithm> <array> <cmath> <cstdint> <filesystem> <functional> <memory> <optional>
+  <span> <string> <string_view> <vector>)
 
 add_executable(core_only core_only.cpp)
 target_link_libraries(core_only PRIVATE hovcov::core)

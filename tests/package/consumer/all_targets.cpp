@@ -3,6 +3,7 @@
 // Exit status 1 if a check fails.
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,7 +17,7 @@
 #include <hovcov/render/figures.hpp>
 #include <hovcov/render/image.hpp>
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   using namespace hovcov;
   if (argc != 2) {
     std::fprintf(stderr, "usage: all_targets OUT_DIR\n");
@@ -25,9 +26,14 @@ int main(int argc, char** argv) {
   const std::filesystem::path out = argv[1];
   std::filesystem::create_directories(out);
   bool ok = true;
+  const auto check = [&ok](bool passed, const char* what) {
+    if (!passed) std::fprintf(stderr, "all_targets: check failed: %s\n", what);
+    ok = ok && passed;
+  };
 
   const io::Scenario s = io::parse_scenario(
-      "region: [[0, 0], [1, 0], [1, 1], [0, 1]]\n"
+      "region:\n"
+      "  polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]\n"
       "order: 2\n"
       "agents:\n"
       "  random: {count: 9, seed: 3}\n",
@@ -37,13 +43,13 @@ int main(int argc, char** argv) {
       coverage::evaluate(diagram, *io::make_density(s), *io::make_cost(s));
   double mass = 0.0;
   for (double m : e.mass_W) mass += m;
-  ok = ok && std::abs(mass - 2.0) < 1e-12;  // sum of M_W = k |Q| for phi = 1
+  check(std::abs(mass - 2.0) < 1e-12, "sum of M_W = k |Q| for phi = 1");
 
   io::write_output((out / "partition.json").string(), io::partition_json(diagram));
   std::ifstream json(out / "partition.json");
   std::stringstream text;
   text << json.rdbuf();
-  ok = ok && text.str().find("\"order\"") != std::string::npos;
+  check(text.str().find("\"order\": 2") != std::string::npos, "partition.json has the order");
 
   render::FigureStyle style;
   style.width = style.height = 128;
@@ -53,16 +59,28 @@ int main(int argc, char** argv) {
   std::stringstream bytes;
   bytes << png.rdbuf();
   const render::Image back = render::decode_png(bytes.str());
-  ok = ok && back.width() == 128 && back.height() == 128 && back.pixels() == image.pixels();
+  check(back.width() == 128 && back.height() == 128 && back.pixels() == image.pixels(),
+        "partition.png decodes to the rendered pixels");
 
   // A bad scenario is reported with its place.
   try {
-    io::parse_scenario("region: [[0, 0], [1, 0], [1, 1]]\norder: x\n", "bad.yaml");
-    ok = false;
+    io::parse_scenario(
+        "region: {polygon: [[0, 0], [1, 0], [1, 1]]}\norder: x\nagents: {random: {count: 5, seed: 1}}\n",
+        "bad.yaml");
+    check(false, "a bad scenario throws");
   } catch (const io::ScenarioError& error) {
-    ok = ok && std::string(error.what()).rfind("bad.yaml:2:", 0) == 0;
+    check(std::string(error.what()).rfind("bad.yaml:2:", 0) == 0, error.what());
   }
   std::printf("all_targets: %zu cells, sum M_W = %.12f, %s\n", diagram.cells().size(), mass,
               ok ? "ok" : "FAILED");
   return ok ? 0 : 1;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "all_targets: %s\n", e.what());
+    return 1;
+  }
 }
