@@ -1,6 +1,9 @@
 #pragma once
 /// @file
-/// Tolerances and limits in one place (no magic numbers in the algorithms).
+/// Tolerances and limits in one place (no magic numbers in the algorithms). Modules with
+/// their own constants add them to the same `hovcov::config` namespace in their headers
+/// (coverage_config.hpp, quadrature_config.hpp, ...). Compile-time constants: no exceptions,
+/// safe from any thread.
 #include <cstddef>
 
 namespace hovcov::config {

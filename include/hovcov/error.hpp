@@ -5,7 +5,7 @@
 /// Every public function that validates its arguments throws `hovcov::InvalidInput` with a
 /// message that names the offending argument and value, e.g.
 /// "order k = 7 is out of range 1..4 for 5 sites". Nothing in the library asserts or aborts on
-/// user input.
+/// user input. Thread-safety: an ordinary exception value.
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +15,7 @@ namespace hovcov {
 /// not convex, NaN coordinates, ...). `what()` names the offending value.
 class InvalidInput : public std::invalid_argument {
  public:
+  /// @param[in] message  the whole `what()` text, naming the offending value
   explicit InvalidInput(const std::string& message) : std::invalid_argument(message) {}
 };
 

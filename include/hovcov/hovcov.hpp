@@ -1,9 +1,12 @@
 #pragma once
 /// @file
 /// Umbrella header of hovcov::core: every public header of the library's modules (geometry,
-/// voronoi, density, cost, quadrature, coverage). `hovcov::io` (scenario files, JSON/CSV) and
-/// `hovcov::render` are separate targets with their own headers under hovcov/io/ and
-/// hovcov/render/, so that a user of the core needs none of their dependencies.
+/// voronoi, density, cost, quadrature, coverage, control). Link `hovcov::core`.
+///
+/// `hovcov::io` (scenario files, JSON) and `hovcov::render` (PNG figures) are separate targets
+/// with their own headers under hovcov/io/ and hovcov/render/, not included here, so that a
+/// user of the core needs none of their dependencies. The public headers include only the
+/// standard library, Eigen and each other; CGAL, Boost and oneTBB stay inside the library.
 #include "hovcov/config.hpp"
 #include "hovcov/error.hpp"
 
@@ -38,3 +41,7 @@
 
 #include "hovcov/coverage/coverage_config.hpp"
 #include "hovcov/coverage/evaluate.hpp"
+
+#include "hovcov/control/controller.hpp"
+#include "hovcov/control/decentralised.hpp"
+#include "hovcov/control/simulation.hpp"

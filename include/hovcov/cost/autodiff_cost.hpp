@@ -7,10 +7,12 @@
 /// library calls it with S = double for values and with S = `hovcov::AutoDiffScalar`
 /// (`Eigen::AutoDiffScalar<Eigen::VectorXd>`, forward mode, unsupported/Eigen/AutoDiff) for
 /// df/dd_t, so write it once generically, e.g.
+/// @code
 ///   auto f = []<class S>(const Eigen::Matrix<S, Eigen::Dynamic, 1>& d) -> S {
 ///     return d.maxCoeff() + 0.1 * d.sum();
 ///   };
 ///   AutoDiffCost cost("max_plus_sum", f);
+/// @endcode
 /// The return type must be spelled S (not `auto`): an AutoDiff expression such as
 /// `0.5 * d.squaredNorm()` refers to temporaries of the callable's body and would dangle once
 /// it returns. The concept `ScalarGenericCost` rejects such callables at compile time.
@@ -18,6 +20,7 @@
 /// AutoDiff module overloads sqrt, exp, log, pow, abs, min, max, ... for AutoDiffScalar.
 /// Symmetry and monotonicity (the `CostFunction` concept) are the user's promise; they are not
 /// checked. `required_order` = 0 accepts every k >= 1, otherwise only that k.
+/// Thread-safety: as safe as the callable's const call (a stateless lambda is).
 #include <concepts>
 #include <string>
 #include <utility>
@@ -41,6 +44,7 @@ concept ScalarGenericCost =
       { f(a) } -> std::same_as<AutoDiffScalar>;
     };
 
+/// A cost from one generic callable; value by S = double, partials by forward-mode AutoDiff.
 template <ScalarGenericCost F>
 class AutoDiffCost final : public CostFunction {
  public:

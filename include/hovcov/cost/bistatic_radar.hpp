@@ -17,6 +17,7 @@
 ///   - far away (d_1^2 d_2^2 overflowing, lambda = 0): P_D = pfa, df/dd = 0;
 ///   - a partial that would overflow is clamped to the largest finite double.
 /// @throws InvalidInput for K <= 0 or not finite, pfa outside (0, 1); `check_order` for k != 2.
+/// Thread-safety: immutable, const calls concurrent.
 #include "hovcov/cost/cost_function.hpp"
 
 namespace hovcov {
@@ -33,12 +34,16 @@ struct DetectionProbability {
   double dp_dlambda; ///< 1/2 (Q_4 - Q_2) >= 0
 };
 
+/// f = -P_D (see the file comment).
 class BistaticRadarCost final : public CostFunction {
  public:
   /// @param[in] K    SNR constant, > 0
   /// @param[in] pfa  false-alarm probability, 0 < pfa < 1
+  /// @throws InvalidInput  for values outside these ranges
   BistaticRadarCost(double K, double pfa);
+  /// The SNR constant K (lambda = K / (d_1^2 d_2^2), distances in region units).
   double K() const { return K_; }
+  /// The false-alarm probability.
   double pfa() const { return pfa_; }
   /// v_t = -2 ln(pfa).
   double threshold() const { return threshold_; }

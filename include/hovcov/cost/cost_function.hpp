@@ -17,29 +17,34 @@
 /// Models: `SumSqCost` (sum_sq), `SumCost` (sum), `PNormCost` (pnorm), `MaxCost` (max),
 /// `BistaticRadarCost` (bistatic_radar), `AutoDiffCost<F>` (a user callable, derivatives by
 /// automatic differentiation). `make_cost` builds the named ones from scenario keys.
+/// Distances are in the region's units; f's unit is the user's.
 #include <span>
 #include <string>
 
 namespace hovcov {
 
+/// The cost interface (see the concept in the file comment). Derive from it for a cost with
+/// hand-written partials, or use `AutoDiffCost` to have them derived.
 class CostFunction {
  public:
   virtual ~CostFunction() = default;
   /// The scenario name ("sum_sq", ...).
   virtual std::string name() const = 0;
-  /// Throws InvalidInput naming the cost if it cannot be used at order k (default: k >= 1).
+  /// Throws InvalidInput naming the cost if it cannot be used at order `k` (default: k >= 1).
   virtual void check_order(int k) const;
-  /// f(d).  @param[in] d  #k distances >= 0
+  /// f(d).  @param[in] d  k distances >= 0
   virtual double value(std::span<const double> d) const = 0;
-  /// f(d) and df/dd_t.  @param[in] d  #k distances  @param[out] df_dd  #k partials
+  /// f(d) and df/dd_t.  @param[in] d  k distances  @param[out] df_dd  k partials
   virtual double value_and_gradient(std::span<const double> d, std::span<double> df_dd) const = 0;
   /// True for f = 1/2 sum d_t^2 (hook for the closed forms with polygon moments).
   virtual bool is_sum_sq() const { return false; }
 
  protected:
+  /// @cond INTERNAL
   CostFunction() = default;
   CostFunction(const CostFunction&) = default;
   CostFunction& operator=(const CostFunction&) = default;
+  /// @endcond
 };
 
 }  // namespace hovcov

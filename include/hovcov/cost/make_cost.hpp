@@ -1,10 +1,11 @@
 #pragma once
 /// @file
-/// make_cost: the named costs of the scenario's `cost:` block (INTERFACES.md).
+/// make_cost: the named costs of the scenario's `cost:` block (docs/scenario-reference.md).
 ///
 /// In: a `CostSpec` (type and the parameters that type needs). Out: the cost, owned.
 /// @throws InvalidInput for an unknown type (the message lists the known ones), a missing
 /// parameter (pnorm: p; bistatic_radar: K and pfa), or a bad value (see each cost).
+/// Thread-safety: a pure function; the costs it returns are immutable.
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,6 +14,7 @@
 
 namespace hovcov {
 
+/// Which named cost, with its parameters.
 struct CostSpec {
   std::string type = "sum_sq";  ///< sum_sq | sum | pnorm | max | bistatic_radar
   std::optional<double> p;      ///< pnorm
@@ -20,6 +22,8 @@ struct CostSpec {
   std::optional<double> pfa;    ///< bistatic_radar
 };
 
+/// The cost `spec` names.  @param[in] spec  type and parameters  @return the cost, never null
+/// @throws InvalidInput  as listed in the file comment
 std::unique_ptr<CostFunction> make_cost(const CostSpec& spec);
 
 }  // namespace hovcov

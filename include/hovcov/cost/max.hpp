@@ -5,11 +5,12 @@
 /// df/dd_t = 1 on the largest distance, 0 elsewhere. Ties (m distances exactly equal to the
 /// maximum, e.g. coincident agents) split the derivative: 1/m to each. This is the symmetric
 /// choice, equal to the central finite difference at the tie, and it keeps the gradient of two
-/// coincident agents the same (no agent is preferred by its index).
+/// coincident agents the same (no agent is preferred by its index). Stateless: safe from any thread.
 #include "hovcov/cost/cost_function.hpp"
 
 namespace hovcov {
 
+/// f = max_t d_t.
 class MaxCost final : public CostFunction {
  public:
   std::string name() const override { return "max"; }

@@ -7,13 +7,17 @@
 /// df/dd_t = k^(-(p-1)/p) (1 for p = 1): finite, symmetric, and the limit of the formula as
 /// all d_t -> 0 together. (p -> inf gives `max`; use `MaxCost` for it.)
 /// @throws InvalidInput for p < 1, NaN or infinite p.
+/// Thread-safety: immutable, const calls concurrent.
 #include "hovcov/cost/cost_function.hpp"
 
 namespace hovcov {
 
+/// f = |d|_p.
 class PNormCost final : public CostFunction {
  public:
+  /// @param[in] p  the exponent, 1 <= p < inf  @throws InvalidInput  otherwise
   explicit PNormCost(double p);
+  /// The exponent p.
   double p() const { return p_; }
   std::string name() const override { return "pnorm"; }
   double value(std::span<const double> d) const override;

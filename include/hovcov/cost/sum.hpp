@@ -1,10 +1,11 @@
 #pragma once
 /// @file
-/// sum: f = sum_t d_t, df/dd_t = 1.
+/// sum: f = sum_t d_t, df/dd_t = 1. Stateless: safe from any thread.
 #include "hovcov/cost/cost_function.hpp"
 
 namespace hovcov {
 
+/// f = sum_t d_t.
 class SumCost final : public CostFunction {
  public:
   std::string name() const override { return "sum"; }

@@ -1,10 +1,12 @@
 #pragma once
 /// @file
-/// sum_sq: f = 1/2 sum_t d_t^2, df/dd_t = d_t (the paper's centroidal case).
+/// sum_sq: f = 1/2 sum_t d_t^2, df/dd_t = d_t (the paper's centroidal case). With a uniform or
+/// raster density `coverage::evaluate` integrates it in closed form. Stateless: safe from any thread.
 #include "hovcov/cost/cost_function.hpp"
 
 namespace hovcov {
 
+/// f = 1/2 sum_t d_t^2.
 class SumSqCost final : public CostFunction {
  public:
   std::string name() const override { return "sum_sq"; }

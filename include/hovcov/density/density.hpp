@@ -29,7 +29,8 @@ template <class F>
 concept PointFunction = std::invocable<const F&, const Vec2&> &&
     std::convertible_to<std::invoke_result_t<const F&, const Vec2&>, double>;
 
-/// The density interface (see the concept in the file comment).
+/// The density interface (see the concept in the file comment). Derive from it for a density
+/// of your own, or wrap a callable with `make_function_density`.
 class Density {
  public:
   virtual ~Density() = default;
@@ -39,12 +40,15 @@ class Density {
   virtual bool is_uniform() const { return false; }
   /// The pixel grid when phi is piecewise constant on it and 0 outside, else nullptr.
   virtual const RasterGrid* raster_grid() const { return nullptr; }
+  /// Same as `value(q)`.
   double operator()(const Vec2& q) const { return value(q); }
 
  protected:
+  /// @cond INTERNAL
   Density() = default;
   Density(const Density&) = default;
   Density& operator=(const Density&) = default;
+  /// @endcond
 };
 
 }  // namespace hovcov

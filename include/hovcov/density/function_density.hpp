@@ -11,9 +11,12 @@
 
 namespace hovcov {
 
+/// phi(q) = f(q) for a user callable f (see the file comment). Not uniform, not a raster: the
+/// quadrature integrates it adaptively. Thread-safety: as safe as `f`'s const call.
 template <PointFunction F>
 class FunctionDensity final : public Density {
  public:
+  /// @param[in] f  the callable, copied or moved in; no exceptions of its own
   explicit FunctionDensity(F f) : f_(std::move(f)) {}
   double value(const Vec2& q) const override { return static_cast<double>(f_(q)); }
 

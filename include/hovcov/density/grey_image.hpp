@@ -5,6 +5,7 @@
 ///
 /// In: a path. Out: `GreyImage`, rows top to bottom, `maxval` the PGM's maxval, 255 or 65535
 /// for PNG. The format is told by the file's first bytes, not by its extension.
+/// Thread-safety: the readers share no state; concurrent calls are independent.
 /// Errors always name the path:
 ///   - `FileReadError` (an `InvalidInput`) when the file cannot be opened or read;
 ///   - `InvalidInput` for content that is not a supported image: unknown magic, corrupt or
@@ -27,8 +28,11 @@ inline constexpr std::int64_t raster_max_pixels = std::int64_t{1} << 28;
 /// The file could not be opened or read (as opposed to holding a bad image).
 class FileReadError : public InvalidInput {
  public:
+  /// @param[in] path     the file that could not be read
+  /// @param[in] message  the whole `what()` text (it names the path)
   FileReadError(const std::filesystem::path& path, const std::string& message)
       : InvalidInput(message), path_(path) {}
+  /// The file that could not be read.
   const std::filesystem::path& path() const { return path_; }
 
  private:
@@ -37,17 +41,17 @@ class FileReadError : public InvalidInput {
 
 /// A greyscale image: `height` rows of `width` samples, row 0 at the top.
 struct GreyImage {
-  int width = 0;
-  int height = 0;
+  int width = 0;                       ///< columns
+  int height = 0;                      ///< rows
   std::uint32_t maxval = 255;          ///< the white level: phi = sample / maxval
-  std::vector<std::uint16_t> samples;  ///< #height*#width, samples[row * width + col]
+  std::vector<std::uint16_t> samples;  ///< height*width, samples[row * width + col]
 };
 
-/// PGM or PNG, by content.
+/// PGM or PNG, by content. @throws FileReadError, InvalidInput (see the file comment)
 GreyImage read_grey_image(const std::filesystem::path& path);
-/// PGM P2 or P5.
+/// PGM P2 or P5. @throws FileReadError, InvalidInput (see the file comment)
 GreyImage read_pgm(const std::filesystem::path& path);
-/// Greyscale PNG (libpng).
+/// Greyscale PNG (libpng). @throws FileReadError, InvalidInput (see the file comment)
 GreyImage read_png(const std::filesystem::path& path);
 
 namespace detail {

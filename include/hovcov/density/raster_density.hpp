@@ -18,18 +18,23 @@
 
 namespace hovcov {
 
+/// phi from a pixel grid (see the file comment). Thread-safety: immutable, const calls concurrent.
 class RasterDensity final : public Density {
  public:
   /// @param[in] grid  width*height values (row-major, row 0 at the top) and bounds
+  /// @throws InvalidInput  as listed in the file comment
   explicit RasterDensity(RasterGrid grid);
-  /// phi = sample / maxval over the bounds.
+  /// phi = sample / maxval over the bounds [lower, upper] (region units).
+  /// @throws InvalidInput  as listed in the file comment
   RasterDensity(const GreyImage& image, const Vec2& lower, const Vec2& upper);
-  /// Loads a PGM or PNG file (see grey_image.hpp).
+  /// Loads a PGM or PNG file (see grey_image.hpp) spanning [lower, upper].
+  /// @throws FileReadError, InvalidInput  naming the path
   static RasterDensity from_file(const std::filesystem::path& path, const Vec2& lower,
                                  const Vec2& upper);
 
   double value(const Vec2& q) const override;
   const RasterGrid* raster_grid() const override { return &grid_; }
+  /// The validated pixel grid.
   const RasterGrid& grid() const { return grid_; }
 
  private:

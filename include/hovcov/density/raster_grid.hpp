@@ -14,13 +14,15 @@
 
 namespace hovcov {
 
+/// The pixels of a raster density (see the file comment); no exceptions, no checks.
 struct RasterGrid {
   int width = 0;                   ///< columns
   int height = 0;                  ///< rows
   Vec2 lower = Vec2::Zero();       ///< (x_min, y_min)
   Vec2 upper = Vec2::Zero();       ///< (x_max, y_max)
-  std::vector<double> values;      ///< #height*#width, values[row * width + col]
+  std::vector<double> values;      ///< height*width, values[row * width + col]
 
+  /// The value of pixel (row, col); no bounds check.
   double at(int row, int col) const {
     return values[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
                   static_cast<std::size_t>(col)];
@@ -33,6 +35,7 @@ struct RasterGrid {
   double y_edge(int row) const {
     return row >= height ? lower.y() : upper.y() - (upper.y() - lower.y()) * row / height;
   }
+  /// Area of one pixel (region units squared).
   double pixel_area() const {
     return (upper.x() - lower.x()) / width * ((upper.y() - lower.y()) / height);
   }

@@ -1,10 +1,12 @@
 #pragma once
 /// @file
-/// UniformDensity: phi(q) = 1 everywhere.
+/// UniformDensity: phi(q) = 1 everywhere (H is then a plain area integral, in closed form for
+/// sum_sq). Stateless: safe from any thread.
 #include "hovcov/density/density.hpp"
 
 namespace hovcov {
 
+/// phi = 1.
 class UniformDensity final : public Density {
  public:
   double value(const Vec2&) const override { return 1.0; }

@@ -1,6 +1,8 @@
 #pragma once
 /// @file
 /// ConvexPolygon: the region Q, validated once and stored counter-clockwise.
+///
+/// Thread-safety: immutable after construction; const calls may run concurrently.
 #include "hovcov/geometry/vec2.hpp"
 
 namespace hovcov {
@@ -15,14 +17,15 @@ namespace hovcov {
 /// the middle of a straight edge are dropped; `vertices()` returns the cleaned outline.
 class ConvexPolygon {
  public:
-  /// @param[in] vertices  #m by 2 outline, clockwise or counter-clockwise, m >= 3.
+  /// @param[in] vertices  m by 2 outline (m corners), clockwise or counter-clockwise, m >= 3.
   /// @throws InvalidInput  as described above.
   explicit ConvexPolygon(const Points& vertices);
 
   /// Counter-clockwise corners, without a closing repeat.
   const Points& vertices() const { return vertices_; }
+  /// Number of corners of the cleaned outline (>= 3).
   std::size_t size() const { return vertices_.size(); }
-  /// Area |Q| (> 0).
+  /// Area |Q| (> 0), in squared units of the coordinates.
   double area() const { return area_; }
   /// Centroid of the uniform area density.
   const Vec2& centroid() const { return centroid_; }
@@ -35,12 +38,15 @@ class ConvexPolygon {
   Vec2 centroid_ = Vec2::Zero();
 };
 
-/// Area and centroid of a simple polygon given counter-clockwise (shoelace, about the first
-/// vertex for accuracy). Returns {0, vertex average} for a degenerate polygon.
+/// The result of `polygon_area_centroid`.
 struct AreaCentroid {
-  double area;
-  Vec2 centroid;
+  double area;    ///< signed area (> 0 for a counter-clockwise polygon)
+  Vec2 centroid;  ///< centroid of the uniform area density
 };
+/// Area and centroid of a simple polygon (shoelace, about the first vertex for accuracy).
+/// @param[in] ccw  m by 2 corners, counter-clockwise, no closing repeat
+/// @return {0, vertex average} for a degenerate polygon (fewer than 3 corners or zero area).
+/// No validation and no exceptions; pure function.
 AreaCentroid polygon_area_centroid(const Points& ccw);
 
 }  // namespace hovcov

@@ -2,8 +2,8 @@
 /// @file
 /// The exceptions of hovcov::io: a bad scenario (with its location) and an input/output failure.
 ///
-/// The CLI maps them to exit statuses (INTERFACES.md): ScenarioError -> 2, IoError (and its
-/// ScenarioInputError) -> 3.
+/// The CLI maps them to exit statuses (README, "Command line"): ScenarioError -> 2, IoError (and its
+/// ScenarioInputError) -> 3. Ordinary exception values: safe to copy and rethrow anywhere.
 #include <stdexcept>
 #include <string>
 
@@ -15,10 +15,17 @@ namespace hovcov::io {
 /// 1-based.
 class ScenarioError : public std::runtime_error {
  public:
+  /// @param[in] file     the scenario file as given
+  /// @param[in] line     1-based line of the offending key or value
+  /// @param[in] column   1-based column
+  /// @param[in] message  starting with the dotted key path
   ScenarioError(std::string file, int line, int column, std::string message);
 
+  /// The scenario file.
   const std::string& file() const { return file_; }
+  /// 1-based line.
   int line() const { return line_; }
+  /// 1-based column.
   int column() const { return column_; }
   /// The message without the location.
   const std::string& message() const { return message_; }
@@ -33,15 +40,19 @@ class ScenarioError : public std::runtime_error {
 /// A file that cannot be read or written. `what()` is `PATH: reason`.
 class IoError : public std::runtime_error {
  public:
+  /// @param[in] path    the file  @param[in] reason  why it failed (e.g. strerror)
   IoError(std::string path, const std::string& reason);
+  /// The file that could not be read or written.
   const std::string& path() const { return path_; }
 
  protected:
+  /// @cond INTERNAL
   /// For subclasses that compose `what()` themselves.
   struct Text {
     std::string what;
   };
   IoError(std::string path, Text text);
+  /// @endcond
 
  private:
   std::string path_;
@@ -53,11 +64,19 @@ class IoError : public std::runtime_error {
 /// the scenario, the message starting with the key path; `path()` is the unreadable file.
 class ScenarioInputError : public IoError {
  public:
+  /// @param[in] path           the unreadable file
+  /// @param[in] scenario_file  the scenario naming it
+  /// @param[in] line, column   1-based place of the key in the scenario
+  /// @param[in] message        starting with the key path
   ScenarioInputError(std::string path, std::string scenario_file, int line, int column,
                      std::string message);
+  /// The scenario file.
   const std::string& file() const { return file_; }
+  /// 1-based line of the key.
   int line() const { return line_; }
+  /// 1-based column of the key.
   int column() const { return column_; }
+  /// The message without the location.
   const std::string& message() const { return message_; }
 
  private:

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The `evaluate --json` document (INTERFACES.md, "`evaluate --json` output").
+/// The `evaluate --json` document (docs/output-formats.md). Thread-safety: a pure function.
 #include <string>
 
 #include "hovcov/coverage/evaluate.hpp"

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Writing an output file whole or not at all (INTERFACES.md): the content goes to a temporary
+/// Writing an output file whole or not at all (docs/output-formats.md): the content goes to a temporary
 /// file in the destination's directory, is flushed to disk, then renamed over the destination.
+/// Thread-safety: concurrent calls for different destinations are independent.
 #include <string>
 #include <string_view>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The `partition --json` document (INTERFACES.md, "`partition --json` output").
+/// The `partition --json` document (docs/output-formats.md). Thread-safety: a pure function.
 #include <string>
 #include <vector>
 
@@ -11,8 +11,8 @@ namespace hovcov::io {
 
 /// Mass and centre of mass of one cell under the scenario's density.
 struct CellMass {
-  double mass = 0.0;
-  Vec2 mass_centroid = Vec2::Zero();
+  double mass = 0.0;                  ///< integral of phi over the cell
+  Vec2 mass_centroid = Vec2::Zero();  ///< centroid of phi over the cell
 };
 
 /// The JSON document of `diagram`: order, region (counter-clockwise), sites, cells (sites

@@ -7,6 +7,7 @@
 /// (fma(u_x, xmax - xmin, xmin), fma(u_y, ymax - ymin, ymin)) over the region's bounding box,
 /// drawing x first. Candidates outside the closed region are rejected. Every step is exact or a
 /// single correctly rounded IEEE operation, so the points are bit-identical on every platform.
+/// Thread-safety: pure functions (each call has its own generator).
 #include <cstdint>
 
 #include "hovcov/geometry/convex_polygon.hpp"
@@ -17,7 +18,7 @@ namespace hovcov::io {
 /// @param[in] region  the convex region Q.
 /// @param[in] count   number of points.
 /// @param[in] seed    generator seed.
-/// @return #count by 2 points inside `region`, in the order they were accepted.
+/// @return count by 2 points inside `region`, in the order they were accepted.
 /// @throws InvalidInput  if the region is so thin that rejection sampling does not finish
 ///                       (more than 10^6 + 1000 count attempts).
 Points random_points_in(const ConvexPolygon& region, std::uint64_t count, std::uint64_t seed);

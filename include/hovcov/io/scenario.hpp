@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// Scenario: everything a scenario YAML file says (INTERFACES.md, "Scenario YAML"), as plain
+/// Scenario: everything a scenario YAML file says (docs/scenario-reference.md), as plain
 /// values. `load_scenario` (scenario_loader.hpp) fills and validates it; defaults below are the
-/// documented ones and apply to keys the file leaves out.
+/// documented ones and apply to keys the file leaves out. Every key with its meaning:
+/// docs/scenario-reference.md. Plain values: no exceptions, no shared state.
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
@@ -21,28 +22,29 @@ namespace hovcov::io {
 /// place. A key the file leaves out has the place of its enclosing mapping (1:1 when that is
 /// missing too).
 struct SourceMark {
-  int line = 1;
-  int column = 1;
+  int line = 1;    ///< 1-based
+  int column = 1;  ///< 1-based
 };
 
 /// How the initial agent positions were given.
 enum class AgentSource { positions, random };
 
 /// `agents:` either explicit `positions` or `random: {count, seed}` (uniform in the region, see
-/// random_agents.hpp). `positions` always holds the initial positions (#n by 2), inside the region.
+/// random_agents.hpp). `positions` always holds the initial positions (n by 2), inside the region.
 struct AgentsSpec {
-  AgentSource source = AgentSource::positions;
+  AgentSource source = AgentSource::positions;  ///< which form the file used
   std::uint64_t count = 0;  ///< random: number of agents (= positions.size())
   std::uint64_t seed = 0;   ///< random: generator seed
-  Points positions;
+  Points positions;         ///< n by 2 initial positions, inside the region
 };
 
+/// `density.type`.
 enum class DensityType { uniform, gaussian_mixture, raster };
 
 /// One term `weight * N(q; mean, cov)` of a Gaussian mixture.
 struct GaussianComponent {
   double weight = 1.0;                                  ///< > 0
-  Vec2 mean = Vec2::Zero();
+  Vec2 mean = Vec2::Zero();                             ///< region units
   Eigen::Matrix2d cov = Eigen::Matrix2d::Identity();  ///< symmetric positive definite
   SourceMark mark;         ///< the component `{weight, mean, cov}` itself
   SourceMark weight_mark;  ///< `weight` (the component's mark when defaulted)
@@ -52,13 +54,13 @@ struct GaussianComponent {
 
 /// `density:` (default uniform, phi = 1).
 struct DensitySpec {
-  DensityType type = DensityType::uniform;
+  DensityType type = DensityType::uniform;    ///< `density.type`
   std::vector<GaussianComponent> components;  ///< gaussian_mixture: at least one
   /// raster: the image file, resolved against the scenario file's directory (empty if not given).
   std::filesystem::path file;
   /// raster: where the image lies, [lower-left, upper-right]; default the region's bounding box.
-  Vec2 bounds_min = Vec2::Zero();
-  Vec2 bounds_max = Vec2::Ones();
+  Vec2 bounds_min = Vec2::Zero();  ///< lower-left corner (region units)
+  Vec2 bounds_max = Vec2::Ones();   ///< upper-right corner
   SourceMark mark;             ///< the `density:` value (1:1 when the key is missing)
   SourceMark type_mark;        ///< `density.type`
   SourceMark components_mark;  ///< `density.components`
@@ -66,11 +68,12 @@ struct DensitySpec {
   SourceMark bounds_mark;      ///< `density.bounds`
 };
 
+/// `cost.type`.
 enum class CostType { sum_sq, sum, pnorm, max, bistatic_radar };
 
 /// `cost:` (MATH.md, "Cost").
 struct CostSpec {
-  CostType type = CostType::sum_sq;
+  CostType type = CostType::sum_sq;  ///< `cost.type`
   double p = 4.0;      ///< pnorm exponent, >= 1
   double K = 1.0e-3;   ///< bistatic_radar: SNR constant, > 0
   double pfa = 1.0e-4; ///< bistatic_radar: false-alarm probability, in (0, 1)
@@ -81,6 +84,7 @@ struct CostSpec {
   SourceMark pfa_mark;  ///< `cost.pfa`
 };
 
+/// `controller.type`.
 enum class ControllerType { gradient, centroid };
 
 /// `controller.separation:` the anti-collocation term.
@@ -91,17 +95,18 @@ struct SeparationSpec {
 
 /// `controller:` (MATH.md, "Control laws").
 struct ControllerSpec {
-  ControllerType type = ControllerType::gradient;
+  ControllerType type = ControllerType::gradient;  ///< `controller.type`
   double gain = 1.0;                        ///< kappa or K, > 0
   std::optional<double> max_speed;          ///< saturation, > 0; none = unsaturated
   std::optional<SeparationSpec> separation; ///< none = no separation term
 };
 
+/// `integrator.method`.
 enum class IntegratorMethod { euler, rk4, dopri5 };
 
 /// `integrator:`.
 struct IntegratorSpec {
-  IntegratorMethod method = IntegratorMethod::rk4;
+  IntegratorMethod method = IntegratorMethod::rk4;  ///< `integrator.method`
   double dt = 0.05;          ///< step (initial step for dopri5), > 0
   double t_end = 50.0;       ///< > 0
   double tolerance = 1.0e-8; ///< dopri5 error tolerance; stop when max |dp/dt| < it; > 0
@@ -113,23 +118,25 @@ struct OutputSpec {
   /// directory, like a command-line path. Default `out/<scenario file stem>`.
   std::filesystem::path dir;
   int every = 1;        ///< write every N-th step, >= 1
-  bool png = true;
-  bool frames = false;
+  bool png = true;      ///< write the four Fig. 4 pictures
+  bool frames = false;  ///< write frames/frame_NNNNN.png every written step
 };
 
+/// A whole scenario file, loaded and validated (see the file comment).
 struct Scenario {
   /// The scenario file as given to `load_scenario` (used in messages and summary.json).
   std::filesystem::path source;
   /// The region Q, validated convex; counter-clockwise as cleaned by ConvexPolygon.
   Points region;
   int order = 1;  ///< k, 1 <= k <= n - 1
-  AgentsSpec agents;
-  DensitySpec density;
-  CostSpec cost;
-  ControllerSpec controller;
-  IntegratorSpec integrator;
-  OutputSpec output;
+  AgentsSpec agents;          ///< `agents:`
+  DensitySpec density;        ///< `density:`
+  CostSpec cost;              ///< `cost:`
+  ControllerSpec controller;  ///< `controller:`
+  IntegratorSpec integrator;  ///< `integrator:`
+  OutputSpec output;          ///< `output:`
 
+  /// n, the number of agents.
   int num_agents() const { return static_cast<int>(agents.positions.size()); }
   /// The region as a ConvexPolygon (re-validated; cannot fail for a loaded scenario).
   ConvexPolygon region_polygon() const { return ConvexPolygon(region); }
@@ -137,9 +144,13 @@ struct Scenario {
 
 /// The names used in scenario files, e.g. to_string(CostType::sum_sq) == "sum_sq".
 std::string_view to_string(AgentSource v);
+/// The scenario file's name of the value.
 std::string_view to_string(DensityType v);
+/// The scenario file's name of the value.
 std::string_view to_string(CostType v);
+/// The scenario file's name of the value.
 std::string_view to_string(ControllerType v);
+/// The scenario file's name of the value.
 std::string_view to_string(IntegratorMethod v);
 
 }  // namespace hovcov::io

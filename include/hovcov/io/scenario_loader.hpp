@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Reading and validating a scenario YAML file (INTERFACES.md, "Scenario YAML").
+/// Reading and validating a scenario YAML file (docs/scenario-reference.md).
 ///
 /// Every problem is reported as a ScenarioError at the offending place (1-based line:column) with
 /// a message that starts with the key path: YAML syntax errors; an empty document or one that is
@@ -9,6 +9,7 @@
 /// wrong type, NaN or infinite, or out of range; a region that is not convex (the reason from
 /// ConvexPolygon); explicit agents outside the region (their indices listed); an order outside
 /// 1..n-1. Numbers and booleans must be plain (unquoted) scalars.
+/// Thread-safety: concurrent loads are independent.
 #include <filesystem>
 #include <string_view>
 
