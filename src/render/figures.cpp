@@ -51,6 +51,9 @@ Image rasterize(const Scene& scene, const FigureStyle& style) {
   return detail::rasterize(scene, style.width, style.height, effective_supersample(style),
                            style.background);
 }
+Image rasterize(const Scene& scene, const FigureStyle& style, Rgb clear) {
+  return detail::rasterize(scene, style.width, style.height, effective_supersample(style), clear);
+}
 
 Points to_pixels(const Points& world, const WorldFrame& frame) {
   Points out;
@@ -96,6 +99,25 @@ Points inset(const Points& poly, double d) {
     out = clip_half_plane(out, [&](const Vec2& p) { return n.dot(p - a) - d; });
   }
   return out;
+}
+
+// The canvas outside the convex ccw `region` in `colour`: for each edge, the part of the canvas
+// (one pixel larger all round) beyond the edge's line. A point outside a convex polygon is
+// beyond one of its edge lines, so the pieces (which overlap at the corners) leave no gap.
+void outside_region(Scene& scene, const ConvexPolygon& region, const WorldFrame& frame,
+                    const FigureStyle& style, Rgba8 colour) {
+  const Points canvas{{-1.0, -1.0}, {style.width + 1.0, -1.0},
+                      {style.width + 1.0, style.height + 1.0}, {-1.0, style.height + 1.0}};
+  const Points r = to_pixels(region.vertices(), frame);  // clockwise: pixel y points down
+  for (std::size_t e = 0; e < r.size(); ++e) {
+    const Vec2& a = r[e];
+    const Vec2 d = r[(e + 1) % r.size()] - a;
+    // > 0 beyond the edge: the world's ccw order is clockwise in y-down pixel coordinates.
+    const Points piece = clip_half_plane(canvas, [&](const Vec2& p) {
+      return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x());
+    });
+    if (piece.size() >= 3) scene.convex_fill(piece, colour);
+  }
 }
 
 // phi under the region, darker where larger: Gouraud-shaded grid clipped to the region.
@@ -380,10 +402,11 @@ Image render_partition(const OrderKDiagram& diagram, const FigureStyle& style,
                                    opaque(style.trajectory_colour));
     for (const Points& poly : polygons) scene.polyline(poly, style.edge_width * s, opaque(style.edge_colour), true);
   } else {
-    // Opaque fills: the region in the edge colour, then each cell inset by half the edge width.
-    // What stays uncovered is a band of the edge width centred on every cell boundary, with
-    // mitred corners and no cracks, at a third of the triangles of drawing edges as segments.
-    scene.convex_fill(to_pixels(diagram.region().vertices(), frame), opaque(style.edge_colour));
+    // Opaque fills: a canvas of the edge colour, the background outside the region, then each
+    // cell inset by half the edge width. What stays uncovered is a band of the edge width
+    // centred on every cell boundary, with mitred corners and no cracks, at a third of the
+    // triangles of drawing edges as segments; and the canvas is covered about once, not twice.
+    outside_region(scene, diagram.region(), frame, style, opaque(style.background));
     const double half = style.edge_width * s / 2 / frame.scale;
     for (std::size_t c = 0; c < cells.size(); ++c) {
       const Points inner = inset(cells[c].polygon, half);
@@ -393,7 +416,8 @@ Image render_partition(const OrderKDiagram& diagram, const FigureStyle& style,
   scene.polyline(to_pixels(diagram.region().vertices(), frame), style.outline_width * s,
                  opaque(style.outline_colour), true);
   for (const Vec2& p : diagram.sites()) scene.disc(frame.to_pixel(p), style.agent_radius * s, opaque(style.agent_colour));
-  return rasterize(scene, style);
+  const bool edge_canvas = !(picture.density || picture.trail);
+  return rasterize(scene, style, edge_canvas ? style.edge_colour : style.background);
 }
 
 Image render_trajectories(const ConvexPolygon& region, const Trajectories& trajectories,

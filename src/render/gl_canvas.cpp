@@ -15,27 +15,34 @@
 // averaged down here with integer arithmetic (round half up), which is exact and portable.
 #include "gl_canvas.hpp"
 
+#define GL_GLEXT_PROTOTYPES  // OpenGL 2.0 shader functions, which libOSMesa exports
 #include <GL/osmesa.h>
+#include <GL/glext.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
-#include <numbers>
 #include <stdexcept>
+#include <string>
 
 namespace hovcov::render::detail {
 
-void Scene::vertex(const Vec2& p, Rgba8 c) {
+void Scene::vertex(const Vec2& p, Rgba8 c, bool round, float u, float v, float inner2) {
+  if (runs_.empty() || runs_.back().round != round) runs_.push_back({round, vertex_count(), 0});
+  ++runs_.back().count;
   xy_.push_back(static_cast<float>(p.x()));
   xy_.push_back(static_cast<float>(p.y()));
   rgba_.insert(rgba_.end(), {c.r, c.g, c.b, c.a});
+  round_.insert(round_.end(), {u, v, inner2});
+  translucent_ = translucent_ || c.a != 255;
 }
 
 void Scene::triangle(const Vec2& a, const Vec2& b, const Vec2& c, Rgba8 ca, Rgba8 cb, Rgba8 cc) {
-  vertex(a, ca);
-  vertex(b, cb);
-  vertex(c, cc);
+  vertex(a, ca, false);
+  vertex(b, cb, false);
+  vertex(c, cc, false);
 }
 
 void Scene::convex_fill(const Points& polygon, Rgba8 colour) {
@@ -68,43 +75,32 @@ void Scene::polyline(const Points& points, double width, Rgba8 colour, bool clos
   if (closed && points.size() > 2) segment(points.back(), points.front(), width, colour);
 }
 
-int Scene::circle_segments(double radius) const {
-  // A chord of about 3 image pixels: the polygon is within 0.25 px of the circle for dots of the
-  // default size (r = 6, 13 sides), with few triangles (llvmpipe's cost is per triangle).
-  const double circumference = 2 * std::numbers::pi * radius;
-  return std::clamp(static_cast<int>(std::ceil(circumference / 3.0)), 10, 128);
+void Scene::round_shape(const Vec2& centre, double outer, double inner, Rgba8 colour) {
+  if (!(outer > 0.0)) return;
+  const double ratio = std::max(0.0, inner) / outer;
+  const auto inner2 = static_cast<float>(ratio * ratio);
+  // The square circumscribing the outer circle, corners at u, v = +-1.
+  auto corner = [&](double u, double v) {
+    vertex(centre + outer * Vec2(u, v), colour, true, static_cast<float>(u), static_cast<float>(v), inner2);
+  };
+  corner(-1, -1), corner(1, -1), corner(1, 1);
+  corner(-1, -1), corner(1, 1), corner(-1, 1);
 }
 
-void Scene::disc(const Vec2& centre, double radius, Rgba8 colour) {
-  const int m = circle_segments(radius);
-  Vec2 prev = centre + Vec2(radius, 0);
-  for (int i = 1; i <= m; ++i) {
-    const double a = 2 * std::numbers::pi * i / m;
-    const Vec2 next = i == m ? Vec2(centre + Vec2(radius, 0))
-                             : Vec2(centre + radius * Vec2(std::cos(a), std::sin(a)));
-    triangle(centre, prev, next, colour);
-    prev = next;
-  }
-}
+void Scene::disc(const Vec2& centre, double radius, Rgba8 colour) { round_shape(centre, radius, 0.0, colour); }
 
 void Scene::ring(const Vec2& centre, double radius, double width, Rgba8 colour) {
-  const int m = circle_segments(radius + width / 2);
-  const double r0 = std::max(0.0, radius - width / 2), r1 = radius + width / 2;
-  for (int i = 0; i < m; ++i) {
-    const double a = 2 * std::numbers::pi * i / m, b = 2 * std::numbers::pi * ((i + 1) % m) / m;
-    const Vec2 ua(std::cos(a), std::sin(a)), ub(std::cos(b), std::sin(b));
-    triangle(centre + r0 * ua, centre + r1 * ua, centre + r1 * ub, colour);
-    triangle(centre + r0 * ua, centre + r1 * ub, centre + r0 * ub, colour);
-  }
+  round_shape(centre, radius + width / 2, radius - width / 2, colour);
 }
 
 namespace {
 
-// The process-wide context and canvas. Never destroyed: tearing Mesa down from a static
-// destructor races with Mesa's own exit handlers, and the OS reclaims both.
+// The process-wide context, its round shader and the canvas. Never destroyed: tearing Mesa down
+// from a static destructor races with Mesa's own exit handlers, and the OS reclaims them.
 struct GlState {
   std::mutex mutex;
   OSMesaContext context = nullptr;
+  GLuint round_program = 0;
   std::vector<std::uint8_t> canvas;
 };
 
@@ -125,9 +121,71 @@ OSMesaContext create_context() {
   return context;
 }
 
+// Rounds: the fixed-function transform and colour; the fragment is kept where the offset (u, v)
+// from the centre, in outer radii, lies in the annulus [sqrt(inner2), 1] (GLSL 1.10, which the
+// compatibility profile of every Mesa has).
+constexpr const char* round_vertex_shader = R"(#version 110
+void main() {
+  gl_Position = ftransform();
+  gl_FrontColor = gl_Color;
+  gl_TexCoord[0] = gl_MultiTexCoord0;
+})";
+constexpr const char* round_fragment_shader = R"(#version 110
+void main() {
+  vec3 t = gl_TexCoord[0].xyz;
+  float d2 = dot(t.xy, t.xy);
+  if (d2 > 1.0 || d2 < t.z) discard;
+  gl_FragColor = gl_Color;
+})";
+
+GLuint compile(GLenum type, const char* source) {
+  const GLuint shader = glCreateShader(type);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[512] = {};
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("hovcov::render: the round shader does not compile: ") + log);
+  }
+  return shader;
+}
+
+// Needs the context current.
+GLuint create_round_program() {
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, compile(GL_VERTEX_SHADER, round_vertex_shader));
+  glAttachShader(program, compile(GL_FRAGMENT_SHADER, round_fragment_shader));
+  glLinkProgram(program);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("hovcov::render: the round shader does not link");
+  return program;
+}
+
+// The 2x2 box filter, the default supersampling's: two canvas rows (RGBA) to one image row (RGB),
+// each channel the mean of four bytes rounded half up. Eight bytes (two pixels) of each row at a
+// time, with the channels spread into 16-bit lanes of one 64-bit word (SWAR): R and B in the even
+// lanes, G and A in the odd ones, so sums up to 4 * 255 never carry into a neighbour.
+void downsample_2x2(const std::uint8_t* r0, const std::uint8_t* r1, std::uint8_t* dst, int width) {
+  constexpr std::uint64_t even = 0x00FF00FF00FF00FFull;
+  for (int x = 0; x < width; ++x, r0 += 8, r1 += 8, dst += 3) {
+    std::uint64_t a, b;
+    std::memcpy(&a, r0, 8);
+    std::memcpy(&b, r1, 8);
+    const std::uint64_t rb = (a & even) + (b & even);                // R0 B0 R1 B1, top + bottom
+    const std::uint64_t ga = ((a >> 8) & even) + ((b >> 8) & even);  // G0 A0 G1 A1
+    const std::uint64_t rb2 = rb + (rb >> 32), ga2 = ga + (ga >> 32);  // left + right
+    dst[0] = static_cast<std::uint8_t>(((rb2 & 0xFFFF) + 2) >> 2);
+    dst[1] = static_cast<std::uint8_t>(((ga2 & 0xFFFF) + 2) >> 2);
+    dst[2] = static_cast<std::uint8_t>((((rb2 >> 16) & 0xFFFF) + 2) >> 2);
+  }
+}
+
 }  // namespace
 
-Image rasterize(const Scene& scene, int width, int height, int supersample, Rgb background) {
+Image rasterize(const Scene& scene, int width, int height, int supersample, Rgb clear) {
   Image image(width, height);
   const int ss = supersample;
   const int cw = width * ss, ch = height * ss;
@@ -141,6 +199,7 @@ Image rasterize(const Scene& scene, int width, int height, int supersample, Rgb 
                              std::to_string(ch) + " canvas");
   }
   OSMesaPixelStore(OSMESA_Y_UP, 0);  // canvas row 0 is the top row
+  if (!gl.round_program) gl.round_program = create_round_program();
 
   glViewport(0, 0, cw, ch);
   glMatrixMode(GL_PROJECTION);
@@ -154,22 +213,35 @@ Image rasterize(const Scene& scene, int width, int height, int supersample, Rgb 
   glDisable(GL_LIGHTING);
   glDisable(GL_TEXTURE_2D);
   glShadeModel(GL_SMOOTH);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glClearColor(background.r / 255.0f, background.g / 255.0f, background.b / 255.0f, 1.0f);
+  // An opaque scene is drawn without blending, which spares llvmpipe reading the canvas back
+  // for every fragment (the same bytes: blending with alpha 1 keeps the source exactly).
+  if (scene.translucent()) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  } else {
+    glDisable(GL_BLEND);
+  }
+  glClearColor(clear.r / 255.0f, clear.g / 255.0f, clear.b / 255.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
 
-  const std::size_t n = scene.vertex_count();
-  if (n > 0) {
+  if (scene.vertex_count() > 0) {
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
     glVertexPointer(2, GL_FLOAT, 0, scene.xy().data());
     glColorPointer(4, GL_UNSIGNED_BYTE, 0, scene.rgba().data());
-    // In batches of whole triangles, in order.
-    constexpr std::size_t batch = 3 * (1u << 18);
-    for (std::size_t first = 0; first < n; first += batch) {
-      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(first), static_cast<GLsizei>(std::min(batch, n - first)));
+    glTexCoordPointer(3, GL_FLOAT, 0, scene.round().data());
+    for (const Scene::Run& run : scene.runs()) {
+      glUseProgram(run.round ? gl.round_program : 0);
+      // In batches of whole triangles, in order.
+      constexpr std::size_t batch = 3 * (1u << 18);
+      for (std::size_t done = 0; done < run.count; done += batch) {
+        glDrawArrays(GL_TRIANGLES, static_cast<GLint>(run.first + done),
+                     static_cast<GLsizei>(std::min(batch, run.count - done)));
+      }
     }
+    glUseProgram(0);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);
   }
@@ -183,16 +255,11 @@ Image rasterize(const Scene& scene, int width, int height, int supersample, Rgb 
   // Box filter: each image pixel is the rounded mean of its ss x ss canvas pixels.
   auto& out = image.pixels();
   const std::size_t canvas_row = 4 * static_cast<std::size_t>(cw);
-  if (ss == 2) {  // the default, unrolled
+  if (ss == 2) {
     for (int y = 0; y < height; ++y) {
       const std::uint8_t* r0 = gl.canvas.data() + static_cast<std::size_t>(2 * y) * canvas_row;
-      const std::uint8_t* r1 = r0 + canvas_row;
-      std::uint8_t* dst = out.data() + 3 * static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
-      for (int x = 0; x < width; ++x, r0 += 8, r1 += 8, dst += 3) {
-        for (int k = 0; k < 3; ++k) {
-          dst[k] = static_cast<std::uint8_t>((r0[k] + r0[4 + k] + r1[k] + r1[4 + k] + 2u) >> 2);
-        }
-      }
+      downsample_2x2(r0, r0 + canvas_row,
+                     out.data() + 3 * static_cast<std::size_t>(y) * static_cast<std::size_t>(width), width);
     }
     return image;
   }

@@ -54,8 +54,11 @@ void on_write(png_structp png, png_bytep data, png_size_t length) {
 void on_flush(png_structp) {}
 
 // Fixed settings, so the bytes depend on the pixels only: SUB filter on every row (no adaptive
-// choice) and zlib's RLE strategy, which suit figures of flat colour and are several times
-// faster than the default adaptive filter with full deflate. No chunks but IHDR, IDAT, IEND.
+// choice), which turns runs of flat colour into runs of zeros, and zlib level 1 (its fastest
+// matcher). On the partition pictures this takes fewer instructions than zlib's RLE strategy
+// and gives files of half the size (callgrind: 94M against 102M instructions, 78 kB against
+// 146 kB, 100 cells; 163M against 189M, 516 kB against 964 kB, 10^4 cells), and is several
+// times faster than the adaptive filter. No chunks but IHDR, IDAT, IEND.
 bool encode_guarded(Encoder* e, const Image* image) {
   if (setjmp(png_jmpbuf(e->png))) return false;
   png_set_write_fn(e->png, e, on_write, on_flush);
@@ -63,8 +66,8 @@ bool encode_guarded(Encoder* e, const Image* image) {
                static_cast<png_uint_32>(image->height()), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_filter(e->png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-  png_set_compression_strategy(e->png, 3 /* Z_RLE */);
-  png_set_compression_level(e->png, 6);
+  png_set_compression_strategy(e->png, 0 /* Z_DEFAULT_STRATEGY */);
+  png_set_compression_level(e->png, 1);
   png_write_info(e->png, e->info);
   const std::size_t stride = 3 * static_cast<std::size_t>(image->width());
   for (int y = 0; y < image->height(); ++y) {
