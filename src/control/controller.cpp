@@ -9,6 +9,11 @@
 #include <unordered_map>
 #include <vector>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include "hovcov/control/control_config.hpp"
 #include "hovcov/error.hpp"
 
 namespace hovcov::control {
@@ -47,6 +52,18 @@ Vec2 saturate(const Vec2& v, const std::optional<double>& max_speed) {
 }
 
 namespace {
+
+// Runs body(begin, end) over [0, n) in the current task arena, in chunks when n is large enough
+// to pay for it. Each agent writes only its own slot, so the result does not depend on the split.
+template <class Body>
+void for_agents(int n, const Body& body) {
+  if (n < config::control_parallel_min_agents) {
+    body(0, n);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, config::control_parallel_grain),
+                    [&](const tbb::blocked_range<int>& r) { body(r.begin(), r.end()); });
+}
 
 // Bucket key of a point for a grid of side h.
 struct Grid {
@@ -90,34 +107,38 @@ Points separation_term(const Points& p, const Separation& s) {
   Points u(n, Vec2::Zero());
   if (n < 2 || s.gain == 0.0) return u;
   const Grid grid(p, s.radius);
-  std::vector<int> near;
-  for (int i = 0; i < n; ++i) {
-    const auto cx = grid.cell(p[i].x(), grid.origin.x()), cy = grid.cell(p[i].y(), grid.origin.y());
-    near.clear();
-    for (std::int64_t dx = -1; dx <= 1; ++dx) {
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        if (const auto* b = grid.at(cx + dx, cy + dy)) near.insert(near.end(), b->begin(), b->end());
+  for_agents(n, [&](int begin, int end) {
+    std::vector<int> near;
+    for (int i = begin; i < end; ++i) {
+      const auto cx = grid.cell(p[i].x(), grid.origin.x()), cy = grid.cell(p[i].y(), grid.origin.y());
+      near.clear();
+      for (std::int64_t dx = -1; dx <= 1; ++dx) {
+        for (std::int64_t dy = -1; dy <= 1; ++dy) {
+          if (const auto* b = grid.at(cx + dx, cy + dy)) near.insert(near.end(), b->begin(), b->end());
+        }
       }
+      std::sort(near.begin(), near.end());  // ascending j: the same sum for any bucket layout
+      Vec2 acc = Vec2::Zero();
+      for (int j : near) {
+        if (j != i) acc += pair_push(i, j, p[i], p[j], s);
+      }
+      u[i] = acc;
     }
-    std::sort(near.begin(), near.end());  // ascending j: the same sum for any bucket layout
-    Vec2 acc = Vec2::Zero();
-    for (int j : near) {
-      if (j != i) acc += pair_push(i, j, p[i], p[j], s);
-    }
-    u[i] = acc;
-  }
+  });
   return u;
 }
 
 Points velocities(const ControllerOptions& o, const Points& p, const coverage::Evaluation& e) {
   const int n = static_cast<int>(p.size());
   Points v(n);
-  for (int i = 0; i < n; ++i) v[i] = law_velocity(o, p[i], e.gradient[i], e.centroid_W[i]);
-  if (o.separation) {
-    const Points u = separation_term(p, *o.separation);
-    for (int i = 0; i < n; ++i) v[i] += u[i];
-  }
-  for (auto& vi : v) vi = saturate(vi, o.max_speed);
+  const Points u = o.separation ? separation_term(p, *o.separation) : Points{};
+  for_agents(n, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      Vec2 vi = law_velocity(o, p[i], e.gradient[i], e.centroid_W[i]);
+      if (o.separation) vi += u[i];
+      v[i] = saturate(vi, o.max_speed);
+    }
+  });
   return v;
 }
 
@@ -164,27 +185,39 @@ double min_separation(const Points& p) {
   if (extent == 0.0) return 0.0;
   const double side = std::max(extent / std::sqrt(static_cast<double>(n)), extent * 1e-9);
   const Grid grid(p, side);
-  double best = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < n; ++i) {
-    const auto cx = grid.cell(p[i].x(), grid.origin.x()), cy = grid.cell(p[i].y(), grid.origin.y());
-    // Rings of buckets until the ring is farther than the best distance so far.
-    for (std::int64_t ring = 0;; ++ring) {
-      if (ring >= 1 && (ring - 1) * side > best) break;
-      if (ring * side > 2.0 * extent + side) break;
-      for (std::int64_t dx = -ring; dx <= ring; ++dx) {
-        for (std::int64_t dy = -ring; dy <= ring; ++dy) {
-          if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
-          if (const auto* b = grid.at(cx + dx, cy + dy)) {
-            for (int j : *b) {
-              if (j != i) best = std::min(best, (p[i] - p[j]).norm());
+  // The nearest other agent of agents [begin, end), pruned by the best distance of the range so
+  // far. A minimum is exact in any grouping, so the chunks do not change the result.
+  auto nearest_in = [&](int begin, int end) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = begin; i < end; ++i) {
+      const auto cx = grid.cell(p[i].x(), grid.origin.x()), cy = grid.cell(p[i].y(), grid.origin.y());
+      // Rings of buckets until the ring is farther than the best distance so far.
+      for (std::int64_t ring = 0;; ++ring) {
+        if (ring >= 1 && (ring - 1) * side > best) break;
+        if (ring * side > 2.0 * extent + side) break;
+        for (std::int64_t dx = -ring; dx <= ring; ++dx) {
+          for (std::int64_t dy = -ring; dy <= ring; ++dy) {
+            if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
+            if (const auto* b = grid.at(cx + dx, cy + dy)) {
+              for (int j : *b) {
+                if (j != i) best = std::min(best, (p[i] - p[j]).norm());
+              }
             }
           }
         }
       }
+      if (best == 0.0) return 0.0;
     }
-    if (best == 0.0) return 0.0;
-  }
-  return best;
+    return best;
+  };
+  if (n < config::control_parallel_min_agents) return nearest_in(0, n);
+  return tbb::parallel_reduce(
+      tbb::blocked_range<int>(0, n, config::control_parallel_grain),
+      std::numeric_limits<double>::infinity(),
+      [&](const tbb::blocked_range<int>& r, double best) {
+        return std::min(best, nearest_in(r.begin(), r.end()));
+      },
+      [](double a, double b) { return std::min(a, b); });
 }
 
 }  // namespace hovcov::control

@@ -1,6 +1,7 @@
 // simulate: the closed loop integrated with Boost.Odeint over an Eigen state (simulation.hpp).
 #include "hovcov/control/simulation.hpp"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -11,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "hovcov/control/control_config.hpp"
 #include "hovcov/control/decentralised.hpp"
 #include "hovcov/error.hpp"
 
@@ -20,6 +22,36 @@ namespace odeint = boost::numeric::odeint;
 using State = Eigen::VectorXd;
 
 namespace {
+
+// Runs f with `threads` worker threads: 0 or the size of the current arena run f here (no new
+// arena per call inside a simulation), else in a new task_arena of that size.
+template <class F>
+void with_threads(int threads, const F& f) {
+  if (threads == 0 || threads == tbb::this_task_arena::max_concurrency()) {
+    f();
+  } else {
+    tbb::task_arena arena(threads);
+    arena.execute(f);
+  }
+}
+
+// Every agent projected onto Q (in parallel for many agents; each writes its own entries).
+void project_state(const ConvexPolygon& region, State& x) {
+  const auto n = static_cast<int>(x.size() / 2);
+  auto project = [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      const Vec2 q = project_onto(region, Vec2(x[2 * i], x[2 * i + 1]));
+      x[2 * i] = q.x();
+      x[2 * i + 1] = q.y();
+    }
+  };
+  if (n < config::control_parallel_min_agents) {
+    project(0, n);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, config::control_parallel_grain),
+                    [&](const tbb::blocked_range<int>& r) { project(r.begin(), r.end()); });
+}
 
 Points to_points(const State& x) {
   Points p(static_cast<std::size_t>(x.size() / 2));
@@ -247,11 +279,7 @@ SimulationResult run(const Problem& problem, const Points& initial, const Integr
         break;
       }
     }
-    for (Eigen::Index i = 0; i < x.size() / 2; ++i) {
-      const Vec2 q = project_onto(problem.region, Vec2(x[2 * i], x[2 * i + 1]));
-      x[2 * i] = q.x();
-      x[2 * i + 1] = q.y();
-    }
+    project_state(problem.region, x);
   }
   result.final_positions = to_points(x);
   result.rhs_evaluations = loop.evaluations();
@@ -262,20 +290,25 @@ SimulationResult run(const Problem& problem, const Points& initial, const Integr
 
 Dynamics evaluate_dynamics(const Problem& problem, const Points& positions,
                            const coverage::EvaluateOptions& options) {
-  OrderKDiagram diagram(positions, problem.region, problem.order);
-  coverage::Evaluation e = coverage::evaluate(diagram, *problem.density, *problem.cost, options);
-  Points v = velocities(problem.controller, positions, e);
-  return Dynamics{std::move(diagram), std::move(e), std::move(v)};
+  if (options.threads < 0) throw InvalidInput("evaluate_dynamics: threads must be >= 0");
+  std::optional<Dynamics> d;
+  // One arena for the build, the evaluation and the controller (the build runs in the arena it
+  // is called from, so `threads` must hold for it too).
+  with_threads(options.threads, [&] {
+    OrderKDiagram diagram(positions, problem.region, problem.order);
+    coverage::Evaluation e = coverage::evaluate(diagram, *problem.density, *problem.cost, options);
+    Points v = velocities(problem.controller, positions, e);
+    d.emplace(Dynamics{std::move(diagram), std::move(e), std::move(v)});
+  });
+  return std::move(*d);
 }
 
 SimulationResult simulate(const Problem& problem, const Points& initial,
                           const IntegratorOptions& integrator, const SimulationOptions& options,
                           const Observer& observer) {
   validate(problem, initial, integrator, options);
-  if (options.threads == 0) return run(problem, initial, integrator, options, observer);
-  tbb::task_arena arena(options.threads);
   SimulationResult result;
-  arena.execute([&] { result = run(problem, initial, integrator, options, observer); });
+  with_threads(options.threads, [&] { result = run(problem, initial, integrator, options, observer); });
   return result;
 }
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -43,11 +43,18 @@ struct LineRule {
   int degree = 0;
   std::size_t size() const { return x.size() * x.size(); }  // nodes of the tensor rule
 };
-LineRule line_rule(int degree) {
-  LineRule r;
-  gauss_jacobi_01((degree + 2) / 2, 0, r.x, r.w);
-  r.degree = 2 * static_cast<int>(r.x.size()) - 1;
-  return r;
+// The rule of at least `degree` (1..config::max_triangle_rule_degree). Computed once per node
+// count (an eigenproblem each): an evaluation at n = 50 costs less than solving them.
+const LineRule& line_rule(int degree) {
+  static const auto rules = [] {
+    std::vector<LineRule> all(static_cast<std::size_t>(config::max_triangle_rule_degree / 2 + 2));
+    for (std::size_t nodes = 1; nodes < all.size(); ++nodes) {
+      gauss_jacobi_01(static_cast<int>(nodes), 0, all[nodes].x, all[nodes].w);
+      all[nodes].degree = 2 * static_cast<int>(nodes) - 1;
+    }
+    return all;
+  }();
+  return rules[static_cast<std::size_t>((degree + 2) / 2)];
 }
 
 // What the adaptive path integrates over a cell (components, in this order):
@@ -157,12 +164,15 @@ void fan_piece(const Context& ctx, const CellFrame& frame, const Points& piece, 
 
 // The cell's polygon rotated to start at its lexicographically smallest corner, so that the
 // quadrature does not depend on where the diagram happened to start the outline.
-Points canonical_outline(const Points& polygon) {
-  Points out(polygon);
-  const auto first = std::min_element(out.begin(), out.end(), [](const Vec2& a, const Vec2& b) {
+std::size_t canonical_first(const Points& polygon) {
+  const auto first = std::min_element(polygon.begin(), polygon.end(), [](const Vec2& a, const Vec2& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   });
-  std::rotate(out.begin(), first, out.end());
+  return static_cast<std::size_t>(first - polygon.begin());
+}
+Points canonical_outline(const Points& polygon) {
+  Points out(polygon);
+  std::rotate(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(canonical_first(polygon)), out.end());
   return out;
 }
 
@@ -199,25 +209,64 @@ struct CellWork {
   long pieces = 0;
 };
 
-CellFrame make_frame(const Context& ctx, const OrderKCell& cell) {
-  CellFrame f;
-  f.sites.reserve(cell.sites.size());
-  for (int i : cell.sites) f.sites.push_back(ctx.diagram.sites()[static_cast<std::size_t>(i)]);
-  f.origin = cell.centroid;
-  return f;
+// Buffers of one cell's integration, kept per thread so that the hot loops do not allocate (with
+// two threads, per-cell vectors made malloc a shared bottleneck). Only their capacity outlives a
+// cell: what a cell computes never depends on which buffers it got.
+struct CellBuffers {
+  CellFrame frame;
+  Scratch scratch;
+  std::vector<Element> tris;
+  std::vector<double> high, errs, keys, value, err, scale;
+  std::vector<char> alive;
+  std::vector<std::pair<double, std::size_t>> heap;
+  bool in_use = false;
+};
+
+// This thread's buffers, or fresh ones if they are taken (a density or cost calling into oneTBB
+// could make the thread run another cell in the middle of one).
+class BorrowedBuffers {
+ public:
+  BorrowedBuffers() {
+    thread_local CellBuffers mine;
+    if (!mine.in_use) {
+      b_ = &mine;
+    } else {
+      own_ = std::make_unique<CellBuffers>();
+      b_ = own_.get();
+    }
+    b_->in_use = true;
+  }
+  ~BorrowedBuffers() { b_->in_use = false; }
+  BorrowedBuffers(const BorrowedBuffers&) = delete;
+  BorrowedBuffers& operator=(const BorrowedBuffers&) = delete;
+  CellBuffers& operator*() const { return *b_; }
+
+ private:
+  std::unique_ptr<CellBuffers> own_;
+  CellBuffers* b_ = nullptr;
+};
+
+void make_frame(const Context& ctx, const OrderKCell& cell, CellBuffers& b) {
+  b.frame.sites.clear();
+  for (int i : cell.sites) b.frame.sites.push_back(ctx.diagram.sites()[static_cast<std::size_t>(i)]);
+  b.frame.origin = cell.centroid;
+  b.scratch.d.resize(static_cast<std::size_t>(ctx.k));
+  b.scratch.df.resize(static_cast<std::size_t>(ctx.k));
+  b.scratch.lo.resize(static_cast<std::size_t>(ctx.m));
 }
 
 // Pass 1: triangles and the high rule on each.
 void prepare_cell(const Context& ctx, const OrderKCell& cell, CellWork& work) {
-  const CellFrame frame = make_frame(ctx, cell);
-  Scratch s{std::vector<double>(ctx.k), std::vector<double>(ctx.k), {}};
+  const BorrowedBuffers borrowed;
+  CellBuffers& b = *borrowed;
+  make_frame(ctx, cell, b);
   work.pilot.assign(static_cast<std::size_t>(ctx.m), 0.0);
   if (cell.polygon.size() < 3) return;  // one-point cell, see integrate_cell
-  work.pieces = start_triangles(ctx, cell, frame, work.tris);
+  work.pieces = start_triangles(ctx, cell, b.frame, work.tris);
   work.high.resize(work.tris.size() * static_cast<std::size_t>(ctx.m));
   for (std::size_t i = 0; i < work.tris.size(); ++i) {
     double* v = &work.high[i * static_cast<std::size_t>(ctx.m)];
-    integrate_element(ctx, frame, *ctx.high, work.tris[i], v, s);
+    integrate_element(ctx, b.frame, *ctx.high, work.tris[i], v, b.scratch);
     for (int j = 0; j < ctx.m; ++j) work.pilot[static_cast<std::size_t>(j)] += v[j];
   }
 }
@@ -237,14 +286,21 @@ double bbox_diameter(const Points& p) {
   return (hi - lo).norm();
 }
 
-// Pass 2: global adaptive refinement of one cell (see the header for the scales).
-void integrate_cell(const Context& ctx, const OrderKCell& cell, CellWork& work,
+// Pass 2: global adaptive refinement of one cell (see the header for the scales). Reads `work`
+// (pass 1's triangles and high values) without changing it.
+void integrate_cell(const Context& ctx, const OrderKCell& cell, const CellWork& work,
                     const Magnitudes& mag, CellResult& res, Vec2* gradient) {
-  const CellFrame frame = make_frame(ctx, cell);
+  const BorrowedBuffers borrowed;
+  CellBuffers& b = *borrowed;
+  make_frame(ctx, cell, b);
+  const CellFrame& frame = b.frame;
+  Scratch& s = b.scratch;
   const int m = ctx.m, k = ctx.k;
   const auto M = static_cast<std::size_t>(m);
-  Scratch s{std::vector<double>(k), std::vector<double>(k), std::vector<double>(M)};
-  std::vector<double> value(M, 0.0), err(M, 0.0);
+  std::vector<double>& value = b.value;
+  std::vector<double>& err = b.err;
+  value.assign(M, 0.0);
+  err.assign(M, 0.0);
 
   if (cell.polygon.size() < 3) {
     // Narrower than the rounding: one point, the exact area at the exact centroid.
@@ -255,7 +311,8 @@ void integrate_cell(const Context& ctx, const OrderKCell& cell, CellWork& work,
     const double share = cell.area / ctx.diagram.region().area();
     const double L = std::max(bbox_diameter(cell.polygon), kTiny);
     const std::vector<double>& P = work.pilot;
-    std::vector<double> scale(M);
+    std::vector<double>& scale = b.scale;
+    scale.assign(M, 0.0);
     scale[0] = std::max({std::abs(P[0]), mag.H * share, kTiny});
     scale[1] = std::max({std::abs(P[1]), mag.mass * share, kTiny});
     scale[2] = scale[3] = std::max({std::abs(P[2]), std::abs(P[3]), scale[1] * L});
@@ -266,11 +323,16 @@ void integrate_cell(const Context& ctx, const OrderKCell& cell, CellWork& work,
       for (std::size_t j = 4; j < M; ++j) scale[j] = g;
     }
 
-    std::vector<Element>& tris = work.tris;
-    std::vector<double>& high = work.high;
-    std::vector<double> errs(high.size());
-    std::vector<double> keys(tris.size());
-    std::vector<char> alive(tris.size(), 1);
+    std::vector<Element>& tris = b.tris;
+    std::vector<double>& high = b.high;
+    tris.assign(work.tris.begin(), work.tris.end());
+    high.assign(work.high.begin(), work.high.end());
+    std::vector<double>& errs = b.errs;
+    std::vector<double>& keys = b.keys;
+    std::vector<char>& alive = b.alive;
+    errs.assign(high.size(), 0.0);
+    keys.assign(tris.size(), 0.0);
+    alive.assign(tris.size(), 1);
     // Low rule, error and key of triangle i, whose high values are in place.
     auto assess = [&](std::size_t i) {
       integrate_element(ctx, frame, *ctx.low, tris[i], s.lo.data(), s);
@@ -284,16 +346,21 @@ void integrate_cell(const Context& ctx, const OrderKCell& cell, CellWork& work,
       res.evaluations += static_cast<long>(ctx.low->size() + ctx.high->size());
     };
     using Entry = std::pair<double, std::size_t>;
-    // Largest key first; equal keys: the older triangle first (deterministic).
+    // A max-heap on the key; equal keys: the older triangle first (deterministic).
     auto less = [](const Entry& x, const Entry& y) {
       return x.first < y.first || (x.first == y.first && x.second > y.second);
     };
-    std::priority_queue<Entry, std::vector<Entry>, decltype(less)> heap(less);
+    std::vector<Entry>& heap = b.heap;
+    heap.clear();
+    auto push = [&](std::size_t i) {
+      heap.emplace_back(keys[i], i);
+      std::push_heap(heap.begin(), heap.end(), less);
+    };
     double total = 0;
     for (std::size_t i = 0; i < tris.size(); ++i) {
       assess(i);
       total += keys[i];
-      heap.emplace(keys[i], i);
+      push(i);
     }
     auto exact_total = [&] {
       double t = 0;
@@ -308,8 +375,9 @@ void integrate_cell(const Context& ctx, const OrderKCell& cell, CellWork& work,
         total = exact_total();  // running sums drift; decide on the exact one
         if (!(total > target)) break;
       }
-      const std::size_t i = heap.top().second;
-      heap.pop();
+      std::pop_heap(heap.begin(), heap.end(), less);
+      const std::size_t i = heap.back().second;
+      heap.pop_back();
       alive[i] = 0;
       total -= keys[i];
       const Element t = tris[i];
@@ -327,7 +395,7 @@ void integrate_cell(const Context& ctx, const OrderKCell& cell, CellWork& work,
         integrate_element(ctx, frame, *ctx.high, child, &high[c * M], s);
         assess(c);
         total += keys[c];
-        heap.emplace(keys[c], c);
+        push(c);
       }
       live += 3;
       total = std::max(total, 0.0);
@@ -342,7 +410,6 @@ void integrate_cell(const Context& ctx, const OrderKCell& cell, CellWork& work,
         err[j] += errs[i * M + j];
       }
     }
-    work = CellWork{};  // release the memory early
   }
 
   res.H = value[0];
@@ -381,15 +448,11 @@ void closed_form_cell(const Context& ctx, const OrderKCell& cell, CellResult& re
       for_each_raster_piece(*ctx.raster, canonical_outline(cell.polygon), [&](int row, int col, const Points& piece) {
         const double phi = ctx.raster->at(row, col);
         if (phi == 0) return;
-        Points p(piece);
-        for (Vec2& v : p) v -= o;
-        mom += polygon_moments(p).scaled(phi);
+        mom += polygon_moments(piece, 0, o).scaled(phi);
         ++res.pieces;
       });
     } else {
-      Points shifted = canonical_outline(cell.polygon);
-      for (Vec2& v : shifted) v -= o;
-      mom = polygon_moments(shifted).scaled(ctx.uniform_phi);
+      mom = polygon_moments(cell.polygon, canonical_first(cell.polygon), o).scaled(ctx.uniform_phi);
       res.pieces = 1;
     }
   }
@@ -405,25 +468,31 @@ void closed_form_cell(const Context& ctx, const OrderKCell& cell, CellResult& re
   res.first = mom.first + mom.area * o;
 }
 
-// Runs body(i) for i in [0, n), in parallel when it pays; each i writes only its own slots.
+// Runs body(i) for i in [0, n) in the current task arena, in parallel when it pays; each i
+// writes only its own slots, so the result does not depend on the split.
 template <class Body>
-void for_each_cell(std::size_t n, int threads, std::size_t serial_below, std::size_t grain,
+void for_each_slot(std::size_t n, bool parallel, std::size_t serial_below, std::size_t grain,
                    const Body& body) {
-  if (threads == 1 || n < serial_below) {
+  if (!parallel || n < serial_below) {
     for (std::size_t i = 0; i < n; ++i) body(i);
     return;
   }
-  auto run = [&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
-                      });
-  };
-  if (threads == 0) {
-    run();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
+                    });
+}
+
+// Runs f with `threads` worker threads: 0 or the current arena's size run f here (a simulation
+// calls evaluate from inside its own arena thousands of times: no arena per call); otherwise
+// in a new task_arena of that size.
+template <class F>
+void with_threads(int threads, const F& f) {
+  if (threads == 0 || threads == tbb::this_task_arena::max_concurrency()) {
+    f();
   } else {
     tbb::task_arena arena(threads);
-    arena.execute(run);
+    arena.execute(f);
   }
 }
 
@@ -439,7 +508,8 @@ void validate(const OrderKDiagram& diagram, const CostFunction& cost, const Eval
     throw InvalidInput("coverage::evaluate: max_elements_per_cell = " +
                        std::to_string(o.max_elements_per_cell) + " must be >= 1");
   const int max_degree = config::max_triangle_rule_degree;
-  if (o.low_degree < 1 || o.high_degree > max_degree ||
+  if (o.low_degree < 1 || o.low_degree > max_degree || o.high_degree < 1 ||
+      o.high_degree > max_degree ||
       line_rule(o.high_degree).degree <= line_rule(o.low_degree).degree)
     throw InvalidInput("coverage::evaluate: high_degree " + std::to_string(o.high_degree) +
                        " must give a rule of higher degree than low_degree " +
@@ -471,7 +541,7 @@ Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const 
   if (options.closed_forms && cost.is_sum_sq() && uniform) method = Quadrature::polygon_moments;
   if (options.closed_forms && cost.is_sum_sq() && raster) method = Quadrature::raster_moments;
   const Integrand integrand = cost.is_sum_sq() ? Integrand::moments : Integrand::general;
-  const LineRule low = line_rule(options.low_degree), high = line_rule(options.high_degree);
+  const LineRule &low = line_rule(options.low_degree), &high = line_rule(options.high_degree);
   const Context ctx{diagram,
                     density,
                     cost,
@@ -485,73 +555,89 @@ Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const 
                     raster,
                     uniform ? density.value(diagram.region().centroid()) : kNaN};
 
+  const bool parallel = options.threads != 1;  // small loops stay serial anyway (for_each_slot)
   std::vector<CellResult> slots(nc);
   // Per cell and t: the gradient part and its error estimate (2 Vec2 per member).
   const auto K2 = static_cast<std::size_t>(2 * k);
   Points grad_slots(nc * K2, Vec2::Zero());
-
-  if (method != Quadrature::adaptive) {
-    for_each_cell(nc, options.threads, config::coverage_parallel_min_closed_form_cells, 64,
-                  [&](std::size_t c) { closed_form_cell(ctx, cells[c], slots[c], &grad_slots[c * K2]); });
-  } else {
-    std::vector<CellWork> work(nc);
-    for_each_cell(nc, options.threads, 2, 1,
-                  [&](std::size_t c) { prepare_cell(ctx, cells[c], work[c]); });
-    Magnitudes mag;  // serial, in cell order
-    for (const CellWork& w : work) {
-      mag.H += std::abs(w.pilot[0]);
-      mag.mass += std::abs(w.pilot[1]);
-      double g = 0;
-      for (std::size_t j = 4; j < w.pilot.size(); ++j) g = std::max(g, std::abs(w.pilot[j]));
-      mag.gradient += g;
-    }
-    for_each_cell(nc, options.threads, 2, 1, [&](std::size_t c) {
-      integrate_cell(ctx, cells[c], work[c], mag, slots[c], &grad_slots[c * K2]);
-    });
-  }
-
-  // Deterministic reduction: serial, in cell order.
   Evaluation ev;
+  const auto nn = static_cast<std::size_t>(n);
+  std::vector<double> mass_err(nn, 0.0);
+  Points grad_err(nn, Vec2::Zero());
+  std::vector<CellWork> work;
+
+  with_threads(options.threads, [&] {
+    if (method != Quadrature::adaptive) {
+      for_each_slot(nc, parallel, config::coverage_parallel_min_closed_form_cells, 64,
+                    [&](std::size_t c) { closed_form_cell(ctx, cells[c], slots[c], &grad_slots[c * K2]); });
+    } else {
+      work.resize(nc);
+      for_each_slot(nc, parallel, 2, 1, [&](std::size_t c) { prepare_cell(ctx, cells[c], work[c]); });
+      Magnitudes mag;  // serial, in cell order
+      for (const CellWork& w : work) {
+        mag.H += std::abs(w.pilot[0]);
+        mag.mass += std::abs(w.pilot[1]);
+        double g = 0;
+        for (std::size_t j = 4; j < w.pilot.size(); ++j) g = std::max(g, std::abs(w.pilot[j]));
+        mag.gradient += g;
+      }
+      for_each_slot(nc, parallel, 2, 1, [&](std::size_t c) {
+        integrate_cell(ctx, cells[c], work[c], mag, slots[c], &grad_slots[c * K2]);
+      });
+    }
+
+    // Deterministic reductions. Per cell: its own slot. Per agent i: the cells of P_i in
+    // ascending cell order (cells_of is ascending), the same sums as a serial pass over the cells.
+    ev.cell_H.resize(nc);
+    ev.cell_mass.resize(nc);
+    ev.cell_mass_centroid.resize(nc);
+    for_each_slot(nc, parallel, config::coverage_parallel_min_closed_form_cells, 256, [&](std::size_t c) {
+      const CellResult& r = slots[c];
+      ev.cell_H[c] = r.H;
+      ev.cell_mass[c] = r.mass;
+      ev.cell_mass_centroid[c] = r.mass > 0 ? Vec2(r.first / r.mass) : cells[c].centroid;
+    });
+    ev.gradient.assign(nn, Vec2::Zero());
+    ev.mass_W.assign(nn, 0.0);
+    ev.centroid_W.assign(nn, Vec2::Zero());
+    for_each_slot(nn, parallel, config::coverage_parallel_min_closed_form_cells, 64, [&](std::size_t i) {
+      Vec2 first_W = Vec2::Zero(), geometric_W = Vec2::Zero();
+      double area_W = 0.0;
+      for (int c : diagram.cells_of(static_cast<int>(i))) {
+        const auto cu = static_cast<std::size_t>(c);
+        const OrderKCell& cell = cells[cu];
+        const CellResult& r = slots[cu];
+        const auto t = static_cast<std::size_t>(
+            std::find(cell.sites.begin(), cell.sites.end(), static_cast<int>(i)) - cell.sites.begin());
+        ev.gradient[i] += grad_slots[cu * K2 + 2 * t];
+        grad_err[i] += grad_slots[cu * K2 + 2 * t + 1];
+        ev.mass_W[i] += r.mass;
+        mass_err[i] += r.err_mass;
+        first_W += r.first;
+        area_W += cell.area;
+        geometric_W += cell.area * cell.centroid;
+      }
+      if (ev.mass_W[i] > 0)
+        ev.centroid_W[i] = first_W / ev.mass_W[i];
+      else if (area_W > 0)
+        ev.centroid_W[i] = geometric_W / area_W;
+      else
+        ev.centroid_W[i] = diagram.sites()[i];
+    });
+  });
+
+  // Sums over all cells: serial, in cell order (n adds, far cheaper than the cells).
   ev.stats.method = method;
-  ev.gradient.assign(static_cast<std::size_t>(n), Vec2::Zero());
-  ev.mass_W.assign(static_cast<std::size_t>(n), 0.0);
-  ev.centroid_W.assign(static_cast<std::size_t>(n), Vec2::Zero());
-  ev.cell_H.resize(nc);
-  ev.cell_mass.resize(nc);
-  ev.cell_mass_centroid.resize(nc);
-  Points first_W(static_cast<std::size_t>(n), Vec2::Zero()), geometric_W(first_W),
-      grad_err(first_W);
-  std::vector<double> area_W(static_cast<std::size_t>(n), 0.0), mass_err(area_W);
   for (std::size_t c = 0; c < nc; ++c) {
     const CellResult& r = slots[c];
-    const OrderKCell& cell = cells[c];
     ev.H += r.H;
     ev.error.H += r.err_H;
-    ev.cell_H[c] = r.H;
-    ev.cell_mass[c] = r.mass;
-    ev.cell_mass_centroid[c] = r.mass > 0 ? Vec2(r.first / r.mass) : cell.centroid;
     ev.stats.evaluations += r.evaluations;
     ev.stats.elements += r.elements;
     ev.stats.pieces += r.pieces;
     ev.stats.unconverged_cells += r.converged ? 0 : 1;
-    for (int t = 0; t < k; ++t) {
-      const auto i = static_cast<std::size_t>(cell.sites[t]);
-      ev.gradient[i] += grad_slots[c * K2 + 2 * static_cast<std::size_t>(t)];
-      grad_err[i] += grad_slots[c * K2 + 2 * static_cast<std::size_t>(t) + 1];
-      ev.mass_W[i] += r.mass;
-      mass_err[i] += r.err_mass;
-      first_W[i] += r.first;
-      area_W[i] += cell.area;
-      geometric_W[i] += cell.area * cell.centroid;
-    }
   }
-  for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
-    if (ev.mass_W[i] > 0)
-      ev.centroid_W[i] = first_W[i] / ev.mass_W[i];
-    else if (area_W[i] > 0)
-      ev.centroid_W[i] = geometric_W[i] / area_W[i];
-    else
-      ev.centroid_W[i] = diagram.sites()[i];
+  for (std::size_t i = 0; i < nn; ++i) {
     ev.error.mass_W = std::max(ev.error.mass_W, mass_err[i]);
     ev.error.gradient = std::max(ev.error.gradient, grad_err[i].maxCoeff());
   }

@@ -41,4 +41,13 @@ struct PolygonMoments {
 /// @returns the moments; the sign is that of a counter-clockwise polygon whatever the input.
 PolygonMoments polygon_moments(const Points& polygon);
 
+/// The moments of the polygon translated by -shift, its vertices read cyclically from index
+/// `first`: bit for bit polygon_moments of the rotated, shifted copy, without making the copy
+/// (closed-form coverage cells call this once per cell in the hot loop).
+/// @param[in] polygon  #m by 2 vertices, either orientation
+/// @param[in] first    index of the vertex the sums run about, 0 <= first < m (ignored for m < 3)
+/// @param[in] shift    subtracted from every vertex
+/// @returns the moments of {v - shift}; zero moments for m < 3
+PolygonMoments polygon_moments(const Points& polygon, std::size_t first, const Vec2& shift);
+
 }  // namespace hovcov

@@ -82,5 +82,33 @@ TEST(PolygonMoments, DegenerateIsZero) {
   EXPECT_EQ(polygon_moments({{0, 0}, {1, 1}, {2, 2}}).area, 0.0);
 }
 
+// The rotated, shifted form must be the moments of the rotated, shifted copy bit for bit (the
+// coverage closed forms rely on it to be independent of where an outline starts), and the
+// moments of the shifted polygon (checked against the translation formulas).
+TEST(PolygonMoments, RotatedShiftedFormEqualsTheCopy) {
+  const Points p{{0.31, 0.12}, {0.92, 0.27}, {0.81, 0.77}, {0.4, 0.95}, {0.07, 0.55}};
+  const Vec2 shift(0.43, 0.51);
+  for (std::size_t first = 0; first < p.size(); ++first) {
+    Points copy(p);
+    std::rotate(copy.begin(), copy.begin() + static_cast<std::ptrdiff_t>(first), copy.end());
+    for (Vec2& v : copy) v -= shift;
+    const PolygonMoments a = polygon_moments(copy), b = polygon_moments(p, first, shift);
+    EXPECT_EQ(a.area, b.area) << first;
+    EXPECT_EQ(a.first, b.first) << first;
+    EXPECT_EQ(a.xx, b.xx) << first;
+    EXPECT_EQ(a.xy, b.xy) << first;
+    EXPECT_EQ(a.yy, b.yy) << first;
+    // Translation: integral of (x - s)^2 = Ixx - 2 s_x Ix + s_x^2 A, etc.
+    const PolygonMoments m = polygon_moments(p);
+    EXPECT_NEAR(b.area, m.area, 1e-15);
+    EXPECT_NEAR(b.first.x(), m.first.x() - shift.x() * m.area, 1e-15);
+    EXPECT_NEAR(b.xx, m.xx - 2 * shift.x() * m.first.x() + shift.x() * shift.x() * m.area, 1e-15);
+    EXPECT_NEAR(b.xy, m.xy - shift.x() * m.first.y() - shift.y() * m.first.x() +
+                          shift.x() * shift.y() * m.area, 1e-15);
+  }
+  EXPECT_EQ(polygon_moments(p, 0, Vec2::Zero()).xy, polygon_moments(p).xy);
+  EXPECT_EQ(polygon_moments({{0, 0}, {1, 1}}, 1, shift).area, 0.0);
+}
+
 }  // namespace
 }  // namespace hovcov

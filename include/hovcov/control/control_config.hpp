@@ -1,0 +1,16 @@
+#pragma once
+/// @file
+/// Sizes that decide when the per-agent loops of the control module run in parallel (same
+/// `hovcov::config` namespace as hovcov/config.hpp, so that no literal hides in the algorithm).
+/// They change the speed only: every agent writes its own slot, so the results are the same.
+
+namespace hovcov::config {
+
+/// Below this many agents the controller's loops (velocities, separation term, minimum
+/// separation, projection onto Q) run on the calling thread: a parallel_for costs more.
+inline constexpr int control_parallel_min_agents = 2048;
+
+/// Agents per task in those loops once they run in parallel.
+inline constexpr int control_parallel_grain = 512;
+
+}  // namespace hovcov::config
