@@ -23,6 +23,7 @@
 
 #include "epeck_power.hpp"
 #include "filtered_power_traits.hpp"
+#include "for_chunks.hpp"
 #include "insert_in_hilbert_order.hpp"
 #include "hovcov/config.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
@@ -246,12 +247,11 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
 
   // Enclosures of the exact weighted points, and their midpoints for the double triangulation.
   std::vector<IWeighted> exact(m);
-  std::vector<std::pair<RT::Weighted_point, int>> input;
-  input.reserve(m);
-  std::vector<I> qx, qy;
-  {
+  std::vector<std::pair<RT::Weighted_point, int>> input(m);
+  std::vector<char> finite(m);
+  for_chunks(in.parallel, m, 2048, [&](int begin, int end) {
     CGAL::Protect_FPU_rounding<true> upward;
-    for (int c = 0; c < m; ++c) {
+    for (int c = begin; c < end; ++c) {
       const int* t = in.candidates.tuple(c);
       // w_T = |s|^2 - j sum |p|^2 = |sum d|^2 - j sum |d|^2 with d = p - p_first: the same
       // value, but its cancellation is at the scale of T's spread, not of the coordinates.
@@ -269,17 +269,25 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       const I w = j == 1 ? I(0) : CGAL::square(dx) + CGAL::square(dy) - j * dd;
       exact[c] = {sx, sy, w};
     }
+  });
+  // Midpoints in the default rounding mode (outside the upward guard).
+  for_chunks(in.parallel, m, 4096, [&](int begin, int end) {
+    for (int c = begin; c < end; ++c) {
+      const IWeighted& e = exact[c];
+      finite[c] = std::isfinite(e.x.inf()) && std::isfinite(e.x.sup()) && std::isfinite(e.y.inf()) &&
+                  std::isfinite(e.y.sup()) && std::isfinite(e.w.inf()) && std::isfinite(e.w.sup());
+      if (finite[c])
+        input[c] = {RT::Weighted_point(RT::Bare_point(CGAL::median(e.x), CGAL::median(e.y)), CGAL::median(e.w)), c};
+    }
+  });
+  if (std::find(finite.begin(), finite.end(), 0) != finite.end()) HOVCOV_UNCERTAIN("non-finite enclosure");
+  std::vector<I> qx, qy;
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
     for (const Vec2& q : in.region) {
       qx.push_back(I(q.x()) * j);
       qy.push_back(I(q.y()) * j);
     }
-  }
-  for (int c = 0; c < m; ++c) {
-    const IWeighted& e = exact[c];
-    if (!std::isfinite(e.x.inf()) || !std::isfinite(e.x.sup()) || !std::isfinite(e.y.inf()) ||
-        !std::isfinite(e.y.sup()) || !std::isfinite(e.w.inf()) || !std::isfinite(e.w.sup()))
-      HOVCOV_UNCERTAIN("non-finite enclosure");
-    input.emplace_back(RT::Weighted_point(RT::Bare_point(CGAL::median(e.x), CGAL::median(e.y)), CGAL::median(e.w)), c);
   }
   RT rt;
   insert_in_hilbert_order(rt, input);
@@ -300,45 +308,59 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   for (int c = 0; c < m; ++c)
     if (seen[c] != 1) HOVCOV_UNCERTAIN("candidate merged");
 
-  int face_count = 0;
+  // The certificates below are independent per face, edge and hidden point: each writes only
+  // its own slots, and the first failure in the fixed (serial) order names the reason, so the
+  // outcome does not depend on the number of threads.
+  std::vector<RT::Face_handle> faces;
+  faces.reserve(rt.number_of_faces());
   for (auto f : rt.all_face_handles()) f->info() = -1;
-  for (auto f : rt.finite_face_handles()) f->info() = face_count++;
+  for (auto f : rt.finite_face_handles()) {
+    f->info() = static_cast<int>(faces.size());
+    faces.push_back(f);
+  }
+  const int face_count = static_cast<int>(faces.size());
   std::vector<I> cx(face_count), cy(face_count);
-  std::vector<int> inside(face_count);   // certainly strictly inside Q
-  std::vector<int> outside(face_count);  // certainly outside closed Q
-  std::vector<int> degenerate_faces;     // centres shared by exactly degenerate quadruples
-  std::vector<std::vector<int>> neighbors(m);
+  std::vector<char> inside(face_count);   // certainly strictly inside Q
+  std::vector<char> outside(face_count);  // certainly outside closed Q
+  std::vector<char> oriented(face_count);
+  std::vector<int> degenerate_faces;      // centres shared by exactly degenerate quadruples
   std::vector<int> hull;
   {
     auto vc = rt.incident_vertices(rt.infinite_vertex()), done = vc;
     do hull.push_back(vc->info());
     while (++vc != done);
   }
-  {
+  auto E = [&](RT::Vertex_handle v) -> const IWeighted& { return exact[v->info()]; };
+  for_chunks(in.parallel, face_count, 1024, [&](int begin, int end) {
     CGAL::Protect_FPU_rounding<true> upward;
-    auto E = [&](RT::Vertex_handle v) -> const IWeighted& { return exact[v->info()]; };
-    for (auto f : rt.finite_face_handles()) {
+    for (int fi = begin; fi < end; ++fi) {
+      const auto f = faces[fi];
       const int a = f->vertex(0)->info();
       I orientation, x, y;
       local_power_center(in.candidates, pos, exact, a, f->vertex(1)->info(), f->vertex(2)->info(), orientation, x, y);
-      if (certain_sign(orientation) != 1) HOVCOV_UNCERTAIN("face orientation");
+      oriented[fi] = certain_sign(orientation) == 1;
+      if (!oriented[fi]) continue;
       x += exact[a].x;
       y += exact[a].y;
-      cx[f->info()] = x;
-      cy[f->info()] = y;
+      cx[fi] = x;
+      cy[fi] = y;
       bool in_q = true;
       for (std::size_t i = 0; i < qx.size() && in_q; ++i) {
         const std::size_t i1 = (i + 1) % qx.size();
         in_q = certain_sign(orient(qx[i], qy[i], qx[i1], qy[i1], x, y)) == 1;
       }
-      inside[f->info()] = in_q;
+      inside[fi] = in_q;
       bool out_q = false;
       for (std::size_t i = 0; i < qx.size() && !out_q; ++i) {
         const std::size_t i1 = (i + 1) % qx.size();
         out_q = certain_sign(orient(qx[i], qy[i], qx[i1], qy[i1], x, y)) == -1;
       }
-      outside[f->info()] = out_q;
+      outside[fi] = out_q;
     }
+  });
+  if (std::find(oriented.begin(), oriented.end(), 0) != oriented.end()) HOVCOV_UNCERTAIN("face orientation");
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
     // The hull polygon turns the same way, certainly, at every vertex.
     const std::size_t h = hull.size();
     int turn = 0;
@@ -348,38 +370,78 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       if (s == 0 || (turn != 0 && s != turn)) HOVCOV_UNCERTAIN("hull convexity");
       turn = s;
     }
-    for (auto e : rt.finite_edges()) {
-      const auto f = e.first;
-      const auto g = f->neighbor(e.second);
-      const int a = f->vertex(RT::cw(e.second))->info();
-      const int b = f->vertex(RT::ccw(e.second))->info();
+  }
+
+  // Triangulation neighbours, each list in the order of CGAL's edge iteration, allocated once.
+  std::vector<RT::Edge> edges;
+  edges.reserve(rt.number_of_vertices() * 3);
+  for (auto e : rt.finite_edges()) edges.push_back(e);
+  std::vector<std::vector<int>> neighbors(m);
+  {
+    std::vector<int> degree(m, 0);
+    for (const auto& [f, i] : edges) ++degree[f->vertex(RT::cw(i))->info()], ++degree[f->vertex(RT::ccw(i))->info()];
+    for (int c = 0; c < m; ++c) neighbors[c].reserve(degree[c]);
+    for (const auto& [f, i] : edges) {
+      const int a = f->vertex(RT::cw(i))->info(), b = f->vertex(RT::ccw(i))->info();
       neighbors[a].push_back(b);
       neighbors[b].push_back(a);
+    }
+  }
+  // Per edge / hidden point: 0 certified, 1 exactly degenerate (identically coplanar lifted
+  // points), 2.. uncertain.
+  enum : char { kCertified = 0, kDegenerate = 1, kUncertain = 2, kHiddenFace = 3, kHiddenLocation = 4 };
+  std::vector<char> edge_status(edges.size(), kCertified);
+  for_chunks(in.parallel, static_cast<int>(edges.size()), 1024, [&](int begin, int end) {
+    CGAL::Protect_FPU_rounding<true> upward;
+    for (int ei = begin; ei < end; ++ei) {
+      const auto [f, i] = edges[ei];
+      const auto g = f->neighbor(i);
       if (rt.is_infinite(f) || rt.is_infinite(g)) continue;
-      const auto mirror = g->vertex(rt.mirror_index(f, e.second));
+      const auto mirror = g->vertex(rt.mirror_index(f, i));
       const int s = certain_sign(power_side(E(f->vertex(0)), E(f->vertex(1)), E(f->vertex(2)), E(mirror)));
       if (s == -1) continue;
       const int quad[4] = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info(), mirror->info()};
-      if (s == 1 || !identically_coplanar(in.candidates, quad)) HOVCOV_UNCERTAIN("edge regularity");
-      // Either diagonal is regular; both faces share one centre, which must be away from Q.
-      degenerate_faces.push_back(f->info());
-      degenerate_faces.push_back(g->info());
+      edge_status[ei] = s == 1 || !identically_coplanar(in.candidates, quad) ? kUncertain : kDegenerate;
     }
-    for (auto hv : hidden) {
+  });
+  for (std::size_t ei = 0; ei < edges.size(); ++ei) {
+    if (edge_status[ei] == kUncertain) HOVCOV_UNCERTAIN("edge regularity");
+    if (edge_status[ei] == kDegenerate) {
+      // Either diagonal is regular; both faces share one centre, which must be away from Q.
+      const auto [f, i] = edges[ei];
+      degenerate_faces.push_back(f->info());
+      degenerate_faces.push_back(f->neighbor(i)->info());
+    }
+  }
+  std::vector<char> hidden_status(hidden.size(), kCertified);
+  for_chunks(in.parallel, static_cast<int>(hidden.size()), 1024, [&](int begin, int end) {
+    CGAL::Protect_FPU_rounding<true> upward;
+    for (int hi = begin; hi < end; ++hi) {
+      const auto hv = hidden[hi];
       const auto f = hv->face();
-      if (f == RT::Face_handle() || rt.is_infinite(f)) HOVCOV_UNCERTAIN("hidden point's face");
-      const IWeighted& p = E(hv);
-      for (int i = 0; i < 3; ++i) {
-        const IWeighted &a = E(f->vertex(RT::ccw(i))), &b = E(f->vertex(RT::cw(i)));
-        if (certain_sign(orient(a.x, a.y, b.x, b.y, p.x, p.y)) != 1) HOVCOV_UNCERTAIN("hidden point location");
+      char& status = hidden_status[hi];
+      if (f == RT::Face_handle() || rt.is_infinite(f)) {
+        status = kHiddenFace;
+        continue;
       }
+      const IWeighted& p = E(hv);
+      for (int i = 0; i < 3 && status == kCertified; ++i) {
+        const IWeighted &a = E(f->vertex(RT::ccw(i))), &b = E(f->vertex(RT::cw(i)));
+        if (certain_sign(orient(a.x, a.y, b.x, b.y, p.x, p.y)) != 1) status = kHiddenLocation;
+      }
+      if (status != kCertified) continue;
       const int s = certain_sign(power_side(E(f->vertex(0)), E(f->vertex(1)), E(f->vertex(2)), p));
       if (s == -1) continue;
       const int quad[4] = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info(), hv->info()};
-      if (s == 1 || !identically_coplanar(in.candidates, quad)) HOVCOV_UNCERTAIN("hidden point power");
-      // On the face's lifted plane: at most a point cell, at the face's centre, away from Q.
-      degenerate_faces.push_back(f->info());
+      status = s == 1 || !identically_coplanar(in.candidates, quad) ? kUncertain : kDegenerate;
     }
+  });
+  for (std::size_t hi = 0; hi < hidden.size(); ++hi) {
+    if (hidden_status[hi] == kHiddenFace) HOVCOV_UNCERTAIN("hidden point's face");
+    if (hidden_status[hi] == kHiddenLocation) HOVCOV_UNCERTAIN("hidden point location");
+    if (hidden_status[hi] == kUncertain) HOVCOV_UNCERTAIN("hidden point power");
+    // On the face's lifted plane: at most a point cell, at the face's centre, away from Q.
+    if (hidden_status[hi] == kDegenerate) degenerate_faces.push_back(hidden[hi]->face()->info());
   }
 
   // A degenerate power vertex inside or near Q would need the exact path's cluster handling.
@@ -396,22 +458,15 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     out.polygon.assign(m, {});
     out.moments.assign(m, std::nullopt);
   }
-  std::optional<ExactWeights> weights;  // only for cells that reach Q's boundary
-  // A centre rounded to double; recomputed exactly when its enclosure is too wide.
   const double scale = region_scale(in.region);
   const double tol = config::vertex_rounding_rel_precision;
-  auto rounded_center = [&](RT::Face_handle f) -> Vec2 {
+  // A centre rounded to double, when its enclosure is tight enough.
+  auto tight_center = [&](RT::Face_handle f, Vec2& center) {
     const I &x = cx[f->info()], &y = cy[f->info()];
     const double mx = CGAL::median(x), my = CGAL::median(y);
-    if (x.sup() - x.inf() <= tol * (std::abs(mx) + j * scale) &&
-        y.sup() - y.inf() <= tol * (std::abs(my) + j * scale))
-      return Vec2(mx / j, my / j);
-    if (!weights) weights.emplace(in);
-    const EPoint c = Epeck().construct_weighted_circumcenter_2_object()(
-        (*weights)(f->vertex(0)->info()), (*weights)(f->vertex(1)->info()), (*weights)(f->vertex(2)->info()));
-    return Vec2(round_exact(c.x(), j * scale) / j, round_exact(c.y(), j * scale) / j);
+    center = Vec2(mx / j, my / j);
+    return x.sup() - x.inf() <= tol * (std::abs(mx) + j * scale) && y.sup() - y.inf() <= tol * (std::abs(my) + j * scale);
   };
-
   auto tiny = [&](const Points& poly) {
     const AreaCentroid ac = polygon_area_centroid(poly);
     double perimeter = 0.0;
@@ -419,52 +474,54 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     return !(ac.area > 1e3 * tol * 2.0 * scale * perimeter);
   };
 
-  for (int c = 0; c < m; ++c) {
-    const auto v = vertex_of[c];
-    if (v == RT::Vertex_handle()) continue;
-    bool interior = true;
-    {
-      auto fc = rt.incident_faces(v), done = fc;
-      do interior = !rt.is_infinite(fc) && inside[fc->info()] && !degenerate[fc->info()];
-      while (interior && ++fc != done);
-    }
-    if (!in.final_level) {
-      // Between levels a superset of the cells in Q suffices: every vertex of the certified
-      // triangulation (its power cell has interior, though perhaps outside Q).
-      out.has_cell[c] = 1;
-      out.interior[c] = interior;
-      continue;
-    }
-    if (interior) {
-      // Certified: the power cell has interior, lies strictly inside Q, and touches every
-      // triangulation neighbour along an edge.
-      out.has_cell[c] = 1;
-      if (!in.final_level) continue;
-      auto fc = rt.incident_faces(v), done = fc;
-      do out.polygon[c].push_back(rounded_center(fc));
-      while (++fc != done);
-      // Each pair from its lower index only: an interior neighbour reports it likewise, and a
-      // clipped neighbour reports it from the tags of the corners it shares with this cell.
-      for (int u : neighbors[c])
-        if (c < u) out.touching.emplace_back(c, u);
-      if (tiny(out.polygon[c])) {
-        // Too small for its rounded centres: take the exact ones.
-        if (!weights) weights.emplace(in);
-        std::vector<EPoint> poly;
-        const auto circumcenter = Epeck().construct_weighted_circumcenter_2_object();
-        do poly.push_back(circumcenter((*weights)(fc->vertex(0)->info()), (*weights)(fc->vertex(1)->info()),
-                                       (*weights)(fc->vertex(2)->info())));
-        while (++fc != done);
-        finish_final_cell(out, c, poly, j, scale);
+  // Pass 1, per candidate and independent (parallel): everything that intervals decide. What
+  // needs exact arithmetic is only marked, and done in pass 2, serially in candidate order: the
+  // lazy exact values (ExactWeights) are shared between cells and not thread-safe, and their
+  // evaluation order affects their cached approximations, hence the rounding.
+  enum : char {
+    kNone,            // no cell (or not a triangulation vertex)
+    kInterior,        // certified inside Q, polygon from rounded centres (final level)
+    kInteriorExact,   // inside Q, but a centre's enclosure is too wide or the cell tiny
+    kClipped,         // boundary cell clipped in intervals
+    kClippedExact,    // boundary cell to clip exactly (its interval tags, if any, kept)
+  };
+  std::vector<char> kind(m, kNone);
+  std::vector<std::vector<int>> clip_tags(in.final_level ? m : 0);  // kClipped*: touching candidates
+  for_chunks(in.parallel, m, 512, [&](int begin, int end) {
+    for (int c = begin; c < end; ++c) {
+      const auto v = vertex_of[c];
+      if (v == RT::Vertex_handle()) continue;
+      bool interior = true;
+      {
+        auto fc = rt.incident_faces(v), done = fc;
+        do interior = !rt.is_infinite(fc) && inside[fc->info()] && !degenerate[fc->info()];
+        while (interior && ++fc != done);
       }
-      continue;
-    }
-    {
+      if (!in.final_level && interior) {
+        // Between levels a superset of the cells in Q suffices: every vertex of the certified
+        // triangulation (its power cell has interior, though perhaps outside Q).
+        out.has_cell[c] = 1;
+        out.interior[c] = 1;
+        continue;
+      }
+      if (interior) {
+        // Certified: the power cell has interior, lies strictly inside Q, and touches every
+        // triangulation neighbour along an edge.
+        out.has_cell[c] = 1;
+        kind[c] = kInterior;
+        auto fc = rt.incident_faces(v), done = fc;
+        Vec2 center;
+        do {
+          if (!tight_center(fc, center)) kind[c] = kInteriorExact;
+          out.polygon[c].push_back(center);
+        } while (++fc != done);
+        if (kind[c] == kInterior && tiny(out.polygon[c])) kind[c] = kInteriorExact;
+        continue;
+      }
       // Boundary cell: clipped in intervals when every side is certain, else exactly.
-      bool empty = false;
+      bool empty = false, tight = true;
       std::optional<std::vector<IVertex>> clipped;
-      std::vector<Vec2> rounded;
-      bool tight = true;
+      Points rounded;
       {
         CGAL::Protect_FPU_rounding<true> upward;
         clipped = interval_clip(in, exact, qx, qy, c, neighbors[c], empty);
@@ -477,24 +534,76 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
           }
       }
       if (clipped && empty) continue;
-      if (clipped && tight) {
-        out.has_cell[c] = 1;
-        if (!in.final_level) continue;
-        for (const IVertex& corner : *clipped)
-          for (int u : corner.tags)
-            if (u >= 0) out.touching.emplace_back(std::min(c, u), std::max(c, u));
-        // Corners only: the interval clip keeps no vertex in the middle of an edge, since a
-        // vertex on an axis is uncertain and sent to the exact path.
-        out.polygon[c] = std::move(rounded);
-        if (!tiny(out.polygon[c])) continue;
+      if (!clipped || !tight) {
+        kind[c] = kClippedExact;
+        continue;
+      }
+      out.has_cell[c] = 1;
+      kind[c] = kClipped;
+      if (!in.final_level) continue;
+      for (const IVertex& corner : *clipped)
+        for (int u : corner.tags)
+          if (u >= 0) clip_tags[c].push_back(u);
+      // Corners only: the interval clip keeps no vertex in the middle of an edge, since a
+      // vertex on an axis is uncertain and sent to the exact path.
+      out.polygon[c] = std::move(rounded);
+      if (tiny(out.polygon[c])) {
         out.polygon[c].clear();
+        out.has_cell[c] = 0;
+        kind[c] = kClippedExact;
       }
     }
+  });
+
+  // Pass 2, serial in candidate order: touching pairs and the exact work.
+  std::optional<ExactWeights> weights;  // only for the cells marked exact
+  auto exact_center = [&](RT::Face_handle f) {
+    const EPoint p = Epeck().construct_weighted_circumcenter_2_object()(
+        (*weights)(f->vertex(0)->info()), (*weights)(f->vertex(1)->info()), (*weights)(f->vertex(2)->info()));
+    return p;
+  };
+  for (int c = 0; c < m; ++c) {
+    if (kind[c] == kNone) continue;
+    if (!in.final_level) {
+      if (kind[c] != kClippedExact) continue;
+      if (!weights) weights.emplace(in);
+      out.has_cell[c] = !clip_power_cell(*weights, c, neighbors[c]).empty();
+      continue;
+    }
+    if (kind[c] == kInterior || kind[c] == kInteriorExact) {
+      // Each pair from its lower index only: an interior neighbour reports it likewise, and a
+      // clipped neighbour reports it from the tags of the corners it shares with this cell.
+      for (int u : neighbors[c])
+        if (c < u) out.touching.emplace_back(c, u);
+      if (kind[c] == kInterior) continue;
+      if (!weights) weights.emplace(in);
+      const auto v = vertex_of[c];
+      auto fc = rt.incident_faces(v), done = fc;
+      // Centres with wide enclosures rounded from the exact ones.
+      std::size_t i = 0;
+      do {
+        Vec2 center;
+        if (!tight_center(fc, center)) {
+          const EPoint p = exact_center(fc);
+          center = Vec2(round_exact(p.x(), j * scale) / j, round_exact(p.y(), j * scale) / j);
+        }
+        out.polygon[c][i++] = center;
+      } while (++fc != done);
+      if (tiny(out.polygon[c])) {
+        // Too small for its rounded centres: take the exact ones.
+        std::vector<EPoint> poly;
+        do poly.push_back(exact_center(fc));
+        while (++fc != done);
+        finish_final_cell(out, c, poly, j, scale);
+      }
+      continue;
+    }
+    for (int u : clip_tags[c]) out.touching.emplace_back(std::min(c, u), std::max(c, u));
+    if (kind[c] == kClipped) continue;
     if (!weights) weights.emplace(in);
     const auto tagged = clip_power_cell(*weights, c, neighbors[c]);
     if (tagged.empty()) continue;
     out.has_cell[c] = 1;
-    if (!in.final_level) continue;
     std::vector<EPoint> poly;
     for (const auto& tv : tagged) {
       poly.push_back(tv.p);
@@ -503,7 +612,9 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     }
     finish_final_cell(out, c, poly, j, scale);
   }
-  for (auto& nb : neighbors) std::sort(nb.begin(), nb.end());
+  for_chunks(in.parallel, m, 2048, [&](int begin, int end) {
+    for (int c = begin; c < end; ++c) std::sort(neighbors[c].begin(), neighbors[c].end());
+  });
   out.empty_circle_neighbors = std::move(neighbors);
   return out;
 }

@@ -137,7 +137,12 @@ LevelCells run_level(const LevelInput& in, bool force_exact) {
 
 const BuildStats& last_build_stats() { return stats; }
 
-KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, bool force_exact) {
+int& parallel_grain_override() {
+  static int grain = 0;
+  return grain;
+}
+
+KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, bool force_exact, bool parallel) {
   stats = {};
   const Locations loc = group_locations(sites);
   Candidates cand;
@@ -146,7 +151,7 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
 
   std::vector<std::vector<int>> delaunay;
   for (int j = 1;; ++j) {
-    LevelCells level = run_level({loc, cand, region_ccw, j == k}, force_exact);
+    LevelCells level = run_level({loc, cand, region_ccw, j == k, parallel}, force_exact);
     stats.candidates.push_back(cand.size());
     stats.cells.push_back(static_cast<int>(std::count(level.has_cell.begin(), level.has_cell.end(), 1)));
     if (j == 1) delaunay = level.empty_circle_neighbors;

@@ -29,10 +29,16 @@ struct BuildStats {
 };
 const BuildStats& last_build_stats();
 
+// Tests only: when > 0, every parallel loop of a level splits into chunks of this many items,
+// so that small inputs exercise the parallel path too. Not to be changed while a build runs.
+int& parallel_grain_override();
+
 // Cells of positive area of the order-k diagram of `sites` in the convex polygon `region_ccw`
 // (validated, counter-clockwise), with the tie rule for coincident sites. Preconditions
 // (checked by OrderKDiagram): 1 <= k < sites.size(), finite coordinates.
-// `force_exact` skips the certified fast path (tests compare the two).
-KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, bool force_exact = false);
+// `force_exact` skips the certified fast path (tests compare the two). `parallel` lets the
+// certified levels use oneTBB (in the caller's task arena); the result is bitwise the same.
+KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, bool force_exact = false,
+                         bool parallel = false);
 
 }  // namespace hovcov::detail

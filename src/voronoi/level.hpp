@@ -30,6 +30,7 @@ struct LevelInput {
   const Candidates& candidates;
   const Points& region;   // ccw, validated
   bool final_level;       // polygons and touching pairs are wanted
+  bool parallel = false;  // may use oneTBB (in the caller's arena); the result is the same
 };
 
 struct LevelCells {

@@ -4,8 +4,13 @@
 #include <cmath>
 #include <sstream>
 
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_sort.h>
+#include <tbb/task_arena.h>
+
 #include "hovcov/config.hpp"
 #include "hovcov/error.hpp"
+#include "for_chunks.hpp"
 #include "k_set_construction.hpp"
 
 namespace hovcov {
@@ -35,73 +40,105 @@ void validate(const Points& sites, int order) {
 
 }  // namespace
 
-OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order)
+OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order, const OrderKOptions& options)
     : sites_(std::move(sites)), region_(std::move(region)), order_(order) {
   validate(sites_, order_);
-  detail::KSetResult raw = detail::build_order_k(sites_, region_.vertices(), order_);
+  if (options.threads < 0)
+    throw InvalidInput("OrderKDiagram: threads = " + std::to_string(options.threads) +
+                       " must be >= 0 (0: oneTBB's default)");
+  const bool parallel = options.threads != 1;
+  if (options.threads > 1) {
+    tbb::task_arena arena(options.threads);
+    arena.execute([&] { build(parallel); });
+  } else {
+    build(parallel);
+  }
+}
 
-  // Cells sorted by T; adjacency remapped.
-  std::vector<int> perm(raw.cells.size());
-  for (std::size_t i = 0; i < perm.size(); ++i) perm[i] = static_cast<int>(i);
-  std::sort(perm.begin(), perm.end(),
-            [&](int a, int b) { return raw.cells[a].sites < raw.cells[b].sites; });
-  std::vector<int> rank(perm.size());
-  cells_.reserve(perm.size());
-  for (std::size_t r = 0; r < perm.size(); ++r) {
-    rank[perm[r]] = static_cast<int>(r);
-    auto& src = raw.cells[perm[r]];
-    OrderKCell cell;
-    cell.sites = std::move(src.sites);
-    cell.polygon = std::move(src.polygon);
-    // Canonical start (the lowest-leftmost corner), so that outputs do not depend on where the
-    // construction happened to start an outline.
-    std::rotate(cell.polygon.begin(),
-                std::min_element(cell.polygon.begin(), cell.polygon.end(),
-                                 [](const Vec2& a, const Vec2& b) {
-                                   return a.y() != b.y() ? a.y() < b.y() : a.x() < b.x();
-                                 }),
-                cell.polygon.end());
-    if (src.moments) {
-      cell.area = src.moments->first;
-      cell.centroid = src.moments->second;
-    } else {
-      const AreaCentroid ac = polygon_area_centroid(cell.polygon);
-      cell.area = ac.area;
-      cell.centroid = ac.centroid;
+void OrderKDiagram::build(bool parallel) {
+  detail::KSetResult raw = detail::build_order_k(sites_, region_.vertices(), order_, false, parallel);
+  using detail::for_chunks;
+  const int num_cells = static_cast<int>(raw.cells.size());
+
+  // Cells sorted by T (distinct, so any correct sort gives the same order); adjacency remapped.
+  std::vector<int> perm(num_cells);
+  for (int i = 0; i < num_cells; ++i) perm[i] = i;
+  const auto by_t = [&](int a, int b) { return raw.cells[a].sites < raw.cells[b].sites; };
+  if (parallel)
+    tbb::parallel_sort(perm.begin(), perm.end(), by_t);
+  else
+    std::sort(perm.begin(), perm.end(), by_t);
+  std::vector<int> rank(num_cells);
+  for (int r = 0; r < num_cells; ++r) rank[perm[r]] = r;
+  cells_.resize(num_cells);
+  for_chunks(parallel, num_cells, 1024, [&](int begin, int end) {
+    for (int r = begin; r < end; ++r) {
+      auto& src = raw.cells[perm[r]];
+      OrderKCell& cell = cells_[r];
+      cell.sites = std::move(src.sites);
+      cell.polygon = std::move(src.polygon);
+      // Canonical start (the lowest-leftmost corner), so that outputs do not depend on where the
+      // construction happened to start an outline.
+      std::rotate(cell.polygon.begin(),
+                  std::min_element(cell.polygon.begin(), cell.polygon.end(),
+                                   [](const Vec2& a, const Vec2& b) {
+                                     return a.y() != b.y() ? a.y() < b.y() : a.x() < b.x();
+                                   }),
+                  cell.polygon.end());
+      if (src.moments) {
+        cell.area = src.moments->first;
+        cell.centroid = src.moments->second;
+      } else {
+        const AreaCentroid ac = polygon_area_centroid(cell.polygon);
+        cell.area = ac.area;
+        cell.centroid = ac.centroid;
+      }
     }
-    cells_.push_back(std::move(cell));
-  }
-  adjacency_.assign(cells_.size(), {});
-  for (std::size_t a = 0; a < raw.adjacency.size(); ++a) {
-    auto& adj = adjacency_[rank[a]];
-    for (int b : raw.adjacency[a]) adj.push_back(rank[b]);
-    std::sort(adj.begin(), adj.end());
-  }
+  });
+  adjacency_.assign(num_cells, {});
+  for_chunks(parallel, num_cells, 1024, [&](int begin, int end) {
+    for (int a = begin; a < end; ++a) {
+      auto& adj = adjacency_[rank[a]];
+      adj.reserve(raw.adjacency[a].size());
+      for (int b : raw.adjacency[a]) adj.push_back(rank[b]);
+      std::sort(adj.begin(), adj.end());
+    }
+  });
 
   const int n = num_sites();
   cells_of_.assign(n, {});
-  for (int c = 0; c < static_cast<int>(cells_.size()); ++c)
+  {
+    std::vector<int> count(n, 0);
+    for (const OrderKCell& cell : cells_)
+      for (int i : cell.sites) ++count[i];
+    for (int i = 0; i < n; ++i) cells_of_[i].reserve(count[i]);
+  }
+  for (int c = 0; c < num_cells; ++c)
     for (int i : cells_[c].sites) cells_of_[i].push_back(c);
 
   // N_i: agents sharing a cell with i, and members of cells adjacent to a cell of P_i.
   neighbors_.assign(n, {});
-  std::vector<int> stamp(n, -1);
-  for (int i = 0; i < n; ++i) {
-    auto& nb = neighbors_[i];
-    stamp[i] = i;
-    auto add_members = [&](int c) {
-      for (int t : cells_[c].sites)
-        if (stamp[t] != i) {
-          stamp[t] = i;
-          nb.push_back(t);
-        }
-    };
-    for (int c : cells_of_[i]) {
-      add_members(c);
-      for (int d : adjacency_[c]) add_members(d);
+  // One stamp array per thread: it only removes repeats (each agent is visited once).
+  tbb::enumerable_thread_specific<std::vector<int>> stamps([n] { return std::vector<int>(n, -1); });
+  for_chunks(parallel, n, 512, [&](int begin, int end) {
+    std::vector<int>& stamp = stamps.local();
+    for (int i = begin; i < end; ++i) {
+      auto& nb = neighbors_[i];
+      stamp[i] = i;
+      auto add_members = [&](int c) {
+        for (int t : cells_[c].sites)
+          if (stamp[t] != i) {
+            stamp[t] = i;
+            nb.push_back(t);
+          }
+      };
+      for (int c : cells_of_[i]) {
+        add_members(c);
+        for (int d : adjacency_[c]) add_members(d);
+      }
+      std::sort(nb.begin(), nb.end());
     }
-    std::sort(nb.begin(), nb.end());
-  }
+  });
 }
 
 const std::vector<int>& OrderKDiagram::cells_of(int agent) const {

@@ -54,6 +54,14 @@ struct OrderKCell {
   Vec2 centroid = Vec2::Zero();
 };
 
+/// Options of the construction.
+struct OrderKOptions {
+  /// Worker threads: 0 = oneTBB's default (all cores, or a tbb::global_control limit);
+  /// n >= 1 runs in a tbb::task_arena of n threads (1 = the calling thread only). The diagram is
+  /// bitwise identical for every value.
+  int threads = 0;
+};
+
 /// Result of `OrderKDiagram::check()`: empty `problems` means valid.
 struct ValidityReport {
   std::vector<std::string> problems;
@@ -65,8 +73,10 @@ class OrderKDiagram {
   /// @param[in] sites   #n by 2 agent positions, n >= 2, finite.
   /// @param[in] region  the convex region Q.
   /// @param[in] order   k, 1 <= k <= n-1.
-  /// @throws InvalidInput for n < 2, k out of range, NaN/infinite or overflowing coordinates.
-  OrderKDiagram(Points sites, ConvexPolygon region, int order);
+  /// @param[in] options threads (see OrderKOptions).
+  /// @throws InvalidInput for n < 2, k out of range, NaN/infinite or overflowing coordinates,
+  ///         threads < 0.
+  OrderKDiagram(Points sites, ConvexPolygon region, int order, const OrderKOptions& options = {});
 
   int order() const { return order_; }
   int num_sites() const { return static_cast<int>(sites_.size()); }
@@ -91,6 +101,8 @@ class OrderKDiagram {
   bool is_valid() const { return check().ok(); }
 
  private:
+  void build(bool parallel);
+
   Points sites_;
   ConvexPolygon region_;
   int order_;

@@ -1,0 +1,23 @@
+#pragma once
+// Internal: body(begin, end) over [0, n) in chunks, with oneTBB when `parallel` and n is worth
+// splitting. Bodies write only their own slots, so the result does not depend on the chunking or
+// on the number of threads (the caller's tbb::task_arena, if any, limits them).
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "k_set_construction.hpp"
+
+namespace hovcov::detail {
+
+template <class Body>
+void for_chunks(bool parallel, int n, int grain, const Body& body) {
+  if (parallel_grain_override() > 0) grain = parallel_grain_override();
+  if (!parallel || n <= grain) {
+    if (n > 0) body(0, n);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, grain),
+                    [&](const tbb::blocked_range<int>& r) { body(r.begin(), r.end()); });
+}
+
+}  // namespace hovcov::detail

@@ -1,0 +1,130 @@
+// The multithreaded build: bitwise the same diagram for every thread count (1, 2 and oneTBB's
+// default), and both the parallel and the serial path equal to the brute-force oracle. Small
+// inputs are split into chunks of a few items (detail::parallel_grain_override) so that they
+// really run in parallel.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <set>
+
+#include "../../../src/voronoi/k_set_construction.hpp"
+#include "diagram_vs_oracle.hpp"
+#include "hovcov/error.hpp"
+#include "hovcov/geometry/convex_polygon.hpp"
+#include "hovcov/voronoi/order_k_diagram.hpp"
+#include "support/brute_force_oracle.hpp"
+#include "support/configurations.hpp"
+
+namespace hovcov::test {
+namespace {
+
+// Sets the chunk size of the parallel loops for one scope.
+struct GrainScope {
+  explicit GrainScope(int grain) { detail::parallel_grain_override() = grain; }
+  ~GrainScope() { detail::parallel_grain_override() = 0; }
+  GrainScope(const GrainScope&) = delete;
+  GrainScope& operator=(const GrainScope&) = delete;
+};
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+::testing::AssertionResult bit_identical(const OrderKDiagram& a, const OrderKDiagram& b) {
+  if (a.cells().size() != b.cells().size()) return ::testing::AssertionFailure() << "cell counts differ";
+  for (std::size_t c = 0; c < a.cells().size(); ++c) {
+    const OrderKCell &x = a.cells()[c], &y = b.cells()[c];
+    if (x.sites != y.sites) return ::testing::AssertionFailure() << "cell " << c << ": T differs";
+    if (x.polygon.size() != y.polygon.size()) return ::testing::AssertionFailure() << "cell " << c << ": corners";
+    for (std::size_t i = 0; i < x.polygon.size(); ++i)
+      if (!same_bits(x.polygon[i].x(), y.polygon[i].x()) || !same_bits(x.polygon[i].y(), y.polygon[i].y()))
+        return ::testing::AssertionFailure() << "cell " << c << ": corner " << i << " differs";
+    if (!same_bits(x.area, y.area) || !same_bits(x.centroid.x(), y.centroid.x()) ||
+        !same_bits(x.centroid.y(), y.centroid.y()))
+      return ::testing::AssertionFailure() << "cell " << c << ": area or centroid differs";
+  }
+  if (a.adjacency() != b.adjacency()) return ::testing::AssertionFailure() << "adjacency differs";
+  for (int i = 0; i < a.num_sites(); ++i)
+    if (a.cells_of(i) != b.cells_of(i) || a.neighbors(i) != b.neighbors(i))
+      return ::testing::AssertionFailure() << "P_i or N_i differs for agent " << i;
+  return ::testing::AssertionSuccess();
+}
+
+struct Case {
+  std::string name;
+  Points sites;
+  int k;
+};
+
+std::vector<Case> cases() {
+  const Points square = region_outline(RegionKind::square);
+  std::vector<Case> out;
+  for (int k : {1, 2, 4}) out.push_back({"random 1200", random_sites_in(square, 1200, 40 + k), k});
+  // Exactly degenerate: levels fall back to the exact path (serial), the others stay parallel.
+  Points grid = grid_sites(square, 12);
+  out.push_back({"grid 12x12", grid, 2});
+  Points copies = random_sites_in(square, 600, 7);
+  for (int i = 0; i < 100; ++i) copies.push_back(copies[3 * i]);  // coincident agents
+  out.push_back({"coincident", copies, 3});
+  out.push_back({"perturbed grid", perturbed(grid_sites(square, 12), 1e-12, 3), 3});
+  return out;
+}
+
+TEST(ParallelBuild, EveryThreadCountGivesTheSameBits) {
+  const ConvexPolygon square(region_outline(RegionKind::square));
+  for (const Case& c : cases()) {
+    SCOPED_TRACE(c.name + ", k = " + std::to_string(c.k));
+    const OrderKDiagram serial(c.sites, square, c.k, {1});
+    const detail::BuildStats serial_stats = detail::last_build_stats();
+    for (int grain : {0, 5}) {
+      GrainScope scope(grain);
+      for (int threads : {2, 0}) {
+        SCOPED_TRACE("grain " + std::to_string(grain) + ", threads " + std::to_string(threads));
+        const OrderKDiagram parallel(c.sites, square, c.k, {threads});
+        EXPECT_TRUE(bit_identical(serial, parallel));
+        const detail::BuildStats& stats = detail::last_build_stats();
+        EXPECT_EQ(stats.certified_levels, serial_stats.certified_levels);
+        EXPECT_EQ(stats.exact_levels, serial_stats.exact_levels);
+        EXPECT_STREQ(stats.fallback_reason, serial_stats.fallback_reason);
+        EXPECT_EQ(stats.candidates, serial_stats.candidates);
+      }
+    }
+  }
+}
+
+// Both paths against the oracle, on random and on every degenerate layout, in every region.
+TEST(ParallelBuild, ParallelAndSerialPathsMatchTheOracle) {
+  GrainScope scope(3);
+  int compared = 0;
+  for (RegionKind kind : all_region_kinds()) {
+    const Points region = region_outline(kind);
+    std::vector<Case> inputs;
+    for (int i = 0; i < 4; ++i) inputs.push_back({"random", random_sites_in(region, 18 + 4 * i, 900 + i), 1 + i % 3});
+    for (const Layout& layout : degenerate_layouts(region, 5))
+      for (int k : {2, 3})
+        if (k < static_cast<int>(layout.sites.size()) && binomial(static_cast<int>(layout.sites.size()), k) <= 3000)
+          inputs.push_back({layout.name, layout.sites, k});
+    for (const Case& c : inputs) {
+      SCOPED_TRACE(to_string(kind) + " " + c.name + ", k = " + std::to_string(c.k));
+      const OracleDiagram want = brute_force_order_k(c.sites, region, c.k);
+      for (int threads : {1, 2}) {
+        const OrderKDiagram got(c.sites, ConvexPolygon(region), c.k, {threads});
+        EXPECT_TRUE(got.is_valid());
+        EXPECT_TRUE(matches_oracle(got, want, region)) << "threads " << threads;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 60);
+}
+
+TEST(ParallelBuild, NegativeThreadsAreRefused) {
+  const ConvexPolygon square(region_outline(RegionKind::square));
+  try {
+    OrderKDiagram(random_sites_in(region_outline(RegionKind::square), 10, 1), square, 2, {-1});
+    FAIL() << "threads = -1 accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("threads = -1"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hovcov::test
