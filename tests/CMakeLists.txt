@@ -44,6 +44,9 @@ if(HOVCOV_BUILD_BENCH)
     add_executable(hovcov-bench ${hovcov_bench_sources})
     target_link_libraries(hovcov-bench PRIVATE hovcov_core hovcov_test_support
       benchmark::benchmark CGAL::CGAL TBB::tbb hovcov_warnings)
+    if(TARGET hovcov_io)
+      target_link_libraries(hovcov-bench PRIVATE hovcov_io)  # bench_control: io::random_points_in
+    endif()
     if(TARGET hovcov_render)
       target_link_libraries(hovcov-bench PRIVATE hovcov_render)
     endif()
