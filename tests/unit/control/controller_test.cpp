@@ -77,22 +77,25 @@ TEST(Separation, SmoothRepulsionBelowRadius) {
 TEST(Separation, GridMatchesAllPairs) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> U(0.0, 1.0);
-  Points p(400);
-  for (auto& q : p) q = Vec2(U(rng), U(rng));
-  p[7] = p[3];  // a coincident pair
-  const control::Separation s{0.07, 1.5};
-  const Points u = control::separation_term(p, s);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    Vec2 ref = Vec2::Zero();
-    for (std::size_t j = 0; j < p.size(); ++j) {
-      if (j == i) continue;
-      const Vec2 d = p[i] - p[j];
-      const double r = d.norm();
-      if (r >= s.radius) continue;
-      if (r == 0.0) ref += Vec2(i < j ? -s.gain : s.gain, 0.0);
-      else ref += s.gain * (1 - r / s.radius) * (1 - r / s.radius) / r * d;
+  // 400 agents: the serial loop; 5000 (above config::control_parallel_min_agents): in chunks.
+  for (std::size_t n : {std::size_t{400}, std::size_t{5000}}) {
+    Points p(n);
+    for (auto& q : p) q = Vec2(U(rng), U(rng));
+    p[7] = p[3];  // a coincident pair
+    const control::Separation s{n > 1000 ? 0.02 : 0.07, 1.5};
+    const Points u = control::separation_term(p, s);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      Vec2 ref = Vec2::Zero();
+      for (std::size_t j = 0; j < p.size(); ++j) {
+        if (j == i) continue;
+        const Vec2 d = p[i] - p[j];
+        const double r = d.norm();
+        if (r >= s.radius) continue;
+        if (r == 0.0) ref += Vec2(i < j ? -s.gain : s.gain, 0.0);
+        else ref += s.gain * (1 - r / s.radius) * (1 - r / s.radius) / r * d;
+      }
+      EXPECT_EQ(u[i], ref) << n << " " << i;  // same terms in the same (ascending j) order
     }
-    EXPECT_EQ(u[i], ref) << i;  // same terms in the same (ascending j) order
   }
 }
 
@@ -121,7 +124,7 @@ TEST(Projection, NearestPointOfConvexRegion) {
 TEST(MinSeparation, MatchesAllPairs) {
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> U(0.0, 1.0);
-  for (int n : {2, 3, 10, 500}) {
+  for (int n : {2, 3, 10, 500, 5000}) {  // 5000: the parallel reduction
     Points p(n);
     for (auto& q : p) q = Vec2(U(rng), U(rng) * 0.01);  // also a very flat cloud
     double ref = std::numeric_limits<double>::infinity();
@@ -130,6 +133,10 @@ TEST(MinSeparation, MatchesAllPairs) {
     EXPECT_EQ(control::min_separation(p), ref) << n;
   }
   EXPECT_EQ(control::min_separation({{0.5, 0.5}, {0.5, 0.5}, {0.1, 0.1}}), 0.0);
+  Points many(5000);
+  for (auto& q : many) q = Vec2(U(rng), U(rng));
+  many[4321] = many[17];  // coincident, far apart in index: in different chunks
+  EXPECT_EQ(control::min_separation(many), 0.0);
 }
 
 TEST(Controller, Validation) {
