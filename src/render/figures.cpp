@@ -62,10 +62,11 @@ Points to_pixels(const Points& world, const WorldFrame& frame) {
   return out;
 }
 
-// Sutherland-Hodgman step: the part of convex `poly` where side(p) >= 0 (side affine).
+// Sutherland-Hodgman step: `next` becomes the part of convex `poly` where side(p) >= 0 (side
+// affine). `next` is the caller's, reused, so that clipping many cells allocates next to nothing.
 template <class Side>
-Points clip_half_plane(const Points& poly, const Side& side) {
-  Points next;
+void clip_half_plane(const Points& poly, const Side& side, Points& next) {
+  next.clear();
   for (std::size_t i = 0; i < poly.size(); ++i) {
     const Vec2& p = poly[i];
     const Vec2& q = poly[(i + 1) % poly.size()];
@@ -73,32 +74,33 @@ Points clip_half_plane(const Points& poly, const Side& side) {
     if (sp >= 0) next.push_back(p);
     if ((sp >= 0) != (sq >= 0)) next.push_back(p + (q - p) * (sp / (sp - sq)));
   }
-  return next;
 }
 
-// `poly` clipped to the convex ccw `region`.
-Points clip_to(const Points& poly, const Points& region) {
-  Points out = poly;
+// `out` becomes `poly` clipped to the convex ccw `region`; `scratch` is working space.
+void clip_to(const Points& poly, const Points& region, Points& out, Points& scratch) {
+  out = poly;
   for (std::size_t e = 0; e < region.size() && !out.empty(); ++e) {
     const Vec2& a = region[e];
     const Vec2 d = region[(e + 1) % region.size()] - a;
-    out = clip_half_plane(out, [&](const Vec2& p) { return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()); });
+    clip_half_plane(out, [&](const Vec2& p) { return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()); },
+                    scratch);
+    out.swap(scratch);
   }
-  return out;
 }
 
-// The convex ccw `poly` shrunk by distance d: clipped by each edge's line moved inwards by d.
-Points inset(const Points& poly, double d) {
-  Points out = poly;
+// `out` becomes the convex ccw `poly` shrunk by distance d: clipped by each edge's line moved
+// inwards by d. `scratch` is working space.
+void inset(const Points& poly, double d, Points& out, Points& scratch) {
+  out = poly;
   const std::size_t m = poly.size();
   for (std::size_t e = 0; e < m && out.size() >= 3; ++e) {
     const Vec2 a = poly[e], dir = poly[(e + 1) % m] - a;
     const double len = dir.norm();
     if (!(len > 0.0)) continue;
     const Vec2 n(-dir.y() / len, dir.x() / len);  // inward for ccw
-    out = clip_half_plane(out, [&](const Vec2& p) { return n.dot(p - a) - d; });
+    clip_half_plane(out, [&](const Vec2& p) { return n.dot(p - a) - d; }, scratch);
+    out.swap(scratch);
   }
-  return out;
 }
 
 // The canvas outside the convex ccw `region` in `colour`: for each edge, the part of the canvas
@@ -109,13 +111,13 @@ void outside_region(Scene& scene, const ConvexPolygon& region, const WorldFrame&
   const Points canvas{{-1.0, -1.0}, {style.width + 1.0, -1.0},
                       {style.width + 1.0, style.height + 1.0}, {-1.0, style.height + 1.0}};
   const Points r = to_pixels(region.vertices(), frame);  // clockwise: pixel y points down
+  Points piece;
   for (std::size_t e = 0; e < r.size(); ++e) {
     const Vec2& a = r[e];
     const Vec2 d = r[(e + 1) % r.size()] - a;
     // > 0 beyond the edge: the world's ccw order is clockwise in y-down pixel coordinates.
-    const Points piece = clip_half_plane(canvas, [&](const Vec2& p) {
-      return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x());
-    });
+    clip_half_plane(canvas, [&](const Vec2& p) { return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()); },
+                    piece);
     if (piece.size() >= 3) scene.convex_fill(piece, colour);
   }
 }
@@ -145,11 +147,12 @@ void shade_density(Scene& scene, const Density& density, const ConvexPolygon& re
     };
     return Rgba8{mix(background.r, dark.r), mix(background.g, dark.g), mix(background.b, dark.b), 255};
   };
+  Points quad, piece, scratch;
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
       const Vec2 a = lo + Vec2(i * step.x(), j * step.y());
-      Points quad{a, a + Vec2(step.x(), 0), a + step, a + Vec2(0, step.y())};
-      const Points piece = clip_to(quad, region.vertices());
+      quad = {a, a + Vec2(step.x(), 0), a + step, a + Vec2(0, step.y())};
+      clip_to(quad, region.vertices(), piece, scratch);
       if (piece.size() < 3) continue;
       for (std::size_t k = 1; k + 1 < piece.size(); ++k) {
         scene.triangle(frame.to_pixel(piece[0]), frame.to_pixel(piece[k]), frame.to_pixel(piece[k + 1]),
@@ -408,9 +411,12 @@ Image render_partition(const OrderKDiagram& diagram, const FigureStyle& style,
     // triangles of drawing edges as segments; and the canvas is covered about once, not twice.
     outside_region(scene, diagram.region(), frame, style, opaque(style.background));
     const double half = style.edge_width * s / 2 / frame.scale;
+    Points inner, scratch;
     for (std::size_t c = 0; c < cells.size(); ++c) {
-      const Points inner = inset(cells[c].polygon, half);
-      if (inner.size() >= 3) scene.convex_fill(to_pixels(inner, frame), opaque(pastel_colour(colour[c])));
+      inset(cells[c].polygon, half, inner, scratch);
+      if (inner.size() < 3) continue;
+      for (Vec2& q : inner) q = frame.to_pixel(q);
+      scene.convex_fill(inner, opaque(pastel_colour(colour[c])));
     }
   }
   scene.polyline(to_pixels(diagram.region().vertices(), frame), style.outline_width * s,

@@ -1,13 +1,19 @@
-// BM_RenderPartition/cells: the partition picture (1024x1024, default style: 3x supersampled
-// OSMesa canvas, box filter) of an order-2 diagram of about `cells` cells, beside
-// BM_OrderKBuild/cells, the OrderKDiagram construction of the very same diagram (the target:
-// rendering takes at most the time of building). BM_EncodePng/cells is the PNG encoding of that
-// picture, which writing a file adds. The first render of a process (context creation, shader
-// JIT) is done before timing.
+// BM_RenderPartition/cells: the partition picture of an order-2 diagram of about `cells` cells
+// as a 1024x1024 PNG in memory (render_partition, then encode_png; the default style: 2x
+// supersampled OSMesa canvas, box filter), beside BM_OrderKBuild/cells, the OrderKDiagram
+// construction of the very same diagram (the target: rendering takes at most the time of
+// building). Writing the file would add only the operating system's copy.
+//
+// The phases, so that the reason for what stays is visible:
+//   BM_RenderPixels/cells  render_partition alone (scene, OpenGL, box filter);
+//   BM_EncodePng/cells     encode_png of that picture;
+//   BM_RenderCanvas        a picture of next to nothing (one agent, one step of
+//                          render_trajectories): binding, clearing and reading back the
+//                          2048x2048 canvas and the box filter, the floor of every picture.
+// The first render of a process (context creation, shader JIT) is done before timing.
 #include <benchmark/benchmark.h>
 
 #include <map>
-#include <random>
 
 #include "hovcov/render/figures.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
@@ -20,7 +26,8 @@ using hovcov::bench::unit_square;
 
 constexpr int kOrder = 2;
 
-// An order-2 diagram of uniform sites has about 3n cells; n is chosen for ~`cells` cells.
+// An order-2 diagram of uniform sites has about 2.4n cells; n is chosen as (cells + 2) / 3,
+// which gives 82 cells for 100 and 9799 for 10^4 (the `cells` counter says how many).
 int sites_for(int cells) { return std::max(3, (cells + 2) / 3); }
 
 const hovcov::OrderKDiagram& diagram_for(int cells) {
@@ -35,11 +42,14 @@ const hovcov::OrderKDiagram& diagram_for(int cells) {
 void BM_RenderPartition(benchmark::State& state) {
   const auto& d = diagram_for(static_cast<int>(state.range(0)));
   benchmark::DoNotOptimize(hovcov::render::render_partition(d));  // warm-up
+  std::size_t bytes = 0;
   for (auto _ : state) {
-    hovcov::render::Image im = hovcov::render::render_partition(d);
-    benchmark::DoNotOptimize(im.pixels().data());
+    const std::string png = hovcov::render::encode_png(hovcov::render::render_partition(d));
+    bytes = png.size();
+    benchmark::DoNotOptimize(png.data());
   }
   state.counters["cells"] = static_cast<double>(d.cells().size());
+  state.counters["bytes"] = static_cast<double>(bytes);
 }
 
 void BM_OrderKBuild(benchmark::State& state) {
@@ -47,6 +57,16 @@ void BM_OrderKBuild(benchmark::State& state) {
   for (auto _ : state) {
     hovcov::OrderKDiagram built(d.sites(), unit_square(), kOrder);
     benchmark::DoNotOptimize(built.cells().size());
+  }
+  state.counters["cells"] = static_cast<double>(d.cells().size());
+}
+
+void BM_RenderPixels(benchmark::State& state) {
+  const auto& d = diagram_for(static_cast<int>(state.range(0)));
+  benchmark::DoNotOptimize(hovcov::render::render_partition(d));  // warm-up
+  for (auto _ : state) {
+    hovcov::render::Image im = hovcov::render::render_partition(d);
+    benchmark::DoNotOptimize(im.pixels().data());
   }
   state.counters["cells"] = static_cast<double>(d.cells().size());
 }
@@ -63,8 +83,21 @@ void BM_EncodePng(benchmark::State& state) {
   state.counters["bytes"] = static_cast<double>(bytes);
 }
 
+void BM_RenderCanvas(benchmark::State& state) {
+  hovcov::render::Trajectories one;
+  one.times = {0.0};
+  one.positions = {{hovcov::Vec2(0.5, 0.5)}};
+  benchmark::DoNotOptimize(hovcov::render::render_trajectories(unit_square(), one));  // warm-up
+  for (auto _ : state) {
+    hovcov::render::Image im = hovcov::render::render_trajectories(unit_square(), one);
+    benchmark::DoNotOptimize(im.pixels().data());
+  }
+}
+
 }  // namespace
 
 BENCHMARK(BM_RenderPartition)->ArgName("cells")->Arg(100)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OrderKBuild)->ArgName("cells")->Arg(100)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderPixels)->ArgName("cells")->Arg(100)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EncodePng)->ArgName("cells")->Arg(100)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderCanvas)->Unit(benchmark::kMillisecond);
