@@ -48,7 +48,7 @@ if(HOVCOV_BUILD_BENCH)
       target_link_libraries(hovcov-bench PRIVATE hovcov_io)  # bench_control: io::random_points_in
     endif()
     if(TARGET hovcov_render)
-      target_link_libraries(hovcov-bench PRIVATE hovcov_render hovcov_io)
+      target_link_libraries(hovcov-bench PRIVATE hovcov_render)
     endif()
   endif()
 endif()
