@@ -23,16 +23,23 @@
 /// rounded: each polygon vertex is the exact vertex rounded to double within
 /// `config::vertex_rounding_rel_precision` times (|coordinate| + Q's largest |coordinate|); area
 /// and centroid are computed from the rounded vertices (exactly for cells within ~1e3 rounding
-/// units of degenerate). Speed: each level is first built in double precision (CGAL Epick) and
-/// certified with interval arithmetic on the exact values; only where a certificate is uncertain
-/// (co-circular, collinear, coincident or nearly so) is the level rebuilt in Epeck. Limits: |coordinates| must be finite; squares of coordinates must not
-/// overflow (|x| < 1e150) since exact values are formed from them; the build is single-threaded.
+/// units of degenerate). Speed: each level is first built in double precision (CGAL Epick with a
+/// statically filtered power test) and certified with interval arithmetic on the exact values;
+/// only where a certificate is uncertain (co-circular, collinear, coincident or nearly so) is the
+/// level rebuilt in Epeck. Limits: |coordinates| must be finite; squares of coordinates must not
+/// overflow (|x| < 1e150) since exact values are formed from them.
+///
+/// Threads (OrderKOptions::threads): the certification, clipping and output of a level, and the
+/// final sorting, run in oneTBB chunks that write only their own slots; the double-precision
+/// triangulation, the exact fallback and all exact (Epeck) work stay serial, in a fixed order.
+/// So the diagram is bitwise the same for every thread count.
 ///
 /// Ties (coincident sites) follow MATH.md: the lower index is closer, so a cell's T contains the
 /// lowest-indexed copies of a coincident group. Sites on Q's boundary or outside Q are legal.
 ///
 /// Deterministic: the same input gives the same bits. Thread-safety: a constructed diagram is
-/// immutable; concurrent const calls are safe; concurrent constructions are independent.
+/// immutable, and its const member functions may be called concurrently; concurrent
+/// constructions are independent.
 #include <string>
 #include <vector>
 
@@ -41,20 +48,22 @@
 
 namespace hovcov {
 
-/// One order-k cell V(T) ∩ Q of positive area.
+/// One order-k cell V(T) ∩ Q of positive area (coordinates in Q's length unit).
 struct OrderKCell {
   std::vector<int> sites;  ///< T: k agent indices, ascending
   /// The exact corners rounded to double: convex, counter-clockwise from the lowest (then
-  /// leftmost) corner, no closing repeat, no collinear corners. Corners that round to the same double are merged, so a cell narrower
-  /// than the rounding (about 1e-14 of Q's scale) can have fewer than 3 vertices.
+  /// leftmost) corner, no closing repeat, no collinear corners. Corners that round to the same
+  /// double are merged, so a cell narrower than the rounding (about 1e-14 of Q's scale) can have
+  /// fewer than 3 vertices.
   Points polygon;
-  /// |V(T) ∩ Q| > 0 and its centroid: from the rounded polygon, or from the exact one for a cell
-  /// too small for the rounded polygon to give them to about 1e-3 relative.
+  /// |V(T) ∩ Q| > 0 (area unit): from the rounded polygon, or from the exact one for a cell too
+  /// small for the rounded polygon to give it to about 1e-3 relative.
   double area = 0.0;
+  /// The centroid of V(T) ∩ Q, computed like `area`.
   Vec2 centroid = Vec2::Zero();
 };
 
-/// Options of the construction.
+/// Options of the OrderKDiagram construction.
 struct OrderKOptions {
   /// Worker threads: 0 = oneTBB's default (all cores, or a tbb::global_control limit);
   /// n >= 1 runs in a tbb::task_arena of n threads (1 = the calling thread only). The diagram is
@@ -64,40 +73,62 @@ struct OrderKOptions {
 
 /// Result of `OrderKDiagram::check()`: empty `problems` means valid.
 struct ValidityReport {
-  std::vector<std::string> problems;
+  std::vector<std::string> problems;  ///< one human-readable line per violated invariant
+  /// @return true when no invariant is violated.
   bool ok() const { return problems.empty(); }
 };
 
+/// The order-k Voronoi diagram of n sites in a convex region Q (see the file comment).
+/// Immutable once built; const member functions may be called concurrently.
 class OrderKDiagram {
  public:
-  /// @param[in] sites   #n by 2 agent positions, n >= 2, finite.
+  /// Builds the diagram.
+  /// @param[in] sites   n by 2 agent positions (same length unit as Q), n >= 2, finite,
+  ///                    |coordinates| <= 1e150; coincident sites are allowed.
   /// @param[in] region  the convex region Q.
   /// @param[in] order   k, 1 <= k <= n-1.
-  /// @param[in] options threads (see OrderKOptions).
+  /// @param[in] options worker threads (OrderKOptions); the result does not depend on them.
   /// @throws InvalidInput for n < 2, k out of range, NaN/infinite or overflowing coordinates,
   ///         threads < 0.
   OrderKDiagram(Points sites, ConvexPolygon region, int order, const OrderKOptions& options = {});
 
+  /// @return k.
   int order() const { return order_; }
+  /// @return n, the number of sites.
   int num_sites() const { return static_cast<int>(sites_.size()); }
+  /// @return the sites as given (n positions).
   const Points& sites() const { return sites_; }
+  /// @return the region Q as given.
   const ConvexPolygon& region() const { return region_; }
 
-  /// The cells, sorted lexicographically by T.
+  /// @return the cells of positive area, sorted lexicographically by T; their areas sum to |Q|.
   const std::vector<OrderKCell>& cells() const { return cells_; }
-  /// adjacency()[c]: indices of the cells whose closure shares a point with cell c, ascending.
+  /// @return one list per cell c (same indexing as cells()): the indices of the cells whose
+  ///         closure shares a point with cell c, ascending, without c.
   const std::vector<std::vector<int>>& adjacency() const { return adjacency_; }
-  /// P_i as cell indices, ascending: the cells whose T contains agent i.
+  /// P_i as cell indices.
+  /// @param[in] agent i, 0 <= i < n.
+  /// @return the indices (into cells()) of the cells whose T contains agent i, ascending.
+  /// @throws InvalidInput when agent is out of range.
   const std::vector<int>& cells_of(int agent) const;
-  /// N_i (MATH.md, "Neighbours"), ascending, without i itself.
+  /// N_i (MATH.md, "Neighbours").
+  /// @param[in] agent i, 0 <= i < n.
+  /// @return the agents, ascending and without i, that share a cell of P_i or belong to a cell
+  ///         adjacent to one.
+  /// @throws InvalidInput when agent is out of range.
   const std::vector<int>& neighbors(int agent) const;
-  /// |W_i| = sum of the areas of the cells of P_i.
+  /// |W_i|, the area covered by agent i.
+  /// @param[in] agent i, 0 <= i < n.
+  /// @return the sum of the areas of the cells of P_i (Q's area unit).
+  /// @throws InvalidInput when agent is out of range.
   double area_W(int agent) const;
 
   /// Checks the invariants: areas sum to |Q|, sum_i |W_i| = k|Q|, every polygon convex and
   /// counter-clockwise with the stated area, |T| = k ascending and distinct, adjacency symmetric
   /// and irreflexive, cells_of consistent with T.
+  /// @return the violated invariants (empty when valid); never throws for a built diagram.
   ValidityReport check() const;
+  /// @return check().ok().
   bool is_valid() const { return check().ok(); }
 
  private:
