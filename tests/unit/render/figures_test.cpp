@@ -219,6 +219,45 @@ TEST(Trajectories, StartDotsFinalRingsAndCurves) {
   EXPECT_THROW(render_trajectories(region, Trajectories{}, style), InvalidInput);
 }
 
+// Discs and rings are true circles (drawn as squares cut by a shader): every pixel whose centre
+// is more than one pixel inside a shape's ideal boundary has the shape's colour, every pixel more
+// than one pixel outside it has what is underneath (here the background).
+TEST(Trajectories, DotsAndRingsAreCircles) {
+  const ConvexPolygon region({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  Trajectories tr;
+  tr.times = {0.0};
+  tr.positions = {{Vec2(0.3, 0.3), Vec2(0.71, 0.62)}};
+  FigureStyle style;
+  style.trajectory_width = 0.0;  // no curve mark at the centre
+  const Image im = render_trajectories(region, tr, style);
+  const WorldFrame f = world_frame(region, style);
+  const double dot = style.start_radius, r0 = style.final_radius - style.final_ring_width / 2,
+               r1 = style.final_radius + style.final_ring_width / 2;
+  int checked = 0;
+  for (const Vec2& p : tr.positions.front()) {
+    const Vec2 c = f.to_pixel(p);
+    for (int y = static_cast<int>(c.y()) - 16; y <= static_cast<int>(c.y()) + 16; ++y) {
+      for (int x = static_cast<int>(c.x()) - 16; x <= static_cast<int>(c.x()) + 16; ++x) {
+        const double d = (Vec2(x + 0.5, y + 0.5) - c).norm();
+        const Rgb got = im.at(x, y);
+        const auto where = "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") at distance " +
+                           std::to_string(d) + ": " + str(got);
+        if (d <= dot - 1) {
+          EXPECT_EQ(got, style.agent_colour) << where;
+        } else if ((d >= dot + 1 && d <= r0 - 1) || d >= r1 + 1) {
+          EXPECT_EQ(got, style.background) << where;
+        } else if (d >= r0 + 1 && d <= r1 - 1) {
+          EXPECT_EQ(got, style.final_colour) << where;
+        } else {
+          continue;
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 1500);
+}
+
 CostSeries decaying_cost() {
   CostSeries c;
   for (int i = 0; i <= 500; ++i) {
