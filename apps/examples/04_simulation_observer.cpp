@@ -4,9 +4,10 @@
 // Observer, called once per step with t, the positions, H, the gradient norm and (centralised
 // mode) the diagram and evaluation at that state. This observer keeps the history of H, prints
 // every 100th step, and stops the run (by returning false) once a step lowers H by less than
-// 1e-7 of its value: a stopping rule of the user's. Checks: under the gradient law H never rises
-// (the closed loop is a gradient flow), and the final H the run reports is that of a fresh
-// diagram of the final positions. Exit status 1 if a check fails.
+// 2e-4 of its value: a stopping rule of the user's, coarser than the library's speed tolerance.
+// Checks: under the gradient law H never rises (the closed loop is a gradient flow), the run
+// reports the observer's stop, and its final H is that of a fresh diagram of the final
+// positions. Exit status 1 if a check fails.
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -38,7 +39,7 @@ int main() {
       std::printf("step %4ld  t = %6.2f  H = %.10f  |dH/dP| = %.3e  min separation %.4f\n", s.step,
                   s.t, s.H, s.gradient_norm, s.min_separation);
     const std::size_t m = history.size();
-    return !(m >= 2 && history[m - 2] - history[m - 1] < 1e-7 * history[m - 1]);
+    return !(m >= 2 && history[m - 2] - history[m - 1] < 2e-4 * history[m - 1]);
   };
 
   const control::SimulationResult r = control::simulate(problem, start, integrator, {}, observer);
@@ -54,7 +55,7 @@ int main() {
   const bool same_final = std::abs(H_fresh - r.H_final) <= 1e-12 * H_fresh;
   std::printf("H non-increasing over %zu states: %s; final H recomputed: %.10f\n", history.size(),
               monotone ? "yes" : "no", H_fresh);
-  const bool ok = monotone && same_final && r.H_final < 0.5 * r.H_initial;
+  const bool ok = monotone && same_final && r.interrupted && r.H_final < 0.5 * r.H_initial;
   std::printf("%s\n", ok ? "checks passed" : "CHECK FAILED");
   return ok ? 0 : 1;
 }
