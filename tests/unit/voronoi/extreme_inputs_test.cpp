@@ -1,0 +1,164 @@
+// Extreme inputs for OrderKDiagram (issue 7): scales, near-coincident and coincident agents,
+// k = n - 1, a sliver region, a 1000-vertex region and 10^5 agents. Each test says in one line
+// what a user sees; every diagram is also checked by is_valid() and, where it is small enough,
+// against the independent brute-force oracle (tests/support).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <set>
+#include <vector>
+
+#include "diagram_vs_oracle.hpp"
+#include "hovcov/error.hpp"
+#include "hovcov/voronoi/order_k_diagram.hpp"
+#include "support/brute_force_oracle.hpp"
+#include "support/configurations.hpp"
+
+namespace hovcov::test {
+namespace {
+
+const Points unit_square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+
+Points scaled(const Points& p, double s) {
+  Points out;
+  for (const Vec2& v : p) out.push_back(s * v);
+  return out;
+}
+
+double area_sum(const OrderKDiagram& d) {
+  double s = 0;
+  for (const OrderKCell& c : d.cells()) s += c.area;
+  return s;
+}
+
+// User sees: at 1e-6 and at 1e6 scale the partition is the unit one scaled: the same k-subsets,
+// areas times s^2, centroids times s (to 1e-9 relative), and the same cells as the oracle.
+TEST(ExtremeInputs, TinyAndHugeCoordinatesGiveTheScaledPartition) {
+  const Points sites = random_sites_in(unit_square, 25, 71);
+  const OrderKDiagram unit(sites, ConvexPolygon(unit_square), 3);
+  for (double s : {1e-6, 1e6}) {
+    SCOPED_TRACE(s);
+    const Points q = scaled(unit_square, s);
+    const Points p = scaled(sites, s);
+    const OrderKDiagram d(p, ConvexPolygon(q), 3);
+    ASSERT_TRUE(d.is_valid()) << d.check().problems.front();
+    ASSERT_EQ(d.cells().size(), unit.cells().size());
+    for (std::size_t c = 0; c < d.cells().size(); ++c) {
+      EXPECT_EQ(d.cells()[c].sites, unit.cells()[c].sites);
+      EXPECT_NEAR(d.cells()[c].area, s * s * unit.cells()[c].area, 1e-9 * s * s);
+      EXPECT_NEAR((d.cells()[c].centroid - s * unit.cells()[c].centroid).norm(), 0.0, 1e-9 * s);
+    }
+    EXPECT_TRUE(matches_oracle(d, brute_force_order_k(p, q, 3), q));
+  }
+}
+
+// User sees: agents 1e-13 apart are distinct agents: the thin cells between them exist exactly
+// as the oracle says, and the areas still sum to |Q|.
+TEST(ExtremeInputs, AgentsOneEMinus13Apart) {
+  Points sites = random_sites_in(unit_square, 8, 5);
+  for (int i = 0; i < 4; ++i) sites.push_back(sites[static_cast<std::size_t>(i)] + Vec2(1e-13, 0));
+  sites.push_back(sites[4] + Vec2(0, -1e-13));
+  for (int k : {1, 2, 3}) {
+    SCOPED_TRACE(k);
+    const OrderKDiagram d(sites, ConvexPolygon(unit_square), k);
+    ASSERT_TRUE(d.is_valid()) << d.check().problems.front();
+    EXPECT_NEAR(area_sum(d), 1.0, 1e-12);
+    EXPECT_TRUE(matches_oracle(d, brute_force_order_k(sites, unit_square, k), unit_square));
+  }
+}
+
+// User sees: when all agents stand on one point, the partition is the single cell Q owned by
+// the k lowest indices (the documented tie rule); no error, no empty diagram.
+TEST(ExtremeInputs, AllAgentsCollocated) {
+  const Points sites(7, Vec2(0.25, 0.625));
+  for (int k = 1; k <= 6; ++k) {
+    SCOPED_TRACE(k);
+    const OrderKDiagram d(sites, ConvexPolygon(unit_square), k);
+    ASSERT_TRUE(d.is_valid()) << d.check().problems.front();
+    ASSERT_EQ(d.cells().size(), 1u);
+    std::vector<int> lowest(static_cast<std::size_t>(k));
+    for (int i = 0; i < k; ++i) lowest[static_cast<std::size_t>(i)] = i;
+    EXPECT_EQ(d.cells()[0].sites, lowest);
+    EXPECT_DOUBLE_EQ(d.cells()[0].area, 1.0);
+    EXPECT_TRUE(matches_oracle(d, brute_force_order_k(sites, unit_square, k), unit_square));
+  }
+}
+
+// User sees: k = n - 1 (every agent but one) works: each cell is "all but the farthest agent",
+// matching the oracle, also on a co-circular layout.
+TEST(ExtremeInputs, OrderNMinusOne) {
+  const Points random = random_sites_in(unit_square, 30, 9);
+  const Points circle = circle_sites(unit_square, true);
+  for (const Points& sites : {random, circle}) {
+    const int k = static_cast<int>(sites.size()) - 1;
+    const OrderKDiagram d(sites, ConvexPolygon(unit_square), k);
+    ASSERT_TRUE(d.is_valid()) << d.check().problems.front();
+    for (const OrderKCell& c : d.cells()) EXPECT_EQ(static_cast<int>(c.sites.size()), k);
+    EXPECT_TRUE(matches_oracle(d, brute_force_order_k(sites, unit_square, k), unit_square));
+  }
+}
+
+// User sees: a region 1 long and 1e-6 wide (aspect ratio 1e6) is partitioned like any other,
+// the cells stacked along it, matching the oracle.
+TEST(ExtremeInputs, SliverRegionAspectRatio1e6) {
+  const Points q{{0, 0}, {1, 0}, {1, 1e-6}, {0, 1e-6}};
+  const Points sites = random_sites_in(q, 15, 13);
+  for (int k : {1, 2, 4}) {
+    SCOPED_TRACE(k);
+    const OrderKDiagram d(sites, ConvexPolygon(q), k);
+    ASSERT_TRUE(d.is_valid()) << d.check().problems.front();
+    EXPECT_NEAR(area_sum(d), 1e-6, 1e-15);
+    EXPECT_TRUE(matches_oracle(d, brute_force_order_k(sites, q, k), q));
+  }
+}
+
+// User sees: a region given by 1000 vertices (a fine polygonal disc) is accepted and the cells
+// along its boundary carry its many corners; same cells as the oracle.
+TEST(ExtremeInputs, RegionOfThousandVertices) {
+  Points q;
+  for (int i = 0; i < 1000; ++i) {
+    const double a = 2 * std::numbers::pi * i / 1000;
+    q.emplace_back(std::cos(a), std::sin(a));
+  }
+  const ConvexPolygon region(q);
+  ASSERT_EQ(region.size(), 1000u);
+  const Points sites = random_sites_in(q, 20, 17);
+  for (int k : {1, 3}) {
+    SCOPED_TRACE(k);
+    const OrderKDiagram d(sites, region, k);
+    ASSERT_TRUE(d.is_valid()) << d.check().problems.front();
+    std::size_t corners = 0;
+    for (const OrderKCell& c : d.cells()) corners += c.polygon.size();
+    EXPECT_GT(corners, 1000u);  // every corner of Q is a corner of some cell
+    EXPECT_TRUE(matches_oracle(d, brute_force_order_k(sites, q, k), q));
+  }
+}
+
+// User sees: 10^5 agents at order 1 (and 2 x 10^4 at order 2) build in seconds: one cell per
+// agent at order 1, valid, areas summing to |Q|. (Order 1 keeps the sanitizer stage fast.)
+TEST(ExtremeInputs, HundredThousandAgents) {
+  const Points sites = random_sites_in(unit_square, 100000, 23);
+  const OrderKDiagram d(sites, ConvexPolygon(unit_square), 1);
+  ASSERT_TRUE(d.is_valid()) << d.check().problems.front();
+  EXPECT_EQ(d.cells().size(), 100000u);
+  std::set<int> owners;
+  for (const OrderKCell& c : d.cells()) owners.insert(c.sites[0]);
+  EXPECT_EQ(owners.size(), 100000u);
+  EXPECT_NEAR(area_sum(d), 1.0, 1e-9);
+
+  const Points fewer(sites.begin(), sites.begin() + 20000);
+  const OrderKDiagram d2(fewer, ConvexPolygon(unit_square), 2);
+  ASSERT_TRUE(d2.is_valid()) << d2.check().problems.front();
+  EXPECT_NEAR(area_sum(d2), 1.0, 1e-9);
+}
+
+// User sees: coordinates whose squares would overflow (1e200) are refused with InvalidInput, not
+// a NaN partition.
+TEST(ExtremeInputs, OverflowingCoordinatesAreRefused) {
+  const Points sites{{0.5, 0.5}, {1e200, 0.5}, {0.25, 0.75}};
+  EXPECT_THROW(OrderKDiagram(sites, ConvexPolygon(unit_square), 1), InvalidInput);
+}
+
+}  // namespace
+}  // namespace hovcov::test
