@@ -486,7 +486,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     kClippedExact,    // boundary cell to clip exactly (its interval tags, if any, kept)
   };
   std::vector<char> kind(m, kNone);
-  std::vector<std::vector<int>> clip_tags(in.final_level ? m : 0);  // kClipped*: touching candidates
+  std::vector<std::vector<int>> clip_tags(m);  // kClipped*: the touching candidates
   for_chunks(in.parallel, m, 512, [&](int begin, int end) {
     for (int c = begin; c < end; ++c) {
       const auto v = vertex_of[c];
@@ -497,11 +497,11 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
         do interior = !rt.is_infinite(fc) && inside[fc->info()] && !degenerate[fc->info()];
         while (interior && ++fc != done);
       }
-      if (!in.final_level && interior) {
+      if (!in.final_level) {
         // Between levels a superset of the cells in Q suffices: every vertex of the certified
         // triangulation (its power cell has interior, though perhaps outside Q).
         out.has_cell[c] = 1;
-        out.interior[c] = 1;
+        out.interior[c] = interior;
         continue;
       }
       if (interior) {
@@ -525,7 +525,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       {
         CGAL::Protect_FPU_rounding<true> upward;
         clipped = interval_clip(in, exact, qx, qy, c, neighbors[c], empty);
-        if (clipped && !empty && in.final_level)
+        if (clipped && !empty)
           for (const IVertex& corner : *clipped) {
             const I x = (corner.x + exact[c].x) / j, y = (corner.y + exact[c].y) / j;
             const double mx = CGAL::median(x), my = CGAL::median(y);
@@ -540,7 +540,6 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       }
       out.has_cell[c] = 1;
       kind[c] = kClipped;
-      if (!in.final_level) continue;
       for (const IVertex& corner : *clipped)
         for (int u : corner.tags)
           if (u >= 0) clip_tags[c].push_back(u);
@@ -564,12 +563,6 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   };
   for (int c = 0; c < m; ++c) {
     if (kind[c] == kNone) continue;
-    if (!in.final_level) {
-      if (kind[c] != kClippedExact) continue;
-      if (!weights) weights.emplace(in);
-      out.has_cell[c] = !clip_power_cell(*weights, c, neighbors[c]).empty();
-      continue;
-    }
     if (kind[c] == kInterior || kind[c] == kInteriorExact) {
       // Each pair from its lower index only: an interior neighbour reports it likewise, and a
       // clipped neighbour reports it from the tags of the corners it shares with this cell.

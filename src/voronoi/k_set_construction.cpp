@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <numeric>
 
+#include "for_chunks.hpp"
 #include "level.hpp"
 
 namespace hovcov::detail {
@@ -161,23 +162,28 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
     }
     KSetResult result;
     std::vector<int> cell_of(cand.size(), -1);
-    for (int c = 0; c < cand.size(); ++c) {
-      if (!level.has_cell[c]) continue;
-      cell_of[c] = static_cast<int>(result.cells.size());
-      KSetCell cell;
-      const int* t = cand.tuple(c);
-      // The tie rule: a location's lowest-indexed members come first.
-      for (int i = 0; i < k; ++i)
-        if (i == 0 || t[i] != t[i - 1]) {
-          const auto count = std::count(t, t + k, t[i]);
-          const auto& mem = loc.members[t[i]];
-          cell.sites.insert(cell.sites.end(), mem.begin(), mem.begin() + count);
-        }
-      std::sort(cell.sites.begin(), cell.sites.end());
-      cell.polygon = std::move(level.polygon[c]);
-      cell.moments = level.moments[c];
-      result.cells.push_back(std::move(cell));
-    }
+    int num_cells = 0;
+    for (int c = 0; c < cand.size(); ++c)
+      if (level.has_cell[c]) cell_of[c] = num_cells++;
+    result.cells.resize(num_cells);
+    for_chunks(parallel, cand.size(), 1024, [&](int begin, int end) {
+      for (int c = begin; c < end; ++c) {
+        if (cell_of[c] < 0) continue;
+        KSetCell& cell = result.cells[cell_of[c]];
+        const int* t = cand.tuple(c);
+        // The tie rule: a location's lowest-indexed members come first.
+        cell.sites.reserve(k);
+        for (int i = 0; i < k; ++i)
+          if (i == 0 || t[i] != t[i - 1]) {
+            const auto count = std::count(t, t + k, t[i]);
+            const auto& mem = loc.members[t[i]];
+            cell.sites.insert(cell.sites.end(), mem.begin(), mem.begin() + count);
+          }
+        std::sort(cell.sites.begin(), cell.sites.end());
+        cell.polygon = std::move(level.polygon[c]);
+        cell.moments = level.moments[c];
+      }
+    });
     // Per-cell lists (short) rather than one global sort of all pairs.
     result.adjacency.assign(result.cells.size(), {});
     for (auto [a, b] : level.touching)
@@ -185,10 +191,13 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
         result.adjacency[cell_of[a]].push_back(cell_of[b]);
         result.adjacency[cell_of[b]].push_back(cell_of[a]);
       }
-    for (auto& adj : result.adjacency) {
-      std::sort(adj.begin(), adj.end());
-      adj.erase(std::unique(adj.begin(), adj.end()), adj.end());
-    }
+    for_chunks(parallel, num_cells, 1024, [&](int begin, int end) {
+      for (int c = begin; c < end; ++c) {
+        auto& adj = result.adjacency[c];
+        std::sort(adj.begin(), adj.end());
+        adj.erase(std::unique(adj.begin(), adj.end()), adj.end());
+      }
+    });
     return result;
   }
 }
