@@ -40,6 +40,8 @@ void Scene::vertex(const Vec2& p, Rgba8 c, bool round, float u, float v, float i
 }
 
 void Scene::triangle(const Vec2& a, const Vec2& b, const Vec2& c, Rgba8 ca, Rgba8 cb, Rgba8 cc) {
+  auto same = [](Rgba8 x, Rgba8 y) { return x.r == y.r && x.g == y.g && x.b == y.b && x.a == y.a; };
+  shaded_ = shaded_ || !same(ca, cb) || !same(ca, cc);
   vertex(a, ca, false);
   vertex(b, cb, false);
   vertex(c, cc, false);
@@ -210,7 +212,9 @@ Image rasterize(const Scene& scene, int width, int height, int supersample, Rgb 
   glDisable(GL_DITHER);
   glDisable(GL_LIGHTING);
   glDisable(GL_TEXTURE_2D);
-  glShadeModel(GL_SMOOTH);
+  // Flat shading where every triangle has one colour: the same pixels, and llvmpipe's shader
+  // then interpolates no colour (callgrind: a sixth fewer instructions for 100 cells).
+  glShadeModel(scene.shaded() ? GL_SMOOTH : GL_FLAT);
   // An opaque scene is drawn without blending, which spares llvmpipe reading the canvas back
   // for every fragment (the same bytes: blending with alpha 1 keeps the source exactly).
   if (scene.translucent()) {

@@ -52,6 +52,9 @@ class Scene {
   std::size_t vertex_count() const { return rgba_.size() / 4; }
   /// Whether some vertex has alpha < 255; if none has, the scene is drawn without blending.
   bool translucent() const { return translucent_; }
+  /// Whether some triangle has vertices of different colours (Gouraud shading); if none has,
+  /// the scene is drawn with flat shading.
+  bool shaded() const { return shaded_; }
   /// Per vertex: x, y (pixels).
   const std::vector<float>& xy() const { return xy_; }
   /// Per vertex: r, g, b, a.
@@ -70,6 +73,7 @@ class Scene {
   std::vector<float> round_;
   std::vector<Run> runs_;
   bool translucent_ = false;
+  bool shaded_ = false;
 };
 
 /// Draws the scene on a `supersample`-times larger canvas cleared to `clear` and box-filters it
