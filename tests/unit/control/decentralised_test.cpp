@@ -1,6 +1,7 @@
 // Decentralised agents: local diagrams from neighbour sets give the centralised result.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -76,30 +77,54 @@ TEST(Decentralised, WholePaperRunMatchesCentralised) {
   const auto problem = paper_problem();
   const auto in = paper_integrator();
   Recording central, dec_paper, dec_two;
-  control::simulate(problem, paper_agents(), in, {}, central.observer());
   control::SimulationOptions o;
   o.mode = control::Mode::decentralised;
-  o.neighbours = control::NeighbourRule::paper;
-  auto t0 = std::chrono::steady_clock::now();
-  control::simulate(problem, paper_agents(), in, o, dec_paper.observer());
-  const double w_paper = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   o.neighbours = control::NeighbourRule::two_hop;
-  t0 = std::chrono::steady_clock::now();
-  control::simulate(problem, paper_agents(), in, o, dec_two.observer());
-  const double w_two = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The centralised run is serial code at 50 agents: run it beside the two-hop run (whose agents
+  // already run in parallel), each recording its own steps.
+  double w_two = 0.0;
+  run_jobs_in_parallel(2, [&](int job) {
+    if (job == 0) {
+      control::SimulationOptions one;
+      one.threads = 1;
+      control::simulate(problem, paper_agents(), in, one, central.observer());
+    } else {
+      const auto t0 = std::chrono::steady_clock::now();
+      control::simulate(problem, paper_agents(), in, o, dec_two.observer());
+      w_two = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  });
+  // The paper's N_i (of the previous step): run until it has departed from the centralised
+  // trajectory by more than 1e-6, which is all the test claims of it (measured 6.5e-2 by t = 50).
+  double d_paper = 0.0;
+  long departed_at = -1;
+  auto record_paper = dec_paper.observer();
+  o.neighbours = control::NeighbourRule::paper;
+  const auto t0 = std::chrono::steady_clock::now();
+  control::simulate(problem, paper_agents(), in, o, [&](const control::StepState& s) {
+    record_paper(s);
+    const auto& c = central.positions.at(static_cast<std::size_t>(s.step));
+    for (std::size_t i = 0; i < c.size(); ++i) d_paper = std::max(d_paper, (s.positions[i] - c[i]).norm());
+    if (d_paper > 1e-6) {
+      departed_at = s.step;
+      return false;
+    }
+    return true;
+  });
+  const double w_paper = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(central.positions.size(), dec_two.positions.size());
-  ASSERT_EQ(central.positions.size(), dec_paper.positions.size());
-  const double d_paper = max_diff(central.positions, dec_paper.positions);
   const double d_two = max_diff(central.positions, dec_two.positions);
   double dH = 0.0;
   for (std::size_t s = 0; s < central.H.size(); ++s) dH = std::max(dH, std::abs(central.H[s] - dec_two.H[s]));
-  std::printf("[decentralised] max |p_central - p_dec|: paper N_i %.3e (%.1f s), two-hop %.3e (%.1f s); "
-              "max |H diff| %.2e\n", d_paper, w_paper, d_two, w_two, dH);
+  std::printf("[decentralised] max |p_central - p_dec|: two-hop %.3e over %zu steps (%.1f s); paper N_i "
+              "%.3e at step %ld (t = %.2f, %.1f s); max |H diff| %.2e\n",
+              d_two, central.positions.size() - 1, w_two, d_paper, departed_at,
+              departed_at >= 0 ? dec_paper.t.back() : -1.0, w_paper, dH);
   neighbour_stats(dec_paper, "paper N_i");
   neighbour_stats(dec_two, "two-hop");
   EXPECT_LE(d_two, 1e-12);
-  // The paper's N_i of the previous step is not enough here: measured 6.5e-2 (a topology change
-  // inside a step brings in an agent two hops away, as in the edge-flip test above).
+  // The paper's N_i of the previous step is not enough here: a topology change inside a step
+  // brings in an agent two hops away, as in the edge-flip test above.
   EXPECT_GT(d_paper, 1e-6);
   EXPECT_LE(dH, 1e-14);
 }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <vector>
 
 #include "control_test_helpers.hpp"
 #include "hovcov/control/simulation.hpp"
@@ -32,11 +33,19 @@ TEST(Separation, PaperRunKeepsAgentsApart) {
 // closer than 1e-3 (the typical spacing is ~0.14).
 TEST(Separation, WithoutTheTermAcross20Seeds) {
   const auto problem = paper_problem();
+  // 20 independent runs of serial code (50 agents): one per core at a time, reported in order.
+  std::vector<Points> finals(20);
+  run_jobs_in_parallel(20, [&](int job) {
+    control::SimulationOptions one;
+    one.threads = 1;
+    finals[static_cast<std::size_t>(job)] =
+        control::simulate(problem, paper_agents(static_cast<std::uint64_t>(job) + 1), paper_integrator(), one)
+            .final_positions;
+  });
   int runs_with_pairs = 0, total_pairs = 0;
   double smallest = 1e9;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    const auto res = control::simulate(problem, paper_agents(seed), paper_integrator());
-    const Points& p = res.final_positions;
+    const Points& p = finals[seed - 1];
     int pairs = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
       for (std::size_t j = i + 1; j < p.size(); ++j) pairs += (p[i] - p[j]).norm() < 1e-3;

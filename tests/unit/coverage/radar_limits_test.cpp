@@ -3,6 +3,9 @@
 // All outputs are finite, -M_W <= contributions <= 0, and H agrees with the reference.
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -34,24 +37,37 @@ TEST(RadarLimits, FiniteOnQueryPointsAndAtTinySeparation) {
   };
   const UniformDensity uniform;
   const GaussianMixture mixture = test_mixture();
-  for (const auto& [name, p] : layouts)
-    for (const Density* phi : {static_cast<const Density*>(&uniform), static_cast<const Density*>(&mixture)}) {
-      SCOPED_TRACE(name);
-      const OrderKDiagram diagram(p, unit_square(), 2);
-      const auto ev = coverage::evaluate(diagram, *phi, radar);
-      expect_finite(ev);
-      EXPECT_TRUE(ev.stats.converged());
-      for (std::size_t c = 0; c < ev.cell_H.size(); ++c) {
-        EXPECT_LE(ev.cell_H[c], 0.0);
-        EXPECT_GE(ev.cell_H[c], -ev.cell_mass[c] * (1 + 1e-12));
-      }
-      const Reference ref = reference_integration(
-          p, 2, [&](const Vec2& q) { return phi->value(q); }, radar, Vec2(0, 0), Vec2(1, 1), 32, 7);
-      EXPECT_TRUE(std::isfinite(ref.H));
-      const double rel = std::abs(ev.H - ref.H) / std::abs(ref.H);
-      std::printf("[ radar limits ] %-30s H=%.12f  reference rel diff %.2e\n", name.c_str(), ev.H, rel);
-      EXPECT_LT(rel, 1e-6);
+  const std::vector<const Density*> densities{&uniform, &mixture};
+  // The cases are independent and the reference is serial: compute them on every core, check
+  // them afterwards in order.
+  const int cases = static_cast<int>(layouts.size() * densities.size());
+  std::vector<std::optional<coverage::Evaluation>> evs(static_cast<std::size_t>(cases));
+  std::vector<Reference> refs(static_cast<std::size_t>(cases));
+  run_jobs_in_parallel(cases, [&](int job) {
+    const auto c = static_cast<std::size_t>(job);
+    const Points& p = layouts[c / densities.size()].second;
+    const Density* phi = densities[c % densities.size()];
+    evs[c] = coverage::evaluate(OrderKDiagram(p, unit_square(), 2), *phi, radar);
+    refs[c] = reference_integration(
+        p, 2, [&](const Vec2& q) { return phi->value(q); }, radar, Vec2(0, 0), Vec2(1, 1), 32, 7);
+  });
+  for (std::size_t c = 0; c < static_cast<std::size_t>(cases); ++c) {
+    const std::string& name = layouts[c / densities.size()].first;
+    SCOPED_TRACE(name);
+    const coverage::Evaluation& ev = *evs[c];
+    const Reference& ref = refs[c];
+    expect_finite(ev);
+    EXPECT_TRUE(ev.stats.converged());
+    for (std::size_t cell = 0; cell < ev.cell_H.size(); ++cell) {
+      EXPECT_LE(ev.cell_H[cell], 0.0);
+      EXPECT_GE(ev.cell_H[cell], -ev.cell_mass[cell] * (1 + 1e-12));
     }
+    EXPECT_TRUE(std::isfinite(ref.H));
+    const double rel = std::abs(ev.H - ref.H) / std::abs(ref.H);
+    std::printf("[ radar limits ] %-30s %-8s H=%.12f  reference rel diff %.2e (cost calls: %ld, reference %ld)\n", name.c_str(),
+                c % densities.size() == 0 ? "uniform" : "mixture", ev.H, rel, ev.stats.evaluations, 16 * ref.leaves);
+    EXPECT_LT(rel, 1e-6);
+  }
 }
 
 TEST(RadarLimits, NeedsOrderTwo) {
