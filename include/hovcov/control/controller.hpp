@@ -3,8 +3,8 @@
 /// Control laws (MATH.md, "Control laws", signs corrected), the anti-collocation term, speed
 /// saturation and the rule that keeps agents in Q.
 ///
-/// In: the agents' positions (#n by 2), the coverage evaluation at those positions (gradient
-/// dH/dp_i, centroid C_{W_i}), `ControllerOptions`. Out: the velocities dp_i/dt (#n by 2):
+/// In: the agents' positions (\#n by 2), the coverage evaluation at those positions (gradient
+/// dH/dp_i, centroid C_{W_i}), `ControllerOptions`. Out: the velocities dp_i/dt (\#n by 2):
 ///   gradient:  v_i = -gain dH/dp_i                       (any cost)
 ///   centroid:  v_i =  gain (C_{W_i} - p_i)               (the paper's -K(C_W - p_i) diverges)
 ///   + u_i      (optional anti-collocation, below)
@@ -26,7 +26,9 @@
 /// never leave Q (C_{W_i} is in Q); the projection matters for the separation term pushing an agent
 /// against the boundary, and for discretisation error at the boundary.
 ///
-/// Thread-safety: pure functions.
+/// Thread-safety: pure functions; they may be called concurrently. For many agents
+/// (config::control_parallel_min_agents) the per-agent loops run in parallel in the caller's
+/// oneTBB arena, each agent writing its own slot: the same results for any thread count.
 #include <optional>
 
 #include "hovcov/coverage/evaluate.hpp"
@@ -35,6 +37,7 @@
 
 namespace hovcov::control {
 
+/// The control law.
 enum class Law {
   gradient,  ///< dp_i/dt = -gain dH/dp_i
   centroid,  ///< dp_i/dt =  gain (C_{W_i} - p_i)
@@ -46,37 +49,60 @@ struct Separation {
   double gain = 1.0;     ///< g >= 0
 };
 
+/// The controller: law, gain, saturation, separation.
 struct ControllerOptions {
-  Law law = Law::gradient;
+  Law law = Law::gradient;              ///< gradient or centroid law
   double gain = 1.0;                    ///< kappa or K, > 0
   std::optional<double> max_speed;      ///< > 0; none: unsaturated
   std::optional<Separation> separation; ///< none: no anti-collocation term
 };
 
+/// Checks the options.
+/// @param[in] options  the controller
 /// @throws InvalidInput  gain <= 0 or not finite, max_speed <= 0, radius <= 0, separation gain < 0.
 void validate(const ControllerOptions& options);
 
 /// The velocity of agent i before separation and saturation: -gain gradient_i or gain (C_W_i - p_i).
+/// @param[in] options     law and gain
+/// @param[in] position    p_i
+/// @param[in] gradient    dH/dp_i
+/// @param[in] centroid_W  C_{W_i}
+/// @return dp_i/dt of the law alone
 Vec2 law_velocity(const ControllerOptions& options, const Vec2& position, const Vec2& gradient,
                   const Vec2& centroid_W);
 
-/// u_i of every agent (all zero without a separation term). Uses a uniform bucket grid of side r:
-/// O(n + pairs within r).  @param[in] positions #n by 2.  @return #n by 2.
+/// u_i of every agent (all zero for a zero gain). Uses a uniform bucket grid of side r:
+/// O(n + pairs within r).
+/// @param[in] positions   \#n by 2
+/// @param[in] separation  radius r and gain g
+/// @return \#n by 2: u_i
 Points separation_term(const Points& positions, const Separation& separation);
 
 /// v *= min(1, max_speed / |v|) when max_speed is set.
+/// @param[in] v          a velocity
+/// @param[in] max_speed  the cap, or none
+/// @return v, scaled down to the cap if it exceeds it
 Vec2 saturate(const Vec2& v, const std::optional<double>& max_speed);
 
-/// The full controller: law + separation, then saturation. @param[in] evaluation at `positions`.
+/// The full controller: law + separation, then saturation.
+/// @param[in] options     the controller
+/// @param[in] positions   \#n by 2
+/// @param[in] evaluation  the coverage evaluation at `positions` (\#n gradients and C_W)
+/// @return \#n by 2: dp_i/dt
 Points velocities(const ControllerOptions& options, const Points& positions,
                   const coverage::Evaluation& evaluation);
 
 /// The nearest point of the closed convex region (q itself when q is in Q). The result is
 /// guaranteed to satisfy region.contains() (rounding outwards is corrected towards the centroid).
+/// @param[in] region  Q
+/// @param[in] q       any finite point
+/// @return the point of Q nearest to q
 Vec2 project_onto(const ConvexPolygon& region, const Vec2& q);
 
 /// The smallest distance between two agents (0 for coincident agents, +inf for n < 2).
 /// A bucket grid: O(n) for spread-out agents; exact minimum, independent of any ordering.
+/// @param[in] positions  \#n by 2
+/// @return min over i < j of |p_i - p_j|
 double min_separation(const Points& positions);
 
 }  // namespace hovcov::control

@@ -39,15 +39,23 @@ struct LocalResult {
   std::vector<int> neighbours;    ///< the local N_i, global indices, ascending
 };
 
-/// @param[in] positions  #n by 2, all agents (only i and S_i are read)
+/// Agent i's local diagram, evaluation and velocity (see the file comment).
+/// @param[in] problem    Q, k, phi, f, controller
+/// @param[in] positions  \#n by 2, all agents (only i and S_i are read)
 /// @param[in] agent      i
 /// @param[in] known      S_i: global indices, ascending, without i
 /// @param[in] options    evaluate options (threads forced to 1: the agent is one thread)
+/// @return i's velocity, gradient, M_W, C_W, H share and local N_i
+/// @throws InvalidInput  as OrderKDiagram and coverage::evaluate (bad positions, options, order)
+/// Thread-safety: may be called concurrently (the simulation runs every agent in parallel).
 LocalResult local_agent_step(const Problem& problem, const Points& positions, int agent,
                              const std::vector<int>& known,
                              const coverage::EvaluateOptions& options = {});
 
 /// S_i for every agent from the neighbour sets N (ascending, without i) under `rule`.
+/// @param[in] N     N_i of every agent (n lists, global indices, ascending, without i)
+/// @param[in] rule  paper (S_i = N_i) or two_hop
+/// @return n lists S_i, ascending, without i
 std::vector<std::vector<int>> neighbour_sets(const std::vector<std::vector<int>>& N,
                                              NeighbourRule rule);
 

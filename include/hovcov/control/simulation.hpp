@@ -4,7 +4,7 @@
 /// step to an observer. No I/O: observers decide what to keep.
 ///
 /// In: the problem (region Q, order k, density phi, cost f, controller), the initial positions
-/// (#n by 2, inside Q), `IntegratorOptions`, `SimulationOptions`, an observer. Out: `SimulationResult`.
+/// (\#n by 2, inside Q), `IntegratorOptions`, `SimulationOptions`, an observer. Out: `SimulationResult`.
 ///
 /// The state is an Eigen::VectorXd of 2n entries (x_0, y_0, x_1, y_1, ...). Steppers
 /// (boost::numeric::odeint, vector_space_algebra over Eigen):
@@ -52,83 +52,120 @@
 
 namespace hovcov::control {
 
-enum class Method { euler, rk4, dopri5 };
+/// The ODE stepper (see the file comment).
+enum class Method {
+  euler,   ///< explicit Euler, fixed step dt
+  rk4,     ///< classical Runge-Kutta 4, fixed step dt
+  dopri5,  ///< controlled Dormand-Prince 5(4), first trial step dt
+};
 
+/// How the closed loop is integrated and when it stops.
 struct IntegratorOptions {
-  Method method = Method::rk4;
-  double dt = 0.05;          ///< step (first trial step for dopri5), > 0
-  double t_end = 50.0;       ///< > 0
+  Method method = Method::rk4;  ///< the stepper
+  double dt = 0.05;          ///< step (first trial step for dopri5), > 0, in time units
+  double t_end = 50.0;       ///< end time, > 0
   double tolerance = 1e-8;   ///< dopri5 error tolerance; stop when max speed < it; > 0
   long max_steps = std::numeric_limits<long>::max();  ///< safety limit, >= 1
 };
 
-enum class Mode { centralised, decentralised };
-enum class NeighbourRule { paper, two_hop };
+/// Who computes the velocities.
+enum class Mode {
+  centralised,    ///< one diagram of all agents per right-hand side
+  decentralised,  ///< every agent its own local diagram of its neighbour set
+};
+/// The neighbour set S_i of an agent in decentralised mode.
+enum class NeighbourRule {
+  paper,    ///< S_i = N_i of the step's start (MATH.md, "Neighbours")
+  two_hop,  ///< S_i = N_i and the N_j of its neighbours (decentralised.hpp)
+};
 
+/// How `simulate` runs (speed and mode; the trajectory does not depend on `threads`).
 struct SimulationOptions {
   /// Worker threads: 0 = oneTBB's default, n >= 1 a task_arena of n threads. Speed only.
   int threads = 0;
-  Mode mode = Mode::centralised;
-  NeighbourRule neighbours = NeighbourRule::two_hop;
+  Mode mode = Mode::centralised;                       ///< centralised or decentralised
+  NeighbourRule neighbours = NeighbourRule::two_hop;   ///< decentralised mode's S_i
   /// Options of coverage::evaluate (its `threads` is overridden by `threads` above).
   coverage::EvaluateOptions evaluate;
 };
 
 /// What the closed loop is: Q, k, phi, f and the controller. phi and f are borrowed.
 struct Problem {
-  ConvexPolygon region;
-  int order = 1;
-  const Density* density = nullptr;
-  const CostFunction* cost = nullptr;
-  ControllerOptions controller;
+  ConvexPolygon region;                ///< Q
+  int order = 1;                       ///< k, 1 <= k <= n-1
+  const Density* density = nullptr;    ///< phi (borrowed, must outlive the call)
+  const CostFunction* cost = nullptr;  ///< f (borrowed, must outlive the call)
+  ControllerOptions controller;        ///< the control law and its options
 };
 
 /// One step as the observer sees it. References are valid during the call only.
 struct StepState {
   long step = 0;                 ///< 0 = the initial state
-  double t = 0.0;
-  const Points& positions;       ///< #n by 2
-  const Points& velocities;      ///< #n by 2: dp_i/dt at this state
-  double H = 0.0;
+  double t = 0.0;                ///< time of this state
+  const Points& positions;       ///< \#n by 2
+  const Points& velocities;      ///< \#n by 2: dp_i/dt at this state
+  double H = 0.0;                ///< the coverage cost at this state
   double gradient_norm = 0.0;    ///< sqrt(sum_i |dH/dp_i|^2)
-  double min_separation = 0.0;
+  double min_separation = 0.0;   ///< smallest distance between two agents
   double max_speed = 0.0;        ///< max_i |dp_i/dt|
-  /// Centralised mode: the diagram and evaluation at this state; decentralised: nullptr.
+  /// Centralised mode: the diagram at this state; decentralised: nullptr.
   const OrderKDiagram* diagram = nullptr;
+  /// Centralised mode: the evaluation at this state; decentralised: nullptr.
   const coverage::Evaluation* evaluation = nullptr;
   /// Decentralised mode: the neighbour set each agent used for this state (global indices,
   /// ascending, without the agent); centralised: nullptr.
   const std::vector<std::vector<int>>* neighbour_sets = nullptr;
 };
 
-/// Return false to stop the run (reported as interrupted).
+/// Return false to stop the run (reported as interrupted). Called on the thread that called
+/// `simulate`, once per step, never concurrently.
 using Observer = std::function<bool(const StepState&)>;
 
+/// What a run ended with.
 struct SimulationResult {
-  Points final_positions;
-  double t_final = 0.0;
+  Points final_positions;     ///< \#n by 2, the last state (projected onto Q)
+  double t_final = 0.0;       ///< its time
   long steps = 0;             ///< accepted steps
   long rejected_steps = 0;    ///< dopri5 trials rejected
   long rhs_evaluations = 0;   ///< diagram builds + evaluations (centralised) / rounds (decentralised)
-  bool converged = false;
-  bool interrupted = false;
-  double H_initial = 0.0, H_final = 0.0;
-  double max_speed_final = 0.0;
+  bool converged = false;     ///< stopped because max speed < tolerance
+  bool interrupted = false;   ///< stopped because the observer returned false
+  double H_initial = 0.0;     ///< H at t = 0
+  double H_final = 0.0;       ///< H at t_final
+  double max_speed_final = 0.0; ///< max_i |dp_i/dt| at t_final
   double min_separation = 0.0; ///< smallest over all steps
 };
 
+/// Integrates the closed loop (see the file comment).
+/// @param[in] problem     Q, k, phi, f, controller
+/// @param[in] initial     \#n by 2 positions inside Q, n >= 2
+/// @param[in] integrator  stepper, dt, t_end, tolerance
+/// @param[in] options     threads, mode, neighbour rule, evaluate options
+/// @param[in] observer    called once per step (may be empty)
+/// @return the final state and counts
 /// @throws InvalidInput  bad options, null density/cost, a cost rejecting k, fewer than 2 agents,
-///                       an initial agent outside Q.
+///                       an initial agent outside Q; whatever the observer throws is passed on.
+/// Thread-safety: may be called concurrently (it only reads `problem`; phi and f must allow
+/// concurrent calls, as their concepts require).
 SimulationResult simulate(const Problem& problem, const Points& initial,
                           const IntegratorOptions& integrator, const SimulationOptions& options = {},
                           const Observer& observer = {});
 
 /// The controller's velocities at `positions` (centralised), with the diagram and evaluation.
 struct Dynamics {
-  OrderKDiagram diagram;
-  coverage::Evaluation evaluation;
-  Points velocities;
+  OrderKDiagram diagram;            ///< the order-k diagram of the positions
+  coverage::Evaluation evaluation;  ///< H, gradient, M_W, C_W on it
+  Points velocities;                ///< \#n by 2: dp_i/dt
 };
+
+/// One centralised right-hand side: build, evaluate, controller, all with `options.threads`
+/// worker threads (0: the current arena or oneTBB's default; n: a task_arena of n, unless the
+/// caller already runs in one of that size).
+/// @param[in] problem    Q, k, phi, f, controller
+/// @param[in] positions  \#n by 2
+/// @param[in] options    evaluate options, `threads` included
+/// @return the diagram, the evaluation and the velocities
+/// @throws InvalidInput  threads < 0, bad evaluate options, a cost rejecting k, a bad diagram input
 Dynamics evaluate_dynamics(const Problem& problem, const Points& positions,
                            const coverage::EvaluateOptions& options = {});
 

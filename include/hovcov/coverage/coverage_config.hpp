@@ -16,8 +16,8 @@ inline constexpr int coverage_default_max_elements_per_cell = 20000;
 /// Default degrees of the tensor Gauss-Legendre rules of the adaptive cell integration (8 x 8
 /// and 11 x 11 nodes): the high rule's result is kept, |high - low| estimates the error. High
 /// degrees pay off: at 1e-13 on distance costs they need ~30x fewer elements than 7/11.
-inline constexpr int coverage_default_low_degree = 15;
-inline constexpr int coverage_default_high_degree = 21;
+inline constexpr int coverage_default_low_degree = 15;   ///< 8 x 8 nodes
+inline constexpr int coverage_default_high_degree = 21;  ///< 11 x 11 nodes
 
 /// Closed-form cells are cheap: below this many cells the evaluation runs on the calling thread
 /// (the results are the same either way).

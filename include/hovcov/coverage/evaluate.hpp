@@ -48,9 +48,9 @@
 ///     integrated by one point: its exact area times the integrand at its exact centroid.
 ///   - at q = p_t (measure zero) the unit vector (p_t - q)/|p_t - q| is taken as 0.
 ///
-/// Determinism: every cell is integrated on its own (in parallel, oneTBB) into its own slot, and
-/// the slots are summed on the calling thread in cell order, so the results are bitwise
-/// identical for any number of threads.
+/// Determinism: every cell is integrated on its own (in parallel, oneTBB) into its own slot; each
+/// agent's sums run over its cells in ascending cell order (agents in parallel) and H's over all
+/// cells in cell order, so the results are bitwise identical for any number of threads.
 ///
 /// Thread-safety: `evaluate` only reads its arguments; phi and f must allow concurrent calls
 /// (their concepts require it).
@@ -75,15 +75,16 @@ enum class Quadrature {
 struct EvaluateOptions {
   /// Requested relative accuracy of the adaptive quadrature (see the file comment), >= 0.
   double rel_tol = config::coverage_default_rel_tol;
-  /// Worker threads: 0 = oneTBB's default (all cores, or a tbb::global_control limit);
-  /// n >= 1 runs in a tbb::task_arena of n threads (1 = the calling thread only).
+  /// Worker threads: 0 = the current oneTBB arena (all cores by default, or a
+  /// tbb::global_control limit); n >= 1 runs in a tbb::task_arena of n threads (1 = the calling
+  /// thread only; a caller already in an arena of n threads, as a simulation step, is reused).
   int threads = 0;
   /// Use the exact closed forms where they exist; false forces the adaptive path (for tests).
   bool closed_forms = true;
   /// Degrees (per coordinate of (s, v)) of the low and high tensor Gauss-Legendre rules,
   /// 1 <= low < high <= config::max_triangle_rule_degree (n = floor(degree/2) + 1 nodes each way).
-  int low_degree = config::coverage_default_low_degree;
-  int high_degree = config::coverage_default_high_degree;
+  int low_degree = config::coverage_default_low_degree;    ///< the error estimate's rule
+  int high_degree = config::coverage_default_high_degree;  ///< the rule whose result is kept
   int max_elements_per_cell = config::coverage_default_max_elements_per_cell;  ///< >= 1
 };
 
@@ -96,24 +97,25 @@ struct ErrorEstimate {
 
 /// What the quadrature did.
 struct IntegrationStats {
-  Quadrature method = Quadrature::adaptive;
+  Quadrature method = Quadrature::adaptive;  ///< closed form or adaptive
   long evaluations = 0;        ///< integrand evaluations (adaptive)
   long elements = 0;           ///< elements in the final subdivisions (adaptive)
   long pieces = 0;             ///< convex pieces integrated (after bisector and pixel cuts)
   int unconverged_cells = 0;   ///< cells that hit max_elements_per_cell
+  /// @return true if every cell met rel_tol
   bool converged() const { return unconverged_cells == 0; }
 };
 
-/// The result of `evaluate`; per-agent vectors have #n entries, per-cell #cells (the order of
+/// The result of `evaluate`; per-agent vectors have \#n entries, per-cell \#cells (the order of
 /// diagram.cells()).
 struct Evaluation {
   double H = 0.0;                    ///< the coverage cost
-  Points gradient;                   ///< #n: dH/dp_i
-  std::vector<double> mass_W;        ///< #n: M_{W_i}
-  Points centroid_W;                 ///< #n: C_{W_i}
-  std::vector<double> cell_H;        ///< #cells: each cell's contribution to H
-  std::vector<double> cell_mass;     ///< #cells: integral of phi over V(T)
-  Points cell_mass_centroid;         ///< #cells: centroid of phi over V(T)
+  Points gradient;                   ///< \#n: dH/dp_i
+  std::vector<double> mass_W;        ///< \#n: M_{W_i}
+  Points centroid_W;                 ///< \#n: C_{W_i}
+  std::vector<double> cell_H;        ///< \#cells: each cell's contribution to H
+  std::vector<double> cell_mass;     ///< \#cells: integral of phi over V(T)
+  Points cell_mass_centroid;         ///< \#cells: centroid of phi over V(T)
   ErrorEstimate error;               ///< estimated absolute errors
   IntegrationStats stats;            ///< method and work
 };
@@ -122,6 +124,8 @@ struct Evaluation {
 /// @param[in] diagram  the order-k cells of the agents
 /// @param[in] density  phi >= 0
 /// @param[in] cost     f; must accept the diagram's order
+/// @param[in] options  accuracy, threads, rules (see `EvaluateOptions`)
+/// @return H, per-agent and per-cell quantities, error estimates and statistics
 /// @throws InvalidInput if the cost rejects k (`check_order`), or for bad options (rel_tol < 0 or
 ///         NaN, threads < 0, max_elements_per_cell < 1, degrees out of range or not increasing).
 Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const CostFunction& cost,

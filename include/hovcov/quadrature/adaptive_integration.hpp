@@ -2,7 +2,7 @@
 /// @file
 /// Adaptive integration over a convex polygon, fanned from a chosen point.
 ///
-/// In: a convex polygon (#m by 2, either orientation), a fan point, an integrand g(q) returning
+/// In: a convex polygon (\#m by 2, either orientation), a fan point, an integrand g(q) returning
 /// a double or an Eigen column vector (all evaluations of one call the same size), options.
 /// Out: the integral over the polygon, an error estimate, and counts.
 ///
@@ -40,9 +40,9 @@ namespace hovcov {
 struct AdaptiveOptions {
   double rel_tol = config::adaptive_default_rel_tol;  ///< requested relative accuracy
   double abs_tol = 0.0;                               ///< absolute floor (for integrals near 0)
-  int low_degree = config::adaptive_default_low_degree;
+  int low_degree = config::adaptive_default_low_degree;   ///< degree of the estimate's rule, >= 1
   int high_degree = config::adaptive_default_high_degree;  ///< must exceed low_degree's rule
-  int max_triangles = config::adaptive_default_max_triangles;
+  int max_triangles = config::adaptive_default_max_triangles;  ///< work cap, >= 1
 };
 
 /// The result of an adaptive integration.
@@ -139,9 +139,13 @@ auto integrate_triangles_adaptive(const std::vector<Triangle>& start, G&& g,
 }
 
 /// Integral of g over the convex `polygon`, fanned from `fan_point` (see the file comment).
-/// @param[in] polygon    #m by 2 convex outline, either orientation
+/// @param[in] polygon    \#m by 2 convex outline, either orientation
 /// @param[in] fan_point  apex of the fan; a site inside the polygon, for distance costs
 /// @param[in] g          callable Vec2 -> double or Eigen vector
+/// @param[in] options    tolerances, rules, work cap
+/// @return value, error estimate, counts (`IntegrationResult`)
+/// @throws InvalidInput  for bad options
+/// Thread-safety: reentrant; g is called on the calling thread only.
 template <class G>
 auto integrate_convex_polygon(const Points& polygon, const Vec2& fan_point, G&& g,
                               const AdaptiveOptions& options = {}) {

@@ -2,13 +2,15 @@
 /// @file
 /// Exact moments of a polygon of uniform density: area, first and second moments.
 ///
-/// In: a simple polygon, #m by 2 vertices in either orientation, no closing repeat (m >= 3;
+/// In: a simple polygon, \#m by 2 vertices in either orientation, no closing repeat (m >= 3;
 /// fewer, or a degenerate outline, gives zero moments). Out: the integrals over the polygon of
 /// 1, x, y, x^2, x y, y^2 (Green's theorem on the edges; the sums run about the first vertex
 /// and are shifted back, which keeps them accurate far from the origin).
 ///
 /// With these, the uniform-density quantities of coverage have closed forms: the mass is
 /// `area`, the centroid `first / area`, and integral of |q - p|^2 = `polar_about(p)`.
+///
+/// Thread-safety: pure functions; they may be called concurrently.
 #include "hovcov/geometry/vec2.hpp"
 
 namespace hovcov {
@@ -17,7 +19,9 @@ namespace hovcov {
 struct PolygonMoments {
   double area = 0.0;           ///< integral of 1 (>= 0)
   Vec2 first = Vec2::Zero();   ///< (integral of x, integral of y)
-  double xx = 0.0, xy = 0.0, yy = 0.0;  ///< integrals of x^2, x y, y^2
+  double xx = 0.0;  ///< integral of x^2
+  double xy = 0.0;  ///< integral of x y
+  double yy = 0.0;  ///< integral of y^2
 
   /// Centroid first/area; undefined (NaN) for zero area.
   Vec2 centroid() const { return first / area; }
@@ -25,6 +29,7 @@ struct PolygonMoments {
   double polar_about(const Vec2& p) const {
     return xx + yy - 2.0 * p.dot(first) + p.squaredNorm() * area;
   }
+  /// Adds the moments of a disjoint piece (moments are additive over a partition).
   PolygonMoments& operator+=(const PolygonMoments& o) {
     area += o.area; first += o.first; xx += o.xx; xy += o.xy; yy += o.yy;
     return *this;
@@ -37,14 +42,14 @@ struct PolygonMoments {
   }
 };
 
-/// @param[in] polygon  #m by 2 vertices, either orientation.
+/// @param[in] polygon  \#m by 2 vertices, either orientation.
 /// @returns the moments; the sign is that of a counter-clockwise polygon whatever the input.
 PolygonMoments polygon_moments(const Points& polygon);
 
 /// The moments of the polygon translated by -shift, its vertices read cyclically from index
 /// `first`: bit for bit polygon_moments of the rotated, shifted copy, without making the copy
 /// (closed-form coverage cells call this once per cell in the hot loop).
-/// @param[in] polygon  #m by 2 vertices, either orientation
+/// @param[in] polygon  \#m by 2 vertices, either orientation
 /// @param[in] first    index of the vertex the sums run about, 0 <= first < m (ignored for m < 3)
 /// @param[in] shift    subtracted from every vertex
 /// @returns the moments of {v - shift}; zero moments for m < 3

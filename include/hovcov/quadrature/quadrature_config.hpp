@@ -17,8 +17,8 @@ inline constexpr double fan_triangle_min_rel_area = 1e-14;
 
 /// Defaults of the adaptive integrator (`AdaptiveOptions`).
 inline constexpr double adaptive_default_rel_tol = 1e-10;
-inline constexpr int adaptive_default_low_degree = 7;
-inline constexpr int adaptive_default_high_degree = 11;
-inline constexpr int adaptive_default_max_triangles = 20000;
+inline constexpr int adaptive_default_low_degree = 7;         ///< the error estimate's rule
+inline constexpr int adaptive_default_high_degree = 11;       ///< the rule whose result is kept
+inline constexpr int adaptive_default_max_triangles = 20000;  ///< work cap per integration
 
 }  // namespace hovcov::config

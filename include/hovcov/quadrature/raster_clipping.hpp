@@ -2,7 +2,7 @@
 /// @file
 /// Exact pixel-by-pixel clipping of a convex polygon against a raster grid.
 ///
-/// In: a convex polygon (#m by 2, either orientation) and a `RasterGrid`.
+/// In: a convex polygon (\#m by 2, either orientation) and a `RasterGrid`.
 /// Out: for every pixel that meets the polygon in positive area, the convex polygon
 /// pixel ∩ polygon (counter-clockwise), handed to a callback with the pixel's row and column.
 /// Clipping is Sutherland-Hodgman against the axis-aligned pixel edges; a vertex created on an
@@ -13,6 +13,9 @@
 /// `raster_moments` integrates phi = the pixel values times 1, x, y, x^2, xy, y^2 exactly
 /// (polygon moments of each piece), which is all that uniform-per-pixel mass, centroid and the
 /// `sum_sq` cost need.
+///
+/// Thread-safety: pure functions; they may be called concurrently (the callback runs on the
+/// calling thread).
 #include <functional>
 
 #include "hovcov/density/raster_grid.hpp"
@@ -22,7 +25,11 @@
 namespace hovcov {
 
 /// Clips a convex polygon to the half-plane coordinate[axis] <= value (keep_below) or >= value.
-/// @param[in] axis  0 for x, 1 for y
+/// @param[in] polygon     \#m by 2 convex outline, either orientation
+/// @param[in] axis        0 for x, 1 for y
+/// @param[in] value       the line coordinate[axis] = value
+/// @param[in] keep_below  keep coordinate[axis] <= value (true) or >= value (false)
+/// @return the clipped convex polygon (vertices on the line get `value` exactly), maybe empty
 Points clip_axis_halfplane(const Points& polygon, int axis, double value, bool keep_below);
 
 /// Calls `piece(row, col, polygon)` for every pixel meeting `polygon` in positive area, rows from

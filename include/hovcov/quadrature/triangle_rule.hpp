@@ -20,6 +20,9 @@
 /// Choice: compared with symmetric rules (Dunavant: 33 nodes at degree 12 against 49 here)
 /// these cost more nodes per degree; they buy positive weights, any degree, and the cone
 /// property above, which the distance costs need more.
+///
+/// Thread-safety: every function may be called concurrently (the rules are built once, on first
+/// use, by a thread-safe static initialisation).
 #include <cmath>
 #include <type_traits>
 #include <vector>
@@ -34,8 +37,9 @@ namespace hovcov {
 /// A quadrature rule on a triangle (see the file comment).
 struct TriangleRule {
   int degree = 0;                             ///< exact for total degree <= degree
-  std::vector<Eigen::Vector3d> barycentric;   ///< #m nodes, lambda_0 at the collapsed vertex
-  std::vector<double> weights;                ///< #m weights, positive, sum 1
+  std::vector<Eigen::Vector3d> barycentric;   ///< \#m nodes, lambda_0 at the collapsed vertex
+  std::vector<double> weights;                ///< \#m weights, positive, sum 1
+  /// @return the number of nodes
   std::size_t size() const { return weights.size(); }
 };
 
@@ -47,8 +51,10 @@ struct TriangleRule {
 const TriangleRule& triangle_rule(int degree);
 
 /// Gauss rule on [0,1] for the weight s^alpha (alpha = 0: Legendre, alpha = 1: the radial rule).
-/// @param[in] n  number of nodes, >= 1
-/// @param[out] nodes, weights  #n each; the weights sum to 1/(alpha+1).
+/// @param[in] n      number of nodes, >= 1
+/// @param[in] alpha  exponent of the weight s^alpha, >= 0
+/// @throws InvalidInput  for n < 1 or alpha < 0
+/// @param[out] nodes, weights  \#n each; the weights sum to 1/(alpha+1).
 void gauss_jacobi_01(int n, int alpha, std::vector<double>& nodes, std::vector<double>& weights);
 
 /// Applies `rule` on the triangle (a, b, c) (either orientation; the area used is |area|).
