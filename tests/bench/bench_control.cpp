@@ -49,6 +49,7 @@ void BM_Step(benchmark::State& state) {
   for (auto _ : state) {
     // One step = the right-hand side at the start (diagram + evaluation + controller) and the
     // update; measured as evaluate_dynamics + the Euler update to stay one build per step.
+    // evaluate_dynamics runs the build too with eo.threads threads (a task_arena of that size).
     hovcov::coverage::EvaluateOptions eo;
     eo.threads = o.threads;
     const auto d = hovcov::control::evaluate_dynamics(p, agents, eo);
