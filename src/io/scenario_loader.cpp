@@ -1,5 +1,6 @@
 #include "hovcov/io/scenario_loader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -590,25 +592,81 @@ OutputSpec read_output(const Reader& r, const Mapping& root, const std::filesyst
   return spec;
 }
 
+// Where the root node of each YAML document of `text` is, from an event pass that builds no nodes.
+// YAML::LoadAll would do, but yaml-cpp 0.7 (Debian 12) loops for ever, allocating, on some
+// invalid input such as a lone ',' (yaml-cpp issue #1040, fixed upstream in 0.8): its parser
+// returns the same empty document again without consuming the token. A document that starts
+// where the previous one did is that case, reported here as the invalid YAML it is.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;  ///< each document's first token ('---' or its first node)
+  std::vector<YAML::Mark> nodes;   ///< each document's root node (where errors point)
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    starts.push_back(mark);
+    nodes.push_back(mark);
+    root_seen_ = false;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override {
+    node(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& m) {
+    if (!root_seen_ && !nodes.empty()) nodes.back() = m;
+    root_seen_ = true;
+  }
+  bool root_seen_ = false;
+};
+
+std::vector<YAML::Mark> document_roots(const Reader& r, const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts handler;
+  while (parser.HandleNextDocument(handler)) {
+    const std::size_t n = handler.starts.size();
+    if (n >= 2 && handler.starts[n - 1].pos == handler.starts[n - 2].pos) {
+      const YAML::Mark& at = handler.starts[n - 1];
+      const auto pos = static_cast<std::size_t>(at.pos);
+      const unsigned char c = pos < text.size() ? static_cast<unsigned char>(text[pos]) : 0;
+      r.fail(at, std::isprint(c) ? std::string("invalid YAML: unexpected '") + static_cast<char>(c) + "'"
+                                 : std::string("invalid YAML: unexpected character"));
+    }
+  }
+  return handler.nodes;
+}
+
 }  // namespace
 
 Scenario parse_scenario(std::string_view yaml, const std::filesystem::path& file) {
   const Reader r(file.string(), file.parent_path());
-  std::vector<YAML::Node> documents;
+  const std::string text(yaml);
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(std::string(yaml));
+    const std::vector<YAML::Mark> roots = document_roots(r, text);
+    if (roots.size() > 1) {
+      r.fail(roots[1], "expected one YAML document (got " + std::to_string(roots.size()) + ")");
+    }
+    if (!roots.empty()) document = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     r.fail(e.mark, "invalid YAML: " + e.msg);
   }
-  if (documents.empty() || documents.front().IsNull()) {
+  if (!document || document.IsNull()) {
     r.fail(YAML::Mark::null_mark(),
            "empty scenario (expected a mapping with keys region, order, agents)");
   }
-  if (documents.size() > 1) {
-    r.fail(documents[1].Mark(), "expected one YAML document (got " +
-                                    std::to_string(documents.size()) + ")");
-  }
-  const YAML::Node& document = documents.front();
   const Mapping root(r, Value{document, "", document.Mark()},
                      {"region", "order", "agents", "density", "cost", "controller", "integrator",
                       "output"});
