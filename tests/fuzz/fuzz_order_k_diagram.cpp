@@ -126,8 +126,11 @@ std::string describe(const Points& region, const Points& sites, int k) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   ByteReader in(data, size);
-  const int n = 2 + in.byte() % 39;  // 2..40 sites
-  const int k = 1 + in.byte() % (n - 1);
+  // 2..20 sites; any k for n <= 8, k <= 4 beyond. Degenerate layouts take the exact path, and
+  // a coincident co-circular layout of 25 sites at k = 5 took 16 s with ASan: small inputs keep
+  // the runs per second up. (k = n - 1 at n = 30 and 10^5 sites are extreme-input unit tests.)
+  const int n = 2 + in.byte() % 19;
+  const int k = 1 + in.byte() % (n <= 8 ? n - 1 : 4);
   Points region = region_of(in);
   Points sites = sites_of(in, n);
   // A common power-of-two scale 2^-20..2^20, with an offset: exact, so degeneracies survive.
@@ -157,7 +160,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
          region, sites, k);
 
   // Small inputs: the same cells as the brute-force oracle.
-  if (hovcov::test::binomial(n, k) <= 300) {
+  if (hovcov::test::binomial(n, k) <= 120) {
     const hovcov::test::OracleDiagram o = hovcov::test::brute_force_order_k(sites, region, k);
     if (o.cells.size() != diagram.cells().size())
       fail("oracle has " + std::to_string(o.cells.size()) + " cells, diagram " +
