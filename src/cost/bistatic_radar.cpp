@@ -1,30 +1,25 @@
 #include "hovcov/cost/bistatic_radar.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <boost/math/distributions/non_central_chi_squared.hpp>
 
 #include "hovcov/error.hpp"
 
 namespace hovcov {
 namespace {
 
-// Errors become NaN/errno instead of exceptions; the saturation limits keep lambda where
-// Boost's series converge, and a NaN would show in the tests. Keep Boost's default
-// promotion to long double: with promote_double<false> and -frounding-math (which CGAL adds to
-// hovcov_core) Boost 1.74's noncentral chi-square returns garbage (e.g. 6e19 for a probability).
-using Policy = boost::math::policies::policy<
-    boost::math::policies::domain_error<boost::math::policies::errno_on_error>,
-    boost::math::policies::overflow_error<boost::math::policies::errno_on_error>,
-    boost::math::policies::evaluation_error<boost::math::policies::errno_on_error>>;
-using NonCentralChi2 = boost::math::non_central_chi_squared_distribution<double, Policy>;
-
 // lambda = K / (d1 d2)^2; the product of two finite distances is never NaN (at worst 0 or inf).
 double lambda_of(double K, double d1, double d2) {
   const double prod = d1 * d2;
   return K / (prod * prod);
 }
+
+// The Poisson sums run over mean +- 12 standard deviations + 30 of each distribution that can
+// carry the mass: J's own (mean a) and that of the product P(J=j) P(N=j), which peaks near
+// sqrt(a b) with spread (a b)^(1/4). The neglected tails are below e^-70 of the sums.
+constexpr double tail_sd = 12.0;
+constexpr double tail_pad = 30.0;
 
 }  // namespace
 
@@ -35,6 +30,28 @@ BistaticRadarCost::BistaticRadarCost(double K, double pfa) : K_(K), pfa_(pfa) {
     throw InvalidInput("cost 'bistatic_radar': pfa = " + std::to_string(pfa) +
                        " must lie strictly between 0 and 1");
   threshold_ = -2.0 * std::log(pfa);
+  // The largest a = lambda/2 that `detection` sums for (beyond it P_D saturates to 1), and the
+  // largest j its sums reach: the table of N covers it, so F_N = 1 and P(N = n) = 0 past it.
+  const double b = -std::log(pfa);
+  const double a_max = 0.5 * std::pow(std::sqrt(threshold_) + config::radar_saturation_gap, 2);
+  const auto size = static_cast<std::size_t>(a_max + tail_sd * std::sqrt(a_max) + tail_pad) + 3;
+  pmf_n_.resize(size);
+  cdf_n_.resize(size);
+  sf_n_.resize(size);
+  double cdf = 0;
+  for (std::size_t n = 0; n < size; ++n) {
+    // Each term from logs (not by recurrence), so pfa near the underflow limit stays accurate.
+    const double dn = static_cast<double>(n);
+    pmf_n_[n] = n == 0 ? pfa : std::exp(-b + dn * std::log(b) - std::lgamma(dn + 1));
+    cdf += pmf_n_[n];
+    cdf_n_[n] = std::min(cdf, 1.0);
+  }
+  // 1 - F_N summed from the top, so it keeps its relative precision where F_N is near 1.
+  double sf = 0;
+  for (std::size_t n = size; n-- > 0;) {
+    sf_n_[n] = sf;
+    sf += pmf_n_[n];
+  }
 }
 
 void BistaticRadarCost::check_order(int k) const {
@@ -49,14 +66,39 @@ DetectionProbability BistaticRadarCost::detection(double lambda) const {
       std::sqrt(lambda) - std::sqrt(x) > config::radar_saturation_gap)
     return {1.0, 0.0};
   if (lambda == 0) return {pfa_, 0.25 * x * pfa_};  // central: Q_4 - Q_2 = x/2 e^{-x/2}
-  const NonCentralChi2 two(2.0, lambda), four(4.0, lambda);
-  const double q2 = boost::math::cdf(boost::math::complement(two, x));
-  if (q2 < 0.5) {
-    const double q4 = boost::math::cdf(boost::math::complement(four, x));
-    return {q2, std::max(0.0, 0.5 * (q4 - q2))};
+  const double a = 0.5 * lambda, b = 0.5 * x;
+  const double ab = std::sqrt(a * b);
+  const double lo = std::min(a - tail_sd * std::sqrt(a), ab - tail_sd * std::sqrt(ab)) - tail_pad;
+  const double hi = std::max(a + tail_sd * std::sqrt(a), ab + tail_sd * std::sqrt(ab)) + tail_pad;
+  const long j_lo = std::max(0L, static_cast<long>(std::floor(lo)));
+  const long j_hi = static_cast<long>(std::ceil(hi));
+  const long table = static_cast<long>(pmf_n_.size());
+  auto cdf_n = [&](long n) { return n < table ? cdf_n_[n] : 1.0; };
+  auto sf_n = [&](long n) { return n < table ? sf_n_[n] : 0.0; };
+  auto pmf_n = [&](long n) { return n < table ? pmf_n_[n] : 0.0; };
+
+  // P(J = j) from its value at the mode, by the recurrences p_{j+1} = p_j a / (j+1) upwards and
+  // p_{j-1} = p_j j / a downwards (no overflow, terms shrink away from the mode).
+  const long mode = std::clamp(static_cast<long>(std::floor(a)), j_lo, j_hi);
+  const double dm = static_cast<double>(mode);
+  const double p_mode = std::exp(-a + (mode == 0 ? 0.0 : dm * std::log(a)) - std::lgamma(dm + 1));
+  // P_D and 1 - P_D = P(N > J) both, so the smaller of the two is summed without cancellation.
+  double p_d = 0, p_miss = 0, dp = 0;
+  double p = p_mode;
+  for (long j = mode; j <= j_hi; ++j) {
+    p_d += p * cdf_n(j);
+    p_miss += p * sf_n(j);
+    dp += p * pmf_n(j + 1);
+    p *= a / static_cast<double>(j + 1);
   }
-  const double f2 = boost::math::cdf(two, x), f4 = boost::math::cdf(four, x);
-  return {q2, std::max(0.0, 0.5 * (f2 - f4))};
+  p = p_mode;
+  for (long j = mode - 1; j >= j_lo; --j) {
+    p *= static_cast<double>(j + 1) / a;
+    p_d += p * cdf_n(j);
+    p_miss += p * sf_n(j);
+    dp += p * pmf_n(j + 1);
+  }
+  return {p_d < 0.5 ? p_d : 1.0 - p_miss, 0.5 * dp};
 }
 
 double BistaticRadarCost::value(std::span<const double> d) const {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include <boost/math/distributions/non_central_chi_squared.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/special_functions/bessel.hpp>
 #include <gtest/gtest.h>
@@ -42,6 +43,26 @@ TEST(BistaticRadar, MatchesPaperBesselIntegral) {
     // lambda -> 0: P_D -> pfa.
     EXPECT_NEAR(radar.detection(0.0).p_d, pfa, 1e-15);
     EXPECT_NEAR(radar.detection(1e-12).p_d, pfa, 1e-10 * pfa);
+  }
+}
+
+// A second, independent reference: Boost.Math's noncentral chi-square (long double inside),
+// over false-alarm rates from 0.5 down to 1e-30 and lambda from 1e-9 up to the saturation gap.
+TEST(BistaticRadar, MatchesBoostNoncentralChiSquare) {
+  for (double pfa : {0.5, 1e-3, 1e-8, 1e-15, 1e-30}) {
+    const BistaticRadarCost radar(1.0, pfa);
+    const double v = radar.threshold();
+    const double top = std::pow(std::sqrt(v) + config::radar_saturation_gap, 2);
+    for (double lambda = 1e-9; lambda < top; lambda *= 1.7) {
+      const boost::math::non_central_chi_squared two(2.0, lambda), four(4.0, lambda);
+      const double q2 = boost::math::cdf(boost::math::complement(two, v));
+      const double q4 = boost::math::cdf(boost::math::complement(four, v));
+      // Q_4 - Q_2 from the cdfs where Q_2 > 1/2, which avoids cancelling numbers near 1.
+      const double dq = q2 < 0.5 ? q4 - q2 : boost::math::cdf(two, v) - boost::math::cdf(four, v);
+      const auto pd = radar.detection(lambda);
+      EXPECT_NEAR(pd.p_d, q2, 1e-12 * q2 + 1e-15) << "pfa " << pfa << " lambda " << lambda;
+      EXPECT_NEAR(pd.dp_dlambda, 0.5 * dq, 1e-9 * 0.5 * dq + 1e-16) << "pfa " << pfa << " lambda " << lambda;
+    }
   }
 }
 
