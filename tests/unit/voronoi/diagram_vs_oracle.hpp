@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -179,7 +180,7 @@ inline ::testing::AssertionResult matches_oracle(const OrderKDiagram& d, const O
     auto hausdorff_side = [](const Points& from, const Points& to) {
       double worst = 0;
       for (const Vec2& v : from) {
-        double best = INFINITY;
+        double best = std::numeric_limits<double>::infinity();
         for (const Vec2& g : to) best = std::min(best, (g - v).norm());
         worst = std::max(worst, best);
       }
