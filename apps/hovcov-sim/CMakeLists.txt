@@ -1,4 +1,4 @@
-# hovcov-sim: the command-line front end (INTERFACES.md, "The CLI"). main.cpp parses and maps
+# hovcov-sim: the command-line front end (the README's "Command line"). main.cpp parses and maps
 # failures to exit statuses; each subcommand lives in its own file.
 add_executable(hovcov-sim main.cpp partition.cpp evaluate.cpp run.cpp)
 target_link_libraries(hovcov-sim PRIVATE hovcov_render hovcov_io hovcov_core CLI11::CLI11 hovcov_warnings)

@@ -1,5 +1,5 @@
 // hovcov-sim evaluate: the coverage cost H, its gradient dH/dp_i, M_{W_i}, C_{W_i} and N_i at the
-// scenario's initial positions, under its density and cost (INTERFACES.md, "evaluate --json").
+// scenario's initial positions, under its density and cost (docs/output-formats.md, "evaluate --json").
 #include <memory>
 #include <stdexcept>
 #include <string>

@@ -1,5 +1,5 @@
 // hovcov-sim: parses the command line, runs one subcommand, and turns every failure into one
-// line on stderr and an exit status (INTERFACES.md): 0 ok, 2 bad usage or scenario, 3 input/output
+// line on stderr and an exit status (the README's "Command line"): 0 ok, 2 bad usage or scenario, 3 input/output
 // failure, 1 anything else. Nothing escapes main, and SIGPIPE and SIGXFSZ are ignored so that a
 // closed stdout or a file-size limit (ulimit -f) is an I/O error (3: EPIPE, EFBIG) instead of a
 // signal that kills the process with a file half written.

@@ -1,4 +1,4 @@
-// hovcov-sim run: simulate the scenario and write its output directory (INTERFACES.md, "`run`
+// hovcov-sim run: simulate the scenario and write its output directory (docs/output-formats.md, "`run`
 // output directory"): trajectory.csv, cost.csv, summary.json, partition_initial/final.json, and
 // the paper's four figures (output.png) and frames (output.frames). Every file is written whole.
 #include <atomic>

@@ -1,5 +1,5 @@
 # The same 50 agents as paper_order2_50.yaml at order 1: with sum_sq and a uniform density the
-# gradient flow is Lloyd's centroidal Voronoi descent (MATH.md, "Useful checks").
+# gradient flow is Lloyd's centroidal Voronoi descent (docs/mathematics.md, "Useful checks").
 region:
   polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]
 order: 1

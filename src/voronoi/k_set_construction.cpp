@@ -1,4 +1,4 @@
-// The k-set construction (MATH.md): level 1 is the Delaunay triangulation of the distinct site
+// The k-set construction (docs/mathematics.md): level 1 is the Delaunay triangulation of the distinct site
 // locations; level j+1's candidates are a level-j cell plus a Delaunay neighbour of a member
 // (or one more copy of a coincident member). Each level is decided by the certified fast path,
 // or exactly when a certificate is uncertain.

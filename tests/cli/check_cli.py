@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""CLI tests of hovcov-sim (INTERFACES.md, "The CLI" and "`partition --json` output").
+"""CLI tests of hovcov-sim (the README's "Command line" and docs/output-formats.md, "`partition --json`").
 
 Each case runs the built executable and checks its exit status, stdout and stderr; partition
 documents are parsed back with json and checked against the invariants the contract promises
@@ -91,7 +91,7 @@ def inside_convex(poly, q, eps):
 
 
 def k_nearest(sites, q, k):
-    """The k nearest sites of q with ties broken by index (MATH.md), and the gap at the k-th."""
+    """The k nearest sites of q with ties broken by index (docs/mathematics.md), and the gap at the k-th."""
     order = sorted(range(len(sites)), key=lambda i: (math.dist(q, sites[i]), i))
     d = [math.dist(q, sites[i]) for i in order]
     gap = d[k] - d[k - 1] if k < len(d) else math.inf
@@ -503,7 +503,7 @@ def check_evaluate(doc, part, cost, region_area=None, rel=1e-7):
         check(all(isinstance(j, int) and 0 <= j < len(sites) for j in nb), f"{what}: neighbors {nb}")
         check(all(nb[x] < nb[x + 1] for x in range(len(nb) - 1)), f"{what}: neighbors not ascending")
         check(nb == part["neighbors"][i], f"{what}: neighbors {nb}, partition says {part['neighbors'][i]}")
-        if cost == "sum_sq":  # MATH.md: dH/dp_i = M_W (p_i - C_W)
+        if cost == "sum_sq":  # docs/mathematics.md: dH/dp_i = M_W (p_i - C_W)
             for d in range(2):
                 g = m * (sites[i][d] - a["centroid_W"][d])
                 check(close(a["gradient"][d], g, rel=1e-6, abs_tol=1e-9 * total_mass * scale),

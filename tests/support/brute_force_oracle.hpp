@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// An independent brute-force reference for the order-k Voronoi diagram (MATH.md, "Order-k cells").
+/// An independent brute-force reference for the order-k Voronoi diagram (docs/mathematics.md, "Order-k cells").
 ///
 /// For every k-subset T of the sites, V(T) ∩ Q is obtained by clipping Q with the k(n-k) bisector
 /// half-planes  2 q·(w - v) <= |w|^2 - |v|^2  (v in T, w not in T)  in exact rational arithmetic

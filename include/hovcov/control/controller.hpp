@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Control laws (MATH.md, "Control laws", signs corrected), the anti-collocation term, speed
+/// Control laws (docs/mathematics.md, "Control laws", signs corrected), the anti-collocation term, speed
 /// saturation and the rule that keeps agents in Q.
 ///
 /// In: the agents' positions (\#n by 2), the coverage evaluation at those positions (gradient

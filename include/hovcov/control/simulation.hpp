@@ -29,8 +29,8 @@
 /// cells of P_i (its gradient, or M_{W_i} and C_{W_i}), and its separation term from the same set.
 /// The neighbour sets are those the agents' local diagrams gave at the start of the current step
 /// (the previous step's N_i for the states inside the step), and the t = 0 sets come from one
-/// global diagram (the initial discovery). `NeighbourRule::paper` uses N_i (MATH.md,
-/// "Neighbours"); `NeighbourRule::two_hop` uses N_i ∪ (union over j in N_i of N_j), which is what
+/// global diagram (the initial discovery). `NeighbourRule::paper` uses N_i (docs/mathematics.md,
+/// "Order-k cells"); `NeighbourRule::two_hop` uses N_i ∪ (union over j in N_i of N_j), which is what
 /// a step that changes the diagram's topology needs (see decentralised.hpp). H and the gradient
 /// norm reported to the observer are then sums of the agents' local shares (each cell's H over its
 /// k owners), so they match the centralised values up to rounding; positions match exactly when
@@ -75,7 +75,7 @@ enum class Mode {
 };
 /// The neighbour set S_i of an agent in decentralised mode.
 enum class NeighbourRule {
-  paper,    ///< S_i = N_i of the step's start (MATH.md, "Neighbours")
+  paper,    ///< S_i = N_i of the step's start (docs/mathematics.md, "Order-k cells")
   two_hop,  ///< S_i = N_i and the N_j of its neighbours (decentralised.hpp)
 };
 

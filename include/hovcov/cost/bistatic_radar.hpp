@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// bistatic_radar: f = -P_D(d_1, d_2), k = 2 (MATH.md, "Cost"; paper, V.A).
+/// bistatic_radar: f = -P_D(d_1, d_2), k = 2 (docs/mathematics.md, "Cost"; paper, V.A).
 ///
 /// lambda = K / (d_1^2 d_2^2) (signal-to-noise ratio), v_t = -2 ln(pfa) (threshold),
 /// P_D = Q_2(v_t; lambda): the survival function at v_t of the noncentral chi-square with 2

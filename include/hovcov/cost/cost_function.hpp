@@ -2,7 +2,7 @@
 /// @file
 /// The CostFunction concept and the polymorphic `hovcov::CostFunction` interface.
 ///
-/// Concept (MATH.md, "Cost"). A cost is f(d_1, ..., d_k) of the distances d_t = |q - p_t| >= 0
+/// Concept (docs/mathematics.md, "Cost"). A cost is f(d_1, ..., d_k) of the distances d_t = |q - p_t| >= 0
 /// from a point q to the k agents of its cell, with
 ///   - symmetry: f is unchanged by permuting the d_t (so the order of `d` does not matter);
 ///   - monotonicity: f is non-decreasing in every d_t (Lemma 1: then the minimising k-subset is

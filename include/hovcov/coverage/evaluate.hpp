@@ -4,7 +4,7 @@
 /// of the cells and of the W_i, for one order-k diagram, density phi and cost f.
 ///
 /// In: an `OrderKDiagram` (sites p_0..p_{n-1}, region Q, order k), a `Density` phi, a
-/// `CostFunction` f accepting k, options. Out: an `Evaluation` (MATH.md, "Cost", "Gradient"):
+/// `CostFunction` f accepting k, options. Out: an `Evaluation` (docs/mathematics.md, "Cost, gradient, centroids"):
 ///   H           = sum over cells V(T) of  integral over V(T) of f(|q - p_t| : t in T) phi dq
 ///   gradient[i] = dH/dp_i = sum over T in P_i of integral over V(T) of
 ///                 (df/dd_i) (p_i - q)/|p_i - q| phi dq   (boundary terms cancel)
@@ -39,7 +39,7 @@
 /// estimates, which are those of the low rule while the high rule's result is kept: the true
 /// error is usually far smaller. Closed forms report 0 (exact up to rounding).
 ///
-/// Conventions where MATH.md is silent:
+/// Conventions where docs/mathematics.md is silent:
 ///   - zero mass (phi = 0 on the cell, e.g. a black raster region): cell_mass_centroid = the
 ///     cell's geometric centroid; centroid_W = the area-weighted geometric centroid of W_i;
 ///     an agent with no cell (W_i empty: outside Q, or a higher-index coincident copy at small

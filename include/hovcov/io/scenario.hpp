@@ -71,7 +71,7 @@ struct DensitySpec {
 /// `cost.type`.
 enum class CostType { sum_sq, sum, pnorm, max, bistatic_radar };
 
-/// `cost:` (MATH.md, "Cost").
+/// `cost:` (docs/mathematics.md, "Cost").
 struct CostSpec {
   CostType type = CostType::sum_sq;  ///< `cost.type`
   double p = 4.0;      ///< pnorm exponent, >= 1
@@ -93,7 +93,7 @@ struct SeparationSpec {
   double gain = 1.0;     ///< >= 0
 };
 
-/// `controller:` (MATH.md, "Control laws").
+/// `controller:` (docs/mathematics.md, "Control laws").
 struct ControllerSpec {
   ControllerType type = ControllerType::gradient;  ///< `controller.type`
   double gain = 1.0;                        ///< kappa or K, > 0

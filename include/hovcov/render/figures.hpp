@@ -190,7 +190,7 @@ struct RunFigures {
 };
 
 /// Writes `dir`/partition_initial.png, trajectories.png, partition_final.png, cost.png
-/// (INTERFACES.md, "run output directory"), each whole or not at all.
+/// (docs/output-formats.md), each whole or not at all.
 /// @param dir           an existing directory.
 /// @param figures       the partitions (both set), trajectories, cost and optional density.
 /// @param style         for all four pictures.

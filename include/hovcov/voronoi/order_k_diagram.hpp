@@ -3,11 +3,11 @@
 /// OrderKDiagram: the exact order-k Voronoi partition of a convex region.
 ///
 /// In: n >= 2 sites (agents) p_0..p_{n-1}, a convex region Q, an order 1 <= k <= n-1.
-/// Out: the cells V(T) of positive area (MATH.md, "Order-k cells"), each with its sorted k-subset
+/// Out: the cells V(T) of positive area (docs/mathematics.md, "Order-k cells"), each with its sorted k-subset
 /// T, its convex polygon (counter-clockwise), area and centroid; the adjacency of cells (closed
 /// cells that share at least one point); P_i (`cells_of`) and the neighbour sets N_i.
 ///
-/// Construction (MATH.md, "k-set construction"): level 1 is the Delaunay triangulation of the
+/// Construction (docs/mathematics.md, "How the cells are found"): level 1 is the Delaunay triangulation of the
 /// distinct site locations; level j inserts the candidate j-sets (a level-(j-1) cell plus one
 /// Delaunay neighbour of a member, or one more copy of a coincident member) as weighted points
 /// (s_T = sum p_t, w_T = |s_T|^2 - j sum |p_t|^2) into a CGAL Regular_triangulation_2 and clips
@@ -34,7 +34,7 @@
 /// triangulation, the exact fallback and all exact (Epeck) work stay serial, in a fixed order.
 /// So the diagram is bitwise the same for every thread count.
 ///
-/// Ties (coincident sites) follow MATH.md: the lower index is closer, so a cell's T contains the
+/// Ties (coincident sites) follow docs/mathematics.md: the lower index is closer, so a cell's T contains the
 /// lowest-indexed copies of a coincident group. Sites on Q's boundary or outside Q are legal.
 ///
 /// Deterministic: the same input gives the same bits. Thread-safety: a constructed diagram is
@@ -111,7 +111,7 @@ class OrderKDiagram {
   /// @return the indices (into cells()) of the cells whose T contains agent i, ascending.
   /// @throws InvalidInput when agent is out of range.
   const std::vector<int>& cells_of(int agent) const;
-  /// N_i (MATH.md, "Neighbours").
+  /// N_i (docs/mathematics.md, "Order-k cells").
   /// @param[in] agent i, 0 <= i < n.
   /// @return the agents, ascending and without i, that share a cell of P_i or belong to a cell
   ///         adjacent to one.

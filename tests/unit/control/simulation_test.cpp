@@ -94,13 +94,13 @@ TEST(Lloyd, Order1EnergyPerAgentNearHexagonValue) {
   in.t_end = 400.0;
   in.tolerance = 1e-6;
   const auto res = control::simulate(problem, paper_agents(7, n), in);
-  // MATH.md: 2 * 5/(36 sqrt 3) (|Q|/n)^2 is the regular hexagon's integral of |q - c|^2 (area
+  // docs/mathematics.md: 2 * 5/(36 sqrt 3) (|Q|/n)^2 is the regular hexagon's integral of |q - c|^2 (area
   // |Q|/n); with f = 1/2 d^2 the hexagon's H is half of it.
   const double a = 1.0 / n;
   const double hex_full = 2.0 * 5.0 / (36.0 * std::sqrt(3.0)) * a * a;
   // Energy per agent = integral of |q - p_i|^2 over its cell = 2 H / n.
   const double per_agent = 2.0 * res.H_final / n;
-  std::printf("[lloyd] n %d steps %ld t %.1f converged %d speed %.2e 2H/n %.6e hex(MATH.md) %.6e "
+  std::printf("[lloyd] n %d steps %ld t %.1f converged %d speed %.2e 2H/n %.6e hex(docs/mathematics.md) %.6e "
               "ratio %.4f\n",
               n, res.steps, res.t_final, res.converged, res.max_speed_final, per_agent, hex_full,
               per_agent / hex_full);

@@ -141,7 +141,7 @@ struct Reference {
 };
 
 /// Integrates over an axis-aligned box with tensor Gauss-Legendre (4 x 4) on a dyadic quadtree,
-/// finding each node's k nearest agents directly (distance, then index: MATH.md's tie rule).
+/// finding each node's k nearest agents directly (distance, then index: docs/mathematics.md's tie rule).
 /// A square is refined (to `max_depth` below the `base` x `base` grid) when its sample points
 /// (nodes, corners, edge midpoints) disagree on the ordered k-nearest list, or when an agent
 /// lies within two square sizes of it (cone singularity). Knows nothing of OrderKDiagram.

@@ -53,7 +53,7 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 // Order 1, sum_sq, uniform, many agents: the energy per agent approaches the hexagon value
-// 2 * 5/(36 sqrt 3) (|Q|/n)^2 from above after Lloyd iterations (MATH.md, "Useful checks").
+// 2 * 5/(36 sqrt 3) (|Q|/n)^2 from above after Lloyd iterations (docs/mathematics.md, "Useful checks").
 TEST(AgainstReference, LloydEnergyApproachesHexagonValue) {
   const int n = 200;
   Points p = random_agents(n, 43);

@@ -1,4 +1,4 @@
-// Tests of hovcov/io/evaluate_json.hpp: the document's shape (INTERFACES.md), bit-exact round
+// Tests of hovcov/io/evaluate_json.hpp: the document's shape (docs/output-formats.md), bit-exact round
 // trip of the numbers, and the refusal of values JSON cannot hold.
 #include "hovcov/io/evaluate_json.hpp"
 

@@ -1,4 +1,4 @@
-// Tests of hovcov/io/partition_json.hpp: the document's shape (INTERFACES.md) and round-trip
+// Tests of hovcov/io/partition_json.hpp: the document's shape (docs/output-formats.md) and round-trip
 // precision, checked against the diagram it was made from.
 #include "hovcov/io/partition_json.hpp"
 

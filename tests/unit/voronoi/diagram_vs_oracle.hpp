@@ -80,7 +80,7 @@ SubsetPairs adjacent_subset_pairs(const Cells& cells, const std::vector<std::vec
   return out;
 }
 
-/// N_i from the oracle, straight from MATH.md ("Neighbours").
+/// N_i from the oracle, straight from docs/mathematics.md ("Order-k cells").
 inline std::vector<std::vector<int>> oracle_neighbors(const OracleDiagram& o, int n) {
   std::vector<std::set<int>> nb(static_cast<std::size_t>(n));
   for (std::size_t c = 0; c < o.cells.size(); ++c) {
