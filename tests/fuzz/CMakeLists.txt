@@ -13,8 +13,12 @@ function(hovcov_fuzz_target name)
   add_executable(fuzz_${name}_replay replay_main.cpp)
   target_link_libraries(fuzz_${name}_replay PRIVATE fuzz_${name}_body hovcov_io hovcov_core
     hovcov_test_support hovcov_warnings)
-  add_test(NAME fuzz.${name}.replay COMMAND fuzz_${name}_replay
-    ${hovcov_fuzz_dir}/corpus/${name} ${hovcov_fuzz_dir}/regressions/${name})
+  # git keeps no empty folder: regressions/<name>/ exists only once a finding has been added.
+  set(inputs ${hovcov_fuzz_dir}/corpus/${name})
+  if(EXISTS ${hovcov_fuzz_dir}/regressions/${name})
+    list(APPEND inputs ${hovcov_fuzz_dir}/regressions/${name})
+  endif()
+  add_test(NAME fuzz.${name}.replay COMMAND fuzz_${name}_replay ${inputs})
   set_tests_properties(fuzz.${name}.replay PROPERTIES LABELS fuzz TIMEOUT 300)
 
   if(HOVCOV_FUZZ)
