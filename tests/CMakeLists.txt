@@ -51,4 +51,7 @@ if(HOVCOV_BUILD_BENCH)
       target_link_libraries(hovcov-bench PRIVATE hovcov_render)
     endif()
   endif()
+  # Instruction-count driver for callgrind (scripts/count-instructions.sh).
+  add_executable(hovcov-icount ${CMAKE_CURRENT_SOURCE_DIR}/bench/icount/hovcov_icount.cpp)
+  target_link_libraries(hovcov-icount PRIVATE hovcov_core CGAL::CGAL hovcov_warnings)
 endif()

@@ -9,9 +9,9 @@
 #include <numeric>
 #include <random>
 
-#include "../../src/voronoi/level.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
 #include "bench_sites.hpp"
+#include "brute_force_build.hpp"
 
 namespace {
 
@@ -47,34 +47,15 @@ void BM_Delaunay(benchmark::State& state) {
 
 // Every k-subset as a candidate of one final level: what the k-set construction avoids.
 void BM_BruteForceOrderK(benchmark::State& state) {
-  using namespace hovcov::detail;
   const int n = static_cast<int>(state.range(0)), k = static_cast<int>(state.range(1));
-  Locations loc;
-  loc.position = uniform_sites(n);
-  for (int i = 0; i < n; ++i) loc.members.push_back({i});
-  Candidates cand;
-  cand.j = k;
-  std::vector<int> t(k);
-  std::iota(t.begin(), t.end(), 0);
-  while (true) {
-    cand.flat.insert(cand.flat.end(), t.begin(), t.end());
-    int i = k - 1;
-    while (i >= 0 && t[i] == n - k + i) --i;
-    if (i < 0) break;
-    ++t[i];
-    for (int r = i + 1; r < k; ++r) t[r] = t[r - 1] + 1;
-  }
+  const auto input = hovcov::bench::all_k_subsets(uniform_sites(n), k);
   std::size_t cells = 0;
   for (auto _ : state) {
-    const char* reason = "";
-    const LevelInput in{loc, cand, unit_square().vertices(), true};
-    auto level = certified_level(in, reason);
-    const LevelCells result = level ? std::move(*level) : exact_level(in);
-    cells = static_cast<std::size_t>(std::count(result.has_cell.begin(), result.has_cell.end(), 1));
+    cells = hovcov::bench::brute_force_cells(input, unit_square());
     benchmark::DoNotOptimize(cells);
   }
   state.counters["cells"] = static_cast<double>(cells);
-  state.counters["candidates"] = static_cast<double>(cand.size());
+  state.counters["candidates"] = static_cast<double>(input.candidates.size());
 }
 
 }  // namespace

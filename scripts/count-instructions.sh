@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Instructions per build, by callgrind, for figures that do not move with the machine's load:
+#   bash scripts/count-instructions.sh MODE N K [REPS] [THREADS]   (MODE: dt | ok | brute)
+# e.g. ratio per order-2 cell to Delaunay per site at n = 10^4:
+#   bash scripts/count-instructions.sh ok 10000 2  and  bash scripts/count-instructions.sh dt 10000 1
+# Needs valgrind and build/release/tests/hovcov-icount (or HOVCOV_ICOUNT=path). Prints instructions per repetition
+# (a REPS = 0 run, which builds the sites and loads the libraries, is subtracted).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=$1 n=$2 k=$3 reps=${4:-3} threads=${5:-1}
+exe=${HOVCOV_ICOUNT:-build/release/tests/hovcov-icount}
+ir() {
+  valgrind --tool=callgrind --callgrind-out-file=/dev/null "$exe" "$mode" "$n" "$k" "$1" "$threads" 2>&1 |
+    awk '/Collected/ {print $NF}'
+}
+base=$(ir 0)
+total=$(ir "$reps")
+echo "$mode n=$n k=$k threads=$threads: $(( (total - base) / reps )) instructions per build"

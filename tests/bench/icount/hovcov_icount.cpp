@@ -1,0 +1,48 @@
+// hovcov-icount MODE N K REPS [THREADS]: builds the benchmark sites' diagram REPS times, for
+// instruction counts under callgrind (scripts/count-instructions.sh subtracts a REPS = 0 run).
+// On a shared machine instruction counts are the figure that does not move with the load.
+//   MODE dt     CGAL's plain Delaunay triangulation of the n sites (the peer of BM_OrderK)
+//        ok     OrderKDiagram(sites, unit square, k, {threads})
+//        brute  all k-subsets in one regular triangulation (BM_BruteForceOrderK)
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "../bench_sites.hpp"
+#include "../brute_force_build.hpp"
+#include "hovcov/voronoi/order_k_diagram.hpp"
+
+int main(int argc, char** argv) {
+  if (argc < 5) {
+    std::fprintf(stderr, "usage: hovcov-icount dt|ok|brute N K REPS [THREADS]\n");
+    return 2;
+  }
+  const char* mode = argv[1];
+  const int n = std::atoi(argv[2]), k = std::atoi(argv[3]), reps = std::atoi(argv[4]);
+  const int threads = argc > 5 ? std::atoi(argv[5]) : 1;
+  const auto sites = hovcov::bench::uniform_sites(n);
+  const auto& square = hovcov::bench::unit_square();
+  std::vector<CGAL::Epick::Point_2> points;
+  for (const auto& p : sites) points.emplace_back(p.x(), p.y());
+  const auto brute = std::strcmp(mode, "brute") == 0 ? hovcov::bench::all_k_subsets(sites, k)
+                                                     : hovcov::bench::BruteForceInput{};
+  std::size_t out = 0;
+  for (int r = 0; r < reps; ++r) {
+    if (std::strcmp(mode, "dt") == 0) {
+      const CGAL::Delaunay_triangulation_2<CGAL::Epick> dt(points.begin(), points.end());
+      out = dt.number_of_faces();
+    } else if (std::strcmp(mode, "ok") == 0) {
+      out = hovcov::OrderKDiagram(sites, square, k, {threads}).cells().size();
+    } else if (std::strcmp(mode, "brute") == 0) {
+      out = hovcov::bench::brute_force_cells(brute, square);
+    } else {
+      std::fprintf(stderr, "hovcov-icount: unknown mode '%s'\n", mode);
+      return 2;
+    }
+  }
+  std::printf("%s n=%d k=%d reps=%d threads=%d: %zu cells/faces\n", mode, n, k, reps, threads, out);
+  return 0;
+}
