@@ -15,6 +15,7 @@
 #include "hovcov/control/control_config.hpp"
 #include "hovcov/control/decentralised.hpp"
 #include "hovcov/error.hpp"
+#include "../coverage/with_threads.hpp"
 
 namespace hovcov::control {
 
@@ -23,17 +24,7 @@ using State = Eigen::VectorXd;
 
 namespace {
 
-// Runs f with `threads` worker threads: 0 or the size of the current arena run f here (no new
-// arena per call inside a simulation), else in a new task_arena of that size.
-template <class F>
-void with_threads(int threads, const F& f) {
-  if (threads == 0 || threads == tbb::this_task_arena::max_concurrency()) {
-    f();
-  } else {
-    tbb::task_arena arena(threads);
-    arena.execute(f);
-  }
-}
+using hovcov::detail::with_threads;  // src/coverage/with_threads.hpp
 
 // Every agent projected onto Q (in parallel for many agents; each writes its own entries).
 void project_state(const ConvexPolygon& region, State& x) {

@@ -17,6 +17,7 @@
 #include "hovcov/quadrature/polygon_moments.hpp"
 #include "hovcov/quadrature/raster_clipping.hpp"
 #include "hovcov/quadrature/triangle_rule.hpp"
+#include "with_threads.hpp"
 
 namespace hovcov::coverage {
 namespace {
@@ -483,18 +484,7 @@ void for_each_slot(std::size_t n, bool parallel, std::size_t serial_below, std::
                     });
 }
 
-// Runs f with `threads` worker threads: 0 or the current arena's size run f here (a simulation
-// calls evaluate from inside its own arena thousands of times: no arena per call); otherwise
-// in a new task_arena of that size.
-template <class F>
-void with_threads(int threads, const F& f) {
-  if (threads == 0 || threads == tbb::this_task_arena::max_concurrency()) {
-    f();
-  } else {
-    tbb::task_arena arena(threads);
-    arena.execute(f);
-  }
-}
+using hovcov::detail::with_threads;  // src/coverage/with_threads.hpp
 
 void validate(const OrderKDiagram& diagram, const CostFunction& cost, const EvaluateOptions& o) {
   cost.check_order(diagram.order());
