@@ -199,4 +199,11 @@ std::vector<Layout> degenerate_layouts(const Points& region, std::uint64_t seed)
   return layouts;
 }
 
+Points scaled(const Points& points, double s) {
+  Points out;
+  out.reserve(points.size());
+  for (const Vec2& v : points) out.push_back(s * v);
+  return out;
+}
+
 }  // namespace hovcov::test

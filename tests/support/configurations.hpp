@@ -56,6 +56,8 @@ Points coincident_triple_sites(const Points& region, std::uint64_t seed);
 Points corner_and_edge_sites(const Points& region, std::uint64_t seed);
 /// Half of the sites outside Q (up to 1.5 bounding-box sizes away), half inside.
 Points outside_sites(const Points& region, std::uint64_t seed);
+/// Every point multiplied by s (the extreme-scale tests: the partition must scale with it).
+Points scaled(const Points& points, double s);
 
 /// Every degenerate layout above for `region`, each also with a 1e-12 perturbation
 /// (name suffix "+perturbed").

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "control_test_helpers.hpp"
 #include "hovcov/control/simulation.hpp"
@@ -23,6 +24,18 @@ double max_norm_diff(const Points& a, const Points& b) {
 // double, so two evaluations of (almost) the same state differ by ~1e-16 H; 1e-13 H is safe.
 constexpr double h_step_rel_tol = 1e-13;
 
+// How far the order-2 sum_sq state is from centroidal: max |p_i - C_W_i| and max |dH/dp_i|.
+std::pair<double, double> centroidality(const Points& positions, const ConvexPolygon& region) {
+  const OrderKDiagram d(positions, region, 2);
+  const auto e = coverage::evaluate(d, uniform_phi(), sum_sq_cost());
+  double dc = 0.0, dg = 0.0;
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    dc = std::max(dc, (positions[i] - e.centroid_W[i]).norm());
+    dg = std::max(dg, e.gradient[i].norm());
+  }
+  return {dc, dg};
+}
+
 TEST(PaperScenario, GradientFlowDecreasesHStaysInQAndEndsCentroidal) {
   const auto problem = paper_problem();
   Recording rec;
@@ -40,13 +53,7 @@ TEST(PaperScenario, GradientFlowDecreasesHStaysInQAndEndsCentroidal) {
   for (const auto& P : rec.positions)
     for (const auto& p : P) ASSERT_TRUE(problem.region.contains(p));
   // The final state: C_W and the gradient there.
-  const OrderKDiagram d(res.final_positions, problem.region, 2);
-  const auto e = coverage::evaluate(d, uniform_phi(), sum_sq_cost());
-  double dc = 0.0, dg = 0.0;
-  for (std::size_t i = 0; i < res.final_positions.size(); ++i) {
-    dc = std::max(dc, (res.final_positions[i] - e.centroid_W[i]).norm());
-    dg = std::max(dg, e.gradient[i].norm());
-  }
+  const auto [dc, dg] = centroidality(res.final_positions, problem.region);
   std::printf("[paper] steps %ld t_final %.3f converged %d H %.10g -> %.10g max|p-C_W| %.3e "
               "max|dH/dp| %.3e min_sep %.4f rhs %ld wall %.3f s largest rel rise %.2e\n",
               res.steps, res.t_final, res.converged, res.H_initial, res.H_final, dc, dg,
@@ -68,13 +75,7 @@ TEST(PaperScenario, RescaledGradientFlowReachesCentroidalConfiguration) {
   double worst = 0.0;
   for (std::size_t s = 1; s < rec.H.size(); ++s) worst = std::max(worst, (rec.H[s] - rec.H[s - 1]) / rec.H[0]);
   EXPECT_LE(worst, h_step_rel_tol);
-  const OrderKDiagram d(res.final_positions, problem.region, 2);
-  const auto e = coverage::evaluate(d, uniform_phi(), sum_sq_cost());
-  double dc = 0.0, dg = 0.0;
-  for (std::size_t i = 0; i < res.final_positions.size(); ++i) {
-    dc = std::max(dc, (res.final_positions[i] - e.centroid_W[i]).norm());
-    dg = std::max(dg, e.gradient[i].norm());
-  }
+  const auto [dc, dg] = centroidality(res.final_positions, problem.region);
   std::printf("[paper kappa=25] steps %ld t_final %.3f converged %d H %.10g -> %.10g max|p-C_W| %.3e "
               "max|dH/dp| %.3e min_sep %.4f largest rel rise %.2e\n",
               res.steps, res.t_final, res.converged, res.H_initial, res.H_final, dc, dg,

@@ -21,12 +21,6 @@ namespace {
 
 const Points unit_square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
 
-Points scaled(const Points& p, double s) {
-  Points out;
-  for (const Vec2& v : p) out.push_back(s * v);
-  return out;
-}
-
 void expect_finite(const coverage::Evaluation& e) {
   EXPECT_TRUE(std::isfinite(e.H));
   for (const Vec2& g : e.gradient) EXPECT_TRUE(g.allFinite());

@@ -20,12 +20,6 @@ namespace {
 
 const Points unit_square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
 
-Points scaled(const Points& p, double s) {
-  Points out;
-  for (const Vec2& v : p) out.push_back(s * v);
-  return out;
-}
-
 double area_sum(const OrderKDiagram& d) {
   double s = 0;
   for (const OrderKCell& c : d.cells()) s += c.area;
