@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 
 #include "epeck_power.hpp"
@@ -144,19 +145,28 @@ struct IVertex {
   Tags tags;
 };
 
+// Buffers of interval_clip, reused across the calls of one chunk (one per boundary cell).
+struct ClipScratch {
+  std::vector<ILine> q_edge, axis_of;
+  std::vector<IVertex> poly, next;  // poly: the result
+  std::vector<int> side;
+};
+
 // Q ∩ power cell of c, decided with interval arithmetic: every side test must be certain. The
-// result matches clip_power_cell (same vertices, same tags); nullopt when a test is uncertain.
-// Runs under the caller's upward-rounding guard. `empty` is set when the cell has no interior.
-std::optional<std::vector<IVertex>> interval_clip(const LevelInput& in, const std::vector<IWeighted>& exact,
-                                                  const std::vector<I>& qx, const std::vector<I>& qy, int c,
-                                                  const std::vector<int>& neighbors, bool& empty) {
+// result (in s.poly) matches clip_power_cell (same vertices, same tags); false when a test is
+// uncertain. Runs under the caller's upward-rounding guard. `empty` is set when the cell has no
+// interior.
+bool interval_clip(const LevelInput& in, const std::vector<IWeighted>& exact, const std::vector<I>& qx,
+                   const std::vector<I>& qy, int c, const std::vector<int>& neighbors, ClipScratch& s,
+                   bool& empty) {
   empty = false;
   const IWeighted& wc = exact[c];
   const int nq = static_cast<int>(qx.size());
-  // Scratch reused across the calls of a thread: this runs once per boundary cell.
-  thread_local std::vector<ILine> q_edge, axis_of;
-  thread_local std::vector<IVertex> poly, next;
-  thread_local std::vector<int> side;
+  auto& q_edge = s.q_edge;
+  auto& axis_of = s.axis_of;
+  auto& poly = s.poly;
+  auto& next = s.next;
+  auto& side = s.side;
   q_edge.resize(nq);
   poly.clear();
   for (int i = 0; i < nq; ++i) {
@@ -190,15 +200,16 @@ std::optional<std::vector<IVertex>> interval_clip(const LevelInput& in, const st
     side.clear();
     bool any_in = false, any_out = false;
     for (const auto& v : poly) {
-      const int s = certain_sign(axis.h - axis.nx * v.x - axis.ny * v.y);
-      if (s == 0) return std::nullopt;  // a vertex on (or too near) the axis
-      side.push_back(s);
-      any_in |= s > 0;
-      any_out |= s < 0;
+      const int sign = certain_sign(axis.h - axis.nx * v.x - axis.ny * v.y);
+      if (sign == 0) return false;  // a vertex on (or too near) the axis
+      side.push_back(sign);
+      any_in |= sign > 0;
+      any_out |= sign < 0;
     }
     if (!any_in) {
       empty = true;
-      return std::vector<IVertex>{};
+      poly.clear();
+      return true;
     }
     if (!any_out) continue;
     next.clear();
@@ -215,7 +226,7 @@ std::optional<std::vector<IVertex>> interval_clip(const LevelInput& in, const st
             break;
           }
         IVertex v;
-        if (edge == nullptr || !intersect(*edge, axis, v.x, v.y)) return std::nullopt;
+        if (edge == nullptr || !intersect(*edge, axis, v.x, v.y)) return false;
         for (int t : poly[i].tags)
           if (std::find(poly[i1].tags.begin(), poly[i1].tags.end(), t) != poly[i1].tags.end()) v.tags.push_back(t);
         v.tags.push_back(u);
@@ -226,10 +237,10 @@ std::optional<std::vector<IVertex>> interval_clip(const LevelInput& in, const st
   }
   // Positive area, certainly.
   for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
-    const int s = certain_sign(orient(poly[0].x, poly[0].y, poly[i].x, poly[i].y, poly[i + 1].x, poly[i + 1].y));
-    if (s > 0) return poly;
+    if (certain_sign(orient(poly[0].x, poly[0].y, poly[i].x, poly[i].y, poly[i + 1].x, poly[i + 1].y)) > 0)
+      return true;
   }
-  return std::nullopt;
+  return false;
 }
 
 }  // namespace
@@ -281,12 +292,16 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     }
   });
   if (std::find(finite.begin(), finite.end(), 0) != finite.end()) HOVCOV_UNCERTAIN("non-finite enclosure");
-  std::vector<I> qx, qy;
+  std::vector<I> qx, qy, qdx, qdy;  // Q scaled by j; qd: edge vectors
   {
     CGAL::Protect_FPU_rounding<true> upward;
     for (const Vec2& q : in.region) {
       qx.push_back(I(q.x()) * j);
       qy.push_back(I(q.y()) * j);
+    }
+    for (std::size_t i = 0; i < qx.size(); ++i) {
+      qdx.push_back(qx[(i + 1) % qx.size()] - qx[i]);
+      qdy.push_back(qy[(i + 1) % qy.size()] - qy[i]);
     }
   }
   RT rt;
@@ -322,6 +337,9 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   std::vector<I> cx(face_count), cy(face_count);
   std::vector<char> inside(face_count);   // certainly strictly inside Q
   std::vector<char> outside(face_count);  // certainly outside closed Q
+  // Bit e (e < 64): certainly strictly outside Q's edge e. A bounded power cell whose centres
+  // all share a bit lies outside Q, with no clipping to do.
+  std::vector<std::uint64_t> outside_edges(face_count);
   std::vector<char> oriented(face_count);
   std::vector<int> degenerate_faces;      // centres shared by exactly degenerate quadruples
   std::vector<int> hull;
@@ -344,18 +362,21 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       y += exact[a].y;
       cx[fi] = x;
       cy[fi] = y;
-      bool in_q = true;
-      for (std::size_t i = 0; i < qx.size() && in_q; ++i) {
-        const std::size_t i1 = (i + 1) % qx.size();
-        in_q = certain_sign(orient(qx[i], qy[i], qx[i1], qy[i1], x, y)) == 1;
+      // One orientation per edge of Q decides both inside and outside.
+      bool in_q = true, out_q = false;
+      std::uint64_t mask = 0;
+      for (std::size_t i = 0; i < qx.size(); ++i) {
+        const int side = certain_sign(qdx[i] * (y - qy[i]) - qdy[i] * (x - qx[i]));
+        in_q &= side == 1;
+        if (side == -1) {
+          out_q = true;
+          if (i < 64) mask |= std::uint64_t{1} << i;
+        }
+        if (!in_q && out_q && i >= 63) break;
       }
       inside[fi] = in_q;
-      bool out_q = false;
-      for (std::size_t i = 0; i < qx.size() && !out_q; ++i) {
-        const std::size_t i1 = (i + 1) % qx.size();
-        out_q = certain_sign(orient(qx[i], qy[i], qx[i1], qy[i1], x, y)) == -1;
-      }
       outside[fi] = out_q;
+      outside_edges[fi] = mask;
     }
   });
   if (std::find(oriented.begin(), oriented.end(), 0) != oriented.end()) HOVCOV_UNCERTAIN("face orientation");
@@ -488,14 +509,22 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   std::vector<char> kind(m, kNone);
   std::vector<std::vector<int>> clip_tags(m);  // kClipped*: the touching candidates
   for_chunks(in.parallel, m, 512, [&](int begin, int end) {
+    ClipScratch scratch;
     for (int c = begin; c < end; ++c) {
       const auto v = vertex_of[c];
       if (v == RT::Vertex_handle()) continue;
-      bool interior = true;
+      bool interior = true, bounded = true;
+      std::uint64_t outside_all = ~std::uint64_t{0};
       {
         auto fc = rt.incident_faces(v), done = fc;
-        do interior = !rt.is_infinite(fc) && inside[fc->info()] && !degenerate[fc->info()];
-        while (interior && ++fc != done);
+        do {
+          if (rt.is_infinite(fc)) {
+            interior = bounded = false;
+            break;
+          }
+          interior &= inside[fc->info()] && !degenerate[fc->info()];
+          outside_all &= outside_edges[fc->info()];
+        } while ((interior || outside_all != 0) && ++fc != done);
       }
       if (!in.final_level) {
         // Between levels a superset of the cells in Q suffices: every vertex of the certified
@@ -518,15 +547,19 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
         if (kind[c] == kInterior && tiny(out.polygon[c])) kind[c] = kInteriorExact;
         continue;
       }
+      // A bounded power cell is the hull of its centres: all strictly outside one edge of Q
+      // puts it outside Q.
+      if (bounded && outside_all != 0) continue;
       // Boundary cell: clipped in intervals when every side is certain, else exactly.
       bool empty = false, tight = true;
-      std::optional<std::vector<IVertex>> clipped;
+      bool clipped = false;
+      const std::vector<IVertex>& corners = scratch.poly;
       Points rounded;
       {
         CGAL::Protect_FPU_rounding<true> upward;
-        clipped = interval_clip(in, exact, qx, qy, c, neighbors[c], empty);
+        clipped = interval_clip(in, exact, qx, qy, c, neighbors[c], scratch, empty);
         if (clipped && !empty)
-          for (const IVertex& corner : *clipped) {
+          for (const IVertex& corner : corners) {
             const I x = (corner.x + exact[c].x) / j, y = (corner.y + exact[c].y) / j;
             const double mx = CGAL::median(x), my = CGAL::median(y);
             tight &= x.sup() - x.inf() <= tol * (std::abs(mx) + scale) && y.sup() - y.inf() <= tol * (std::abs(my) + scale);
@@ -540,7 +573,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       }
       out.has_cell[c] = 1;
       kind[c] = kClipped;
-      for (const IVertex& corner : *clipped)
+      for (const IVertex& corner : corners)
         for (int u : corner.tags)
           if (u >= 0) clip_tags[c].push_back(u);
       // Corners only: the interval clip keeps no vertex in the middle of an edge, since a
