@@ -35,7 +35,7 @@ Locations group_locations(const Points& sites) {
 }
 
 // Order-independent hash of a multiset of locations (sum of per-location random keys), so that
-// the candidates' deduplication sorts integers instead of tuples.
+// the candidates' deduplication hashes integers instead of tuples.
 std::uint64_t location_key(int loc) {
   std::uint64_t z = static_cast<std::uint64_t>(loc) + 0x9E3779B97F4A7C15ull;  // splitmix64
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -46,13 +46,46 @@ std::uint64_t location_key(int loc) {
 Candidates next_candidates(const Candidates& cand, const LevelCells& level, const Locations& loc,
                            const std::vector<std::vector<int>>& delaunay) {
   const int j = cand.j, w = j + 1;
-  std::vector<int> flat;
-  std::vector<std::pair<std::uint64_t, int>> keyed;  // (hash, index into flat / w)
+  Candidates next;
+  next.j = w;
+  // Deduplication by an open-addressing table of (hash, candidate) with linear probing; a slot
+  // whose hash matches is a repeat only if its tuple matches too (a true collision keeps both).
+  // Candidates keep the order of their first emission: no sort.
+  std::size_t expected = 0;
+  for (int c = 0; c < cand.size(); ++c)
+    if (level.has_cell[c]) expected += level.empty_circle_neighbors[c].size() + 1;
+  std::size_t capacity = 16;
+  while (capacity < 2 * expected) capacity *= 2;
+  struct Slot {
+    std::uint64_t hash;
+    int candidate;  // -1: empty
+  };
+  std::vector<Slot> table(capacity, Slot{0, -1});
+  next.flat.reserve(expected * w);
+  std::vector<int> tuple(w);
   auto emit = [&](const int* t, std::uint64_t hash, int added) {
-    const std::size_t at = flat.size();
-    flat.resize(at + w);
-    std::merge(t, t + j, &added, &added + 1, flat.begin() + static_cast<std::ptrdiff_t>(at));
-    keyed.emplace_back(hash + location_key(added), static_cast<int>(at / w));
+    std::merge(t, t + j, &added, &added + 1, tuple.begin());
+    const std::uint64_t h = hash + location_key(added);
+    for (std::size_t i = h & (capacity - 1);; i = (i + 1) & (capacity - 1)) {
+      Slot& slot = table[i];
+      if (slot.candidate < 0) {
+        slot = {h, next.size()};
+        next.flat.insert(next.flat.end(), tuple.begin(), tuple.end());
+        break;
+      }
+      if (slot.hash == h && std::equal(tuple.begin(), tuple.end(), next.tuple(slot.candidate))) break;
+    }
+    if (2 * static_cast<std::size_t>(next.size()) > capacity) {  // more than expected: grow
+      capacity *= 2;
+      table.assign(capacity, Slot{0, -1});
+      for (int u = 0; u < next.size(); ++u) {
+        std::uint64_t hu = 0;
+        for (int i = 0; i < w; ++i) hu += location_key(next.tuple(u)[i]);
+        std::size_t i = hu & (capacity - 1);
+        while (table[i].candidate >= 0) i = (i + 1) & (capacity - 1);
+        table[i] = {hu, u};
+      }
+    }
   };
   std::vector<int> added;
   for (int c = 0; c < cand.size(); ++c) {
@@ -104,23 +137,6 @@ Candidates next_candidates(const Candidates& cand, const LevelCells& level, cons
         if (!std::binary_search(t, t + j, u)) emit(t, hash, u);
     }
   }
-  std::sort(keyed.begin(), keyed.end());
-  Candidates next;
-  next.j = w;
-  next.flat.reserve(keyed.size() * w / 4);
-  auto tuple = [&](int i) { return flat.data() + static_cast<std::ptrdiff_t>(i) * w; };
-  for (std::size_t r = 0; r < keyed.size();) {
-    std::size_t e = r;
-    while (e < keyed.size() && keyed[e].first == keyed[r].first) ++e;
-    // Equal hashes: keep each distinct tuple once (a true collision keeps both).
-    for (std::size_t a = r; a < e; ++a) {
-      bool seen = false;
-      for (std::size_t b = r; b < a && !seen; ++b)
-        seen = std::equal(tuple(keyed[a].second), tuple(keyed[a].second) + w, tuple(keyed[b].second));
-      if (!seen) next.flat.insert(next.flat.end(), tuple(keyed[a].second), tuple(keyed[a].second) + w);
-    }
-    r = e;
-  }
   return next;
 }
 
@@ -160,32 +176,62 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
       cand = next_candidates(cand, level, loc, delaunay);
       continue;
     }
-    KSetResult result;
-    std::vector<int> cell_of(cand.size(), -1);
-    int num_cells = 0;
+    std::vector<int> with_cell;  // candidates with a cell
     for (int c = 0; c < cand.size(); ++c)
-      if (level.has_cell[c]) cell_of[c] = num_cells++;
-    result.cells.resize(num_cells);
-    for_chunks(parallel, cand.size(), 1024, [&](int begin, int end) {
-      for (int c = begin; c < end; ++c) {
-        if (cell_of[c] < 0) continue;
-        KSetCell& cell = result.cells[cell_of[c]];
-        const int* t = cand.tuple(c);
-        // The tie rule: a location's lowest-indexed members come first.
-        cell.sites.reserve(k);
-        for (int i = 0; i < k; ++i)
-          if (i == 0 || t[i] != t[i - 1]) {
-            const auto count = std::count(t, t + k, t[i]);
-            const auto& mem = loc.members[t[i]];
-            cell.sites.insert(cell.sites.end(), mem.begin(), mem.begin() + count);
+      if (level.has_cell[c]) with_cell.push_back(c);
+    const int num_cells = static_cast<int>(with_cell.size());
+    // Each cell's T by the tie rule (a location's lowest-indexed members first), ascending.
+    std::vector<int> ts(static_cast<std::size_t>(num_cells) * k);
+    auto t_of = [&](int i) { return ts.data() + static_cast<std::ptrdiff_t>(i) * k; };
+    for_chunks(parallel, num_cells, 1024, [&](int begin, int end) {
+      for (int i = begin; i < end; ++i) {
+        const int* t = cand.tuple(with_cell[i]);
+        int* out = t_of(i);
+        for (int a = 0; a < k; ++a)
+          if (a == 0 || t[a] != t[a - 1]) {
+            const auto count = std::count(t, t + k, t[a]);
+            const auto& mem = loc.members[t[a]];
+            out = std::copy(mem.begin(), mem.begin() + count, out);
           }
-        std::sort(cell.sites.begin(), cell.sites.end());
+        std::sort(t_of(i), t_of(i) + k);
+      }
+    });
+    // Cells in lexicographic order of T: by the first site (counting sort), then the rest.
+    const int n = static_cast<int>(sites.size());
+    std::vector<int> start(n + 1, 0), by_t(num_cells);
+    for (int i = 0; i < num_cells; ++i) ++start[t_of(i)[0] + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    {
+      std::vector<int> fill(start.begin(), start.end() - 1);
+      for (int i = 0; i < num_cells; ++i) by_t[fill[t_of(i)[0]]++] = i;
+    }
+    for_chunks(parallel, n, 1024, [&](int begin, int end) {
+      for (int s = begin; s < end; ++s)
+        std::sort(by_t.begin() + start[s], by_t.begin() + start[s + 1], [&](int a, int b) {
+          return std::lexicographical_compare(t_of(a) + 1, t_of(a) + k, t_of(b) + 1, t_of(b) + k);
+        });
+    });
+    std::vector<int> cell_of(cand.size(), -1);
+    for (int r = 0; r < num_cells; ++r) cell_of[with_cell[by_t[r]]] = r;
+    KSetResult result;
+    result.cells.resize(num_cells);
+    for_chunks(parallel, num_cells, 1024, [&](int begin, int end) {
+      for (int r = begin; r < end; ++r) {
+        KSetCell& cell = result.cells[r];
+        const int i = by_t[r], c = with_cell[i];
+        cell.sites.assign(t_of(i), t_of(i) + k);
         cell.polygon = std::move(level.polygon[c]);
         cell.moments = level.moments[c];
       }
     });
-    // Per-cell lists (short) rather than one global sort of all pairs.
+    // Per-cell lists (short) rather than one global sort of all pairs, each allocated once.
     result.adjacency.assign(result.cells.size(), {});
+    {
+      std::vector<int> degree(num_cells, 0);
+      for (auto [a, b] : level.touching)
+        if (a != b && cell_of[a] >= 0 && cell_of[b] >= 0) ++degree[cell_of[a]], ++degree[cell_of[b]];
+      for (int r = 0; r < num_cells; ++r) result.adjacency[r].reserve(degree[r]);
+    }
     for (auto [a, b] : level.touching)
       if (a != b && cell_of[a] >= 0 && cell_of[b] >= 0) {
         result.adjacency[cell_of[a]].push_back(cell_of[b]);

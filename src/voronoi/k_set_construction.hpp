@@ -16,7 +16,7 @@ struct KSetCell {
 };
 
 struct KSetResult {
-  std::vector<KSetCell> cells;
+  std::vector<KSetCell> cells;  // sorted lexicographically by T
   std::vector<std::vector<int>> adjacency;  // per cell: the cells its closure touches, ascending
 };
 
@@ -33,7 +33,7 @@ const BuildStats& last_build_stats();
 // so that small inputs exercise the parallel path too. Not to be changed while a build runs.
 int& parallel_grain_override();
 
-// Cells of positive area of the order-k diagram of `sites` in the convex polygon `region_ccw`
+// Cells of positive area (sorted by T) of the order-k diagram of `sites` in the convex polygon `region_ccw`
 // (validated, counter-clockwise), with the tie rule for coincident sites. Preconditions
 // (checked by OrderKDiagram): 1 <= k < sites.size(), finite coordinates.
 // `force_exact` skips the certified fast path (tests compare the two). `parallel` lets the

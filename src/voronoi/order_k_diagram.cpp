@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
 
 #include "hovcov/config.hpp"
@@ -60,20 +59,11 @@ void OrderKDiagram::build(bool parallel) {
   using detail::for_chunks;
   const int num_cells = static_cast<int>(raw.cells.size());
 
-  // Cells sorted by T (distinct, so any correct sort gives the same order); adjacency remapped.
-  std::vector<int> perm(num_cells);
-  for (int i = 0; i < num_cells; ++i) perm[i] = i;
-  const auto by_t = [&](int a, int b) { return raw.cells[a].sites < raw.cells[b].sites; };
-  if (parallel)
-    tbb::parallel_sort(perm.begin(), perm.end(), by_t);
-  else
-    std::sort(perm.begin(), perm.end(), by_t);
-  std::vector<int> rank(num_cells);
-  for (int r = 0; r < num_cells; ++r) rank[perm[r]] = r;
+  // The cells come sorted by T, with their adjacency lists.
   cells_.resize(num_cells);
   for_chunks(parallel, num_cells, 1024, [&](int begin, int end) {
     for (int r = begin; r < end; ++r) {
-      auto& src = raw.cells[perm[r]];
+      auto& src = raw.cells[r];
       OrderKCell& cell = cells_[r];
       cell.sites = std::move(src.sites);
       cell.polygon = std::move(src.polygon);
@@ -95,15 +85,7 @@ void OrderKDiagram::build(bool parallel) {
       }
     }
   });
-  adjacency_.assign(num_cells, {});
-  for_chunks(parallel, num_cells, 1024, [&](int begin, int end) {
-    for (int a = begin; a < end; ++a) {
-      auto& adj = adjacency_[rank[a]];
-      adj.reserve(raw.adjacency[a].size());
-      for (int b : raw.adjacency[a]) adj.push_back(rank[b]);
-      std::sort(adj.begin(), adj.end());
-    }
-  });
+  adjacency_ = std::move(raw.adjacency);
 
   const int n = num_sites();
   cells_of_.assign(n, {});
