@@ -243,6 +243,90 @@ bool interval_clip(const LevelInput& in, const std::vector<IWeighted>& exact, co
   return false;
 }
 
+// The same polygon as interval_clip for a bounded power cell, found the other way round: the
+// cell's own polygon (its face centres, ccw, each tagged with the two neighbours whose axes
+// meet there) clipped by Q's few edges instead of Q clipped by every neighbour's axis. Centres
+// come in scaled coordinates (cx, cy); the result is in coordinates local to s_c, like
+// interval_clip's. Same contract: false when a side test is uncertain, `empty` when no interior.
+bool clip_cell_to_q(const LevelInput& in, const std::vector<IWeighted>& exact, const std::vector<I>& qx,
+                    const std::vector<I>& qy, int c, const std::vector<IVertex>& cell, ClipScratch& s,
+                    bool& empty) {
+  empty = false;
+  const IWeighted& wc = exact[c];
+  const int nq = static_cast<int>(qx.size());
+  auto& q_edge = s.q_edge;
+  auto& poly = s.poly;
+  auto& next = s.next;
+  auto& side = s.side;
+  q_edge.resize(nq);
+  for (int i = 0; i < nq; ++i) {
+    const int i1 = (i + 1) % nq;
+    const I ax = qx[i] - wc.x, ay = qy[i] - wc.y;
+    const I nx = -(qy[i1] - qy[i]), ny = qx[i1] - qx[i];
+    q_edge[i] = {nx, ny, nx * ax + ny * ay};
+  }
+  poly = cell;
+  auto line_of_tag = [&](int t, ILine& line) {
+    if (t < 0) {
+      line = q_edge[-1 - t];
+      return;
+    }
+    I ex, ey;
+    tuple_difference(in.candidates, in.locations.position, t, c, ex, ey);
+    line = {2 * ex, 2 * ey, CGAL::square(ex) + CGAL::square(ey) - (exact[t].w - wc.w)};
+  };
+  for (int e = 0; e < nq; ++e) {
+    const ILine& edge = q_edge[e];
+    side.clear();
+    bool any_in = false, any_out = false;
+    for (const auto& v : poly) {
+      // Q lies to the left of its edge: n . v > h with n the edge's left normal.
+      const int sign = certain_sign(edge.nx * v.x + edge.ny * v.y - edge.h);
+      if (sign == 0) return false;  // a vertex on (or too near) Q's edge
+      side.push_back(sign);
+      any_in |= sign > 0;
+      any_out |= sign < 0;
+    }
+    if (!any_in) {
+      empty = true;
+      poly.clear();
+      return true;
+    }
+    if (!any_out) continue;
+    next.clear();
+    const std::size_t m = poly.size();
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t i1 = (i + 1) % m;
+      if (side[i] > 0) next.push_back(poly[i]);
+      if (side[i] == side[i1]) continue;
+      int common = 0;
+      bool found = false;
+      for (int t : poly[i].tags)
+        if (std::find(poly[i1].tags.begin(), poly[i1].tags.end(), t) != poly[i1].tags.end()) {
+          common = t;
+          found = true;
+          break;
+        }
+      if (!found) return false;
+      ILine line;
+      line_of_tag(common, line);
+      const I det = line.nx * edge.ny - line.ny * edge.nx;
+      if (certain_sign(det) == 0) return false;
+      IVertex v;
+      v.x = (line.h * edge.ny - edge.h * line.ny) / det;
+      v.y = (line.nx * edge.h - edge.nx * line.h) / det;
+      v.tags = {common, -1 - e};
+      next.push_back(std::move(v));
+    }
+    std::swap(poly, next);
+  }
+  for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
+    if (certain_sign(orient(poly[0].x, poly[0].y, poly[i].x, poly[i].y, poly[i + 1].x, poly[i + 1].y)) > 0)
+      return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 #define HOVCOV_UNCERTAIN(reason) \
@@ -510,6 +594,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   std::vector<std::vector<int>> clip_tags(m);  // kClipped*: the touching candidates
   for_chunks(in.parallel, m, 512, [&](int begin, int end) {
     ClipScratch scratch;
+    std::vector<IVertex> cell;  // a bounded power cell: its centres, local to s_c
     for (int c = begin; c < end; ++c) {
       const auto v = vertex_of[c];
       if (v == RT::Vertex_handle()) continue;
@@ -524,7 +609,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
           }
           interior &= inside[fc->info()] && !degenerate[fc->info()];
           outside_all &= outside_edges[fc->info()];
-        } while ((interior || outside_all != 0) && ++fc != done);
+        } while (++fc != done);
       }
       if (!in.final_level) {
         // Between levels a superset of the cells in Q suffices: every vertex of the certified
@@ -557,7 +642,18 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       Points rounded;
       {
         CGAL::Protect_FPU_rounding<true> upward;
-        clipped = interval_clip(in, exact, qx, qy, c, neighbors[c], scratch, empty);
+        if (bounded) {
+          // Q's few edges clip the cell's polygon; Q by every axis only if that is uncertain.
+          cell.clear();
+          auto fc = rt.incident_faces(v), done = fc;
+          do {
+            const int at = fc->index(v);
+            cell.push_back({cx[fc->info()] - exact[c].x, cy[fc->info()] - exact[c].y,
+                            {fc->vertex(RT::ccw(at))->info(), fc->vertex(RT::cw(at))->info()}});
+          } while (++fc != done);
+          clipped = clip_cell_to_q(in, exact, qx, qy, c, cell, scratch, empty);
+        }
+        if (!clipped) clipped = interval_clip(in, exact, qx, qy, c, neighbors[c], scratch, empty);
         if (clipped && !empty)
           for (const IVertex& corner : corners) {
             const I x = (corner.x + exact[c].x) / j, y = (corner.y + exact[c].y) / j;
