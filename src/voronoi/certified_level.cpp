@@ -11,6 +11,7 @@
 // Cells whose power centres are certainly strictly inside Q are exact as they stand; the other
 // cells are clipped to Q exactly (Epeck). Any uncertain sign makes the level fall back to the
 // exact path.
+#include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Regular_triangulation_2.h>
@@ -327,6 +328,99 @@ bool clip_cell_to_q(const LevelInput& in, const std::vector<IWeighted>& exact, c
   return false;
 }
 
+// Level 1 between levels (k >= 2): the Delaunay triangulation of the distinct locations, by
+// CGAL's plain Delaunay triangulation, about half the cost of the regular one. Epick's
+// predicates are exact on the given doubles, so the triangulation needs no interval certificate,
+// only the absence of ties, checked exactly: no four co-circular sites, no three collinear
+// consecutive hull sites. nullopt otherwise (and for collinear input): the general path decides.
+std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>& qx, const std::vector<I>& qy,
+                                      const std::vector<I>& qdx, const std::vector<I>& qdy) {
+  using K = CGAL::Epick;
+  using Vb1 = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+  using Fb1 = CGAL::Triangulation_face_base_with_info_2<int, K>;
+  using DT = CGAL::Delaunay_triangulation_2<K, CGAL::Triangulation_data_structure_2<Vb1, Fb1>>;
+  const auto& pos = in.locations.position;
+  const int m = in.candidates.size();
+  std::vector<std::pair<K::Point_2, int>> order;
+  order.reserve(m);
+  for (int c = 0; c < m; ++c) order.emplace_back(K::Point_2(pos[c].x(), pos[c].y()), c);
+  using Map = CGAL::First_of_pair_property_map<std::pair<K::Point_2, int>>;
+  CGAL::hilbert_sort(order.begin(), order.end(), CGAL::Spatial_sort_traits_adapter_2<K, Map>(Map(), K()));
+  DT dt;
+  std::vector<DT::Vertex_handle> vertex_of(m);
+  DT::Face_handle hint;
+  for (const auto& [p, c] : order) {
+    const auto v = dt.insert(p, hint);
+    v->info() = c;
+    vertex_of[c] = v;
+    hint = v->face();
+  }
+  if (dt.dimension() != 2 || static_cast<int>(dt.number_of_vertices()) != m) return std::nullopt;
+  for (const auto& [f, i] : dt.finite_edges()) {
+    const auto g = f->neighbor(i);
+    if (dt.is_infinite(f) || dt.is_infinite(g)) continue;
+    if (dt.side_of_oriented_circle(f, g->vertex(dt.mirror_index(f, i))->point()) == CGAL::ON_ORIENTED_BOUNDARY)
+      return std::nullopt;
+  }
+  {
+    std::vector<DT::Vertex_handle> hull;
+    auto vc = dt.incident_vertices(dt.infinite_vertex()), done = vc;
+    do hull.push_back(vc);
+    while (++vc != done);
+    for (std::size_t i = 0; i < hull.size(); ++i)
+      if (CGAL::collinear(hull[i]->point(), hull[(i + 1) % hull.size()]->point(), hull[(i + 2) % hull.size()]->point()))
+        return std::nullopt;
+  }
+  // Circumcentres certainly strictly inside Q, in intervals.
+  std::vector<IWeighted> exact(m);
+  for (int c = 0; c < m; ++c) exact[c] = {I(pos[c].x()), I(pos[c].y()), I(0)};
+  std::vector<DT::Face_handle> faces;
+  faces.reserve(dt.number_of_faces());
+  for (auto f : dt.all_face_handles()) f->info() = -1;
+  for (auto f : dt.finite_face_handles()) {
+    f->info() = static_cast<int>(faces.size());
+    faces.push_back(f);
+  }
+  const int face_count = static_cast<int>(faces.size());
+  std::vector<char> inside(face_count, 0);
+  for_chunks(in.parallel, face_count, 1024, [&](int begin, int end) {
+    CGAL::Protect_FPU_rounding<true> upward;
+    for (int fi = begin; fi < end; ++fi) {
+      const auto f = faces[fi];
+      const int a = f->vertex(0)->info();
+      I orientation, x, y;
+      local_power_center(in.candidates, pos, exact, a, f->vertex(1)->info(), f->vertex(2)->info(), orientation, x, y);
+      x += exact[a].x;
+      y += exact[a].y;
+      bool in_q = certain_sign(orientation) == 1;
+      for (std::size_t i = 0; i < qx.size() && in_q; ++i)
+        in_q = certain_sign(qdx[i] * (y - qy[i]) - qdy[i] * (x - qx[i])) == 1;
+      inside[fi] = in_q;
+    }
+  });
+  LevelCells out;
+  out.has_cell.assign(m, 1);
+  out.interior.assign(m, 0);
+  out.empty_circle_neighbors.assign(m, {});
+  for_chunks(in.parallel, m, 1024, [&](int begin, int end) {
+    for (int c = begin; c < end; ++c) {
+      const auto v = vertex_of[c];
+      bool interior = true;
+      auto fc = dt.incident_faces(v), done = fc;
+      do interior = fc->info() >= 0 && inside[fc->info()];
+      while (interior && ++fc != done);
+      out.interior[c] = interior;
+      auto& nb = out.empty_circle_neighbors[c];
+      auto vc = dt.incident_vertices(v), vdone = vc;
+      do
+        if (!dt.is_infinite(vc)) nb.push_back(vc->info());
+      while (++vc != vdone);
+      std::sort(nb.begin(), nb.end());
+    }
+  });
+  return out;
+}
+
 }  // namespace
 
 #define HOVCOV_UNCERTAIN(reason) \
@@ -339,6 +433,20 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   const int m = in.candidates.size();
   const int j = in.candidates.j;
   const auto& pos = in.locations.position;
+  std::vector<I> qx, qy, qdx, qdy;  // Q scaled by j; qd: edge vectors
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    for (const Vec2& q : in.region) {
+      qx.push_back(I(q.x()) * j);
+      qy.push_back(I(q.y()) * j);
+    }
+    for (std::size_t i = 0; i < qx.size(); ++i) {
+      qdx.push_back(qx[(i + 1) % qx.size()] - qx[i]);
+      qdy.push_back(qy[(i + 1) % qy.size()] - qy[i]);
+    }
+  }
+  if (j == 1 && !in.final_level)
+    if (auto first = first_level(in, qx, qy, qdx, qdy)) return first;
 
   // Enclosures of the exact weighted points, and their midpoints for the double triangulation.
   std::vector<IWeighted> exact(m);
@@ -376,18 +484,6 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     }
   });
   if (std::find(finite.begin(), finite.end(), 0) != finite.end()) HOVCOV_UNCERTAIN("non-finite enclosure");
-  std::vector<I> qx, qy, qdx, qdy;  // Q scaled by j; qd: edge vectors
-  {
-    CGAL::Protect_FPU_rounding<true> upward;
-    for (const Vec2& q : in.region) {
-      qx.push_back(I(q.x()) * j);
-      qy.push_back(I(q.y()) * j);
-    }
-    for (std::size_t i = 0; i < qx.size(); ++i) {
-      qdx.push_back(qx[(i + 1) % qx.size()] - qx[i]);
-      qdy.push_back(qy[(i + 1) % qy.size()] - qy[i]);
-    }
-  }
   RT rt;
   insert_in_hilbert_order(rt, input);
   if (rt.dimension() != 2) HOVCOV_UNCERTAIN("not two-dimensional");
