@@ -289,8 +289,9 @@ double bbox_diameter(const Points& p) {
 
 // Pass 2: global adaptive refinement of one cell (see the header for the scales). Reads `work`
 // (pass 1's triangles and high values) without changing it.
+// gradient[t] and gradient_error[t] (per coordinate), t in T, are the cell's parts of dH/dp_t.
 void integrate_cell(const Context& ctx, const OrderKCell& cell, const CellWork& work,
-                    const Magnitudes& mag, CellResult& res, Vec2* gradient) {
+                    const Magnitudes& mag, CellResult& res, Vec2* gradient, Vec2* gradient_error) {
   const BorrowedBuffers borrowed;
   CellBuffers& b = *borrowed;
   make_frame(ctx, cell, b);
@@ -421,8 +422,8 @@ void integrate_cell(const Context& ctx, const OrderKCell& cell, const CellWork& 
   res.err_mass = err[1];
   const double err_first = std::max(err[2], err[3]);
   for (int t = 0; t < k; ++t) {
-    Vec2& g = gradient[2 * t];
-    Vec2& ge = gradient[2 * t + 1];  // error estimate per coordinate
+    Vec2& g = gradient[t];
+    Vec2& ge = gradient_error[t];
     if (ctx.integrand == Integrand::general) {
       g = Vec2(value[4 + 2 * t], value[5 + 2 * t]);
       ge = Vec2(err[4 + 2 * t], err[5 + 2 * t]);
@@ -437,6 +438,7 @@ void integrate_cell(const Context& ctx, const OrderKCell& cell, const CellWork& 
 
 // Closed forms: moments of the cell about its centroid (polygon or pixel pieces), then
 // H = 1/2 sum_t integral |q - p_t|^2 phi, gradient_t = M (p_t - o) - first about o.
+// gradient[t], t in T: the cell's part of dH/dp_t (exact: no error estimate).
 void closed_form_cell(const Context& ctx, const OrderKCell& cell, CellResult& res,
                       Vec2* gradient) {
   const Vec2 o = cell.centroid;
@@ -461,8 +463,7 @@ void closed_form_cell(const Context& ctx, const OrderKCell& cell, CellResult& re
   for (int t = 0; t < ctx.k; ++t) {
     const Vec2 rel = ctx.diagram.sites()[static_cast<std::size_t>(cell.sites[t])] - o;
     H += mom.polar_about(rel);
-    gradient[2 * t] = mom.area * rel - mom.first;
-    gradient[2 * t + 1] = Vec2::Zero();
+    gradient[t] = mom.area * rel - mom.first;
   }
   res.H = 0.5 * H;
   res.mass = mom.area;
@@ -483,6 +484,58 @@ void for_each_slot(std::size_t n, bool parallel, std::size_t serial_below, std::
                       for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
                     });
 }
+
+// The sums over cells and the maxima over agents are taken in fixed chunks of
+// config::coverage_reduction_chunk consecutive members, [j C, (j+1) C): each chunk in member
+// order, then the chunks in chunk order. The chunks depend on the count only, never on the
+// threads, so the results are bitwise identical for any number of them, and no serial pass over
+// all the cells is left after the parallel ones.
+constexpr std::size_t kChunk = config::coverage_reduction_chunk;
+std::size_t chunk_count(std::size_t n) { return (n + kChunk - 1) / kChunk; }
+
+// Runs body(begin, end, j) for every chunk j of [0, n), in parallel (one chunk per task at least)
+// or in order on this thread.
+template <class Body>
+void for_each_chunk(std::size_t n, bool parallel, const Body& body) {
+  const std::size_t chunks = chunk_count(n);
+  auto run = [&](std::size_t j) { body(j * kChunk, std::min(n, (j + 1) * kChunk), j); };
+  if (!parallel || chunks < 2) {
+    for (std::size_t j = 0; j < chunks; ++j) run(j);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t j = r.begin(); j != r.end(); ++j) run(j);
+                    });
+}
+
+// Sums over a run of cells (in cell order).
+struct CellTotals {
+  double H = 0, err_H = 0;
+  long evaluations = 0, elements = 0, pieces = 0;
+  int unconverged_cells = 0;
+  void add(const CellResult& r) {
+    H += r.H;
+    err_H += r.err_H;
+    evaluations += r.evaluations;
+    elements += r.elements;
+    pieces += r.pieces;
+    unconverged_cells += r.converged ? 0 : 1;
+  }
+  void add(const CellTotals& o) {
+    H += o.H;
+    err_H += o.err_H;
+    evaluations += o.evaluations;
+    elements += o.elements;
+    pieces += o.pieces;
+    unconverged_cells += o.unconverged_cells;
+  }
+};
+
+// Largest error estimates over a run of agents.
+struct AgentMaxima {
+  double mass_W = 0, gradient = 0;
+};
 
 using hovcov::detail::with_threads;  // src/coverage/with_threads.hpp
 
@@ -530,6 +583,7 @@ Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const 
   Quadrature method = Quadrature::adaptive;
   if (options.closed_forms && cost.is_sum_sq() && uniform) method = Quadrature::polygon_moments;
   if (options.closed_forms && cost.is_sum_sq() && raster) method = Quadrature::raster_moments;
+  const bool adaptive = method == Quadrature::adaptive;
   const Integrand integrand = cost.is_sum_sq() ? Integrand::moments : Integrand::general;
   const LineRule &low = line_rule(options.low_degree), &high = line_rule(options.high_degree);
   const Context ctx{diagram,
@@ -545,23 +599,54 @@ Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const 
                     raster,
                     uniform ? density.value(diagram.region().centroid()) : kNaN};
 
-  const bool parallel = options.threads != 1;  // small loops stay serial anyway (for_each_slot)
-  std::vector<CellResult> slots(nc);
-  // Per cell and t: the gradient part and its error estimate (2 Vec2 per member).
-  const auto K2 = static_cast<std::size_t>(2 * k);
-  Points grad_slots(nc * K2, Vec2::Zero());
+  const bool parallel = options.threads != 1;
+  // Closed-form cells are cheap: small diagrams stay on the calling thread (same results).
+  const auto parallel_over = [&](std::size_t count) {
+    return parallel && count >= config::coverage_parallel_min_closed_form_cells;
+  };
+  const auto nn = static_cast<std::size_t>(n), K = static_cast<std::size_t>(k);
   Evaluation ev;
-  const auto nn = static_cast<std::size_t>(n);
-  std::vector<double> mass_err(nn, 0.0);
-  Points grad_err(nn, Vec2::Zero());
-  std::vector<CellWork> work;
+  // Every entry of these is written below, so none is filled first (Points' Vec2 entries are
+  // left uninitialised by resize: no serial pass over ~MBs before the parallel ones).
+  ev.cell_H.resize(nc);
+  ev.cell_mass.resize(nc);
+  ev.cell_mass_centroid.resize(nc);
+  ev.gradient.resize(nn);
+  ev.mass_W.resize(nn);
+  ev.centroid_W.resize(nn);
+  Points first(nc);                                   // per cell: first moment (absolute)
+  Points grad(nc * K);                                // per cell and t of T: dH/dp_t part
+  Points grad_err(adaptive ? nc * K : 0);             // its error estimate (adaptive only)
+  std::vector<double> mass_err(adaptive ? nc : 0);    // per cell: mass error (adaptive only)
+  std::vector<CellTotals> cell_totals(chunk_count(nc));
+  std::vector<AgentMaxima> agent_maxima(chunk_count(nn));
+
+  // A cell's own outputs, and its terms of its chunk's sums (added in cell order).
+  const auto finish_cell = [&](std::size_t c, const CellResult& r, CellTotals& totals) {
+    ev.cell_H[c] = r.H;
+    ev.cell_mass[c] = r.mass;
+    ev.cell_mass_centroid[c] = r.mass > 0 ? Vec2(r.first / r.mass) : cells[c].centroid;
+    first[c] = r.first;
+    if (adaptive) mass_err[c] = r.err_mass;
+    totals.add(r);
+  };
 
   with_threads(options.threads, [&] {
-    if (method != Quadrature::adaptive) {
-      for_each_slot(nc, parallel, config::coverage_parallel_min_closed_form_cells, 64,
-                    [&](std::size_t c) { closed_form_cell(ctx, cells[c], slots[c], &grad_slots[c * K2]); });
+    if (!adaptive) {
+      // One pass: each chunk integrates its cells and sums them.
+      for_each_chunk(nc, parallel_over(nc), [&](std::size_t begin, std::size_t end, std::size_t j) {
+        CellTotals totals;
+        for (std::size_t c = begin; c < end; ++c) {
+          CellResult r;
+          closed_form_cell(ctx, cells[c], r, &grad[c * K]);
+          finish_cell(c, r, totals);
+        }
+        cell_totals[j] = totals;
+      });
     } else {
-      work.resize(nc);
+      // Adaptive cells vary a lot in cost: one cell per task, then the chunked sums.
+      std::vector<CellWork> work(nc);
+      std::vector<CellResult> slots(nc);
       for_each_slot(nc, parallel, 2, 1, [&](std::size_t c) { prepare_cell(ctx, cells[c], work[c]); });
       Magnitudes mag;  // serial, in cell order
       for (const CellWork& w : work) {
@@ -572,64 +657,70 @@ Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const 
         mag.gradient += g;
       }
       for_each_slot(nc, parallel, 2, 1, [&](std::size_t c) {
-        integrate_cell(ctx, cells[c], work[c], mag, slots[c], &grad_slots[c * K2]);
+        integrate_cell(ctx, cells[c], work[c], mag, slots[c], &grad[c * K], &grad_err[c * K]);
+      });
+      for_each_chunk(nc, parallel_over(nc), [&](std::size_t begin, std::size_t end, std::size_t j) {
+        CellTotals totals;
+        for (std::size_t c = begin; c < end; ++c) finish_cell(c, slots[c], totals);
+        cell_totals[j] = totals;
       });
     }
 
-    // Deterministic reductions. Per cell: its own slot. Per agent i: the cells of P_i in
-    // ascending cell order (cells_of is ascending), the same sums as a serial pass over the cells.
-    ev.cell_H.resize(nc);
-    ev.cell_mass.resize(nc);
-    ev.cell_mass_centroid.resize(nc);
-    for_each_slot(nc, parallel, config::coverage_parallel_min_closed_form_cells, 256, [&](std::size_t c) {
-      const CellResult& r = slots[c];
-      ev.cell_H[c] = r.H;
-      ev.cell_mass[c] = r.mass;
-      ev.cell_mass_centroid[c] = r.mass > 0 ? Vec2(r.first / r.mass) : cells[c].centroid;
-    });
-    ev.gradient.assign(nn, Vec2::Zero());
-    ev.mass_W.assign(nn, 0.0);
-    ev.centroid_W.assign(nn, Vec2::Zero());
-    for_each_slot(nn, parallel, config::coverage_parallel_min_closed_form_cells, 64, [&](std::size_t i) {
-      Vec2 first_W = Vec2::Zero(), geometric_W = Vec2::Zero();
-      double area_W = 0.0;
-      for (int c : diagram.cells_of(static_cast<int>(i))) {
-        const auto cu = static_cast<std::size_t>(c);
-        const OrderKCell& cell = cells[cu];
-        const CellResult& r = slots[cu];
-        const auto t = static_cast<std::size_t>(
-            std::find(cell.sites.begin(), cell.sites.end(), static_cast<int>(i)) - cell.sites.begin());
-        ev.gradient[i] += grad_slots[cu * K2 + 2 * t];
-        grad_err[i] += grad_slots[cu * K2 + 2 * t + 1];
-        ev.mass_W[i] += r.mass;
-        mass_err[i] += r.err_mass;
-        first_W += r.first;
-        area_W += cell.area;
-        geometric_W += cell.area * cell.centroid;
+    // Per agent i: the cells of P_i in ascending cell order (cells_of is ascending), the same
+    // sums as a serial pass over the cells.
+    for_each_chunk(nn, parallel_over(nn), [&](std::size_t begin, std::size_t end, std::size_t j) {
+      AgentMaxima maxima;
+      for (std::size_t i = begin; i < end; ++i) {
+        const auto& mine = diagram.cells_of(static_cast<int>(i));
+        Vec2 gradient = Vec2::Zero(), gradient_err = Vec2::Zero(), first_W = Vec2::Zero();
+        double mass_W = 0.0, mass_W_err = 0.0;
+        for (int c : mine) {
+          const auto cu = static_cast<std::size_t>(c);
+          const std::vector<int>& T = cells[cu].sites;
+          const auto t = static_cast<std::size_t>(
+              std::find(T.begin(), T.end(), static_cast<int>(i)) - T.begin());
+          gradient += grad[cu * K + t];
+          mass_W += ev.cell_mass[cu];
+          first_W += first[cu];
+          if (adaptive) {
+            gradient_err += grad_err[cu * K + t];
+            mass_W_err += mass_err[cu];
+          }
+        }
+        ev.gradient[i] = gradient;
+        ev.mass_W[i] = mass_W;
+        if (mass_W > 0) {
+          ev.centroid_W[i] = first_W / mass_W;
+        } else {  // no mass: the area-weighted geometric centroid, or the agent itself
+          Vec2 geometric_W = Vec2::Zero();
+          double area_W = 0.0;
+          for (int c : mine) {
+            const OrderKCell& cell = cells[static_cast<std::size_t>(c)];
+            area_W += cell.area;
+            geometric_W += cell.area * cell.centroid;
+          }
+          ev.centroid_W[i] = area_W > 0 ? Vec2(geometric_W / area_W) : diagram.sites()[i];
+        }
+        maxima.mass_W = std::max(maxima.mass_W, mass_W_err);
+        maxima.gradient = std::max(maxima.gradient, gradient_err.maxCoeff());
       }
-      if (ev.mass_W[i] > 0)
-        ev.centroid_W[i] = first_W / ev.mass_W[i];
-      else if (area_W > 0)
-        ev.centroid_W[i] = geometric_W / area_W;
-      else
-        ev.centroid_W[i] = diagram.sites()[i];
+      agent_maxima[j] = maxima;
     });
   });
 
-  // Sums over all cells: serial, in cell order (n adds, far cheaper than the cells).
+  // The chunks' sums in chunk order (a few hundred adds).
+  CellTotals all;
+  for (const CellTotals& t : cell_totals) all.add(t);
+  ev.H = all.H;
+  ev.error.H = all.err_H;
   ev.stats.method = method;
-  for (std::size_t c = 0; c < nc; ++c) {
-    const CellResult& r = slots[c];
-    ev.H += r.H;
-    ev.error.H += r.err_H;
-    ev.stats.evaluations += r.evaluations;
-    ev.stats.elements += r.elements;
-    ev.stats.pieces += r.pieces;
-    ev.stats.unconverged_cells += r.converged ? 0 : 1;
-  }
-  for (std::size_t i = 0; i < nn; ++i) {
-    ev.error.mass_W = std::max(ev.error.mass_W, mass_err[i]);
-    ev.error.gradient = std::max(ev.error.gradient, grad_err[i].maxCoeff());
+  ev.stats.evaluations = all.evaluations;
+  ev.stats.elements = all.elements;
+  ev.stats.pieces = all.pieces;
+  ev.stats.unconverged_cells = all.unconverged_cells;
+  for (const AgentMaxima& m : agent_maxima) {
+    ev.error.mass_W = std::max(ev.error.mass_W, m.mass_W);
+    ev.error.gradient = std::max(ev.error.gradient, m.gradient);
   }
   return ev;
 }

@@ -23,4 +23,10 @@ inline constexpr int coverage_default_high_degree = 21;  ///< 11 x 11 nodes
 /// (the results are the same either way).
 inline constexpr std::size_t coverage_parallel_min_closed_form_cells = 512;
 
+/// Sums over cells (H, its error, the statistics) and maxima over agents are taken in fixed
+/// chunks of this many consecutive members, the chunks then in order: a split that does not
+/// depend on the thread count (bitwise identical results) yet leaves no serial pass over all
+/// cells. 256 closed-form cells are ~50 us of work, well above a task's overhead.
+inline constexpr std::size_t coverage_reduction_chunk = 256;
+
 }  // namespace hovcov::config

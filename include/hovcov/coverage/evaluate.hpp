@@ -49,8 +49,11 @@
 ///   - at q = p_t (measure zero) the unit vector (p_t - q)/|p_t - q| is taken as 0.
 ///
 /// Determinism: every cell is integrated on its own (in parallel, oneTBB) into its own slot; each
-/// agent's sums run over its cells in ascending cell order (agents in parallel) and H's over all
-/// cells in cell order, so the results are bitwise identical for any number of threads.
+/// agent's sums run over its cells in ascending cell order (agents in parallel). H, its error and
+/// the statistics sum the cells in fixed chunks of config::coverage_reduction_chunk consecutive
+/// cells (each in cell order, in parallel), then the chunks in order; the error maxima over agents
+/// likewise. The chunks depend on the counts only, so the results are bitwise identical for any
+/// number of threads.
 ///
 /// Thread-safety: `evaluate` only reads its arguments; phi and f must allow concurrent calls
 /// (their concepts require it).
