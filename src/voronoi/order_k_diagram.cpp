@@ -104,8 +104,9 @@ void OrderKDiagram::build(bool parallel) {
   tbb::enumerable_thread_specific<std::vector<int>> stamps([n] { return std::vector<int>(n, -1); });
   for_chunks(parallel, n, 512, [&](int begin, int end) {
     std::vector<int>& stamp = stamps.local();
+    std::vector<int> nb;  // collected here, then copied once into N_i (one allocation)
     for (int i = begin; i < end; ++i) {
-      auto& nb = neighbors_[i];
+      nb.clear();
       stamp[i] = i;
       auto add_members = [&](int c) {
         for (int t : cells_[c].sites)
@@ -119,6 +120,7 @@ void OrderKDiagram::build(bool parallel) {
         for (int d : adjacency_[c]) add_members(d);
       }
       std::sort(nb.begin(), nb.end());
+      neighbors_[i].assign(nb.begin(), nb.end());
     }
   });
 }
