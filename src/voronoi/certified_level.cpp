@@ -484,7 +484,10 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     }
   });
   if (std::find(finite.begin(), finite.end(), 0) != finite.end()) HOVCOV_UNCERTAIN("non-finite enclosure");
-  RT rt;
+  std::vector<RT::Weighted_point> points;
+  points.reserve(m);
+  for (const auto& entry : input) points.push_back(entry.first);
+  RT rt(Traits::for_points(points));
   insert_in_hilbert_order(rt, input);
   if (rt.dimension() != 2) HOVCOV_UNCERTAIN("not two-dimensional");
 

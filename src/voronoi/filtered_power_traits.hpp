@@ -4,15 +4,43 @@
 // interval arithmetic with rounding-mode switches. This one first evaluates the determinant in
 // plain double with a forward error bound, and only when the sign is not certain by that bound
 // asks Epick's filtered (and, behind it, exact) predicate. So its answers are Epick's, exactly;
-// only their cost changes.
+// only their cost changes. A triangulation whose points are all known in advance can first
+// use one error bound for every call (semi-static, `for_points`), which saves computing the
+// per-call bound for nearly every test.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace hovcov::detail {
 
 struct FilteredPowerTraits : CGAL::Epick {
+  // Bound on |computed - exact| of the determinant below valid for every four of the points
+  // (0: none known). P <= 6 X Y Z for differences |dx| <= X, |dy| <= Y, |dz| <= Z.
+  double static_bound = 0.0;
+
+  // Traits whose semi-static bound holds for any four of `points` (a range of Weighted_point_2).
+  template <class Range>
+  static FilteredPowerTraits for_points(const Range& points) {
+    FilteredPowerTraits traits;
+    bool first = true;
+    double x0 = 0, x1 = 0, y0 = 0, y1 = 0, w = 0;
+    for (const auto& p : points) {
+      const double x = p.x(), y = p.y();
+      if (first) x0 = x1 = x, y0 = y1 = y, first = false;
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      w = std::max(w, std::abs(p.weight()));
+    }
+    // Margins of 1e-6 relative cover the roundings of these very bounds.
+    const double dx = (x1 - x0) * (1 + 1e-6), dy = (y1 - y0) * (1 + 1e-6);
+    const double z = (dx * dx + dy * dy + 2 * w) * (1 + 1e-6);
+    const double perm = 6 * dx * dy * z * (1 + 1e-6);
+    constexpr double u = std::numeric_limits<double>::epsilon() / 2;
+    if (perm > 1e-200 && perm < 1e300) traits.static_bound = 16 * u * perm;  // false for NaN too
+    return traits;
+  }
+
   struct Power_side_of_oriented_power_circle_2 {
     using Base = CGAL::Epick::Power_side_of_oriented_power_circle_2;
     using result_type = CGAL::Oriented_side;
@@ -36,6 +64,10 @@ struct FilteredPowerTraits : CGAL::Epick {
       const double dqz = dqx * dqx + dqy * dqy - q.weight() + tw;
       const double drz = drx * drx + dry * dry - r.weight() + tw;
       const double det = dpx * (dqy * drz - dqz * dry) - dpy * (dqx * drz - dqz * drx) + dpz * (dqx * dry - dqy * drx);
+      if (static_bound > 0) {
+        if (det > static_bound) return CGAL::ON_POSITIVE_SIDE;
+        if (det < -static_bound) return CGAL::ON_NEGATIVE_SIDE;
+      }
       const double atw = std::abs(tw);
       const double apx = std::abs(dpx), apy = std::abs(dpy), aqx = std::abs(dqx), aqy = std::abs(dqy);
       const double arx = std::abs(drx), ary = std::abs(dry);
@@ -54,8 +86,13 @@ struct FilteredPowerTraits : CGAL::Epick {
     // The lower-dimensional tests (collinear and coincident points) are rare: Epick's.
     CGAL::Oriented_side operator()(const WP& p, const WP& q, const WP& t) const { return Base()(p, q, t); }
     CGAL::Oriented_side operator()(const WP& p, const WP& t) const { return Base()(p, t); }
+    double static_bound = 0.0;
   };
-  Power_side_of_oriented_power_circle_2 power_side_of_oriented_power_circle_2_object() const { return {}; }
+  Power_side_of_oriented_power_circle_2 power_side_of_oriented_power_circle_2_object() const {
+    Power_side_of_oriented_power_circle_2 side;
+    side.static_bound = static_bound;
+    return side;
+  }
 };
 
 }  // namespace hovcov::detail
