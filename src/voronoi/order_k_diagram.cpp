@@ -100,18 +100,25 @@ void OrderKDiagram::build(bool parallel) {
 
   // N_i: agents sharing a cell with i, and members of cells adjacent to a cell of P_i.
   neighbors_.assign(n, {});
-  // One stamp array per thread: it only removes repeats (each agent is visited once).
-  tbb::enumerable_thread_specific<std::vector<int>> stamps([n] { return std::vector<int>(n, -1); });
+  // Stamp arrays per thread: they only remove repeats of agents, and of cells (a cell adjacent
+  // to several cells of P_i is read once).
+  struct Stamps {
+    std::vector<int> agent, cell;
+  };
+  tbb::enumerable_thread_specific<Stamps> stamps(
+      [n, num_cells] { return Stamps{std::vector<int>(n, -1), std::vector<int>(num_cells, -1)}; });
   for_chunks(parallel, n, 512, [&](int begin, int end) {
-    std::vector<int>& stamp = stamps.local();
+    Stamps& stamp = stamps.local();
     std::vector<int> nb;  // collected here, then copied once into N_i (one allocation)
     for (int i = begin; i < end; ++i) {
       nb.clear();
-      stamp[i] = i;
+      stamp.agent[i] = i;
       auto add_members = [&](int c) {
+        if (stamp.cell[c] == i) return;
+        stamp.cell[c] = i;
         for (int t : cells_[c].sites)
-          if (stamp[t] != i) {
-            stamp[t] = i;
+          if (stamp.agent[t] != i) {
+            stamp.agent[t] = i;
             nb.push_back(t);
           }
       };
