@@ -32,6 +32,21 @@ void BM_OrderK(benchmark::State& state) {
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// BM_OrderKThreads/n/k/threads: the same build with OrderKOptions{threads} (BM_OrderK takes
+// oneTBB's default); wall time, since the work is spread over threads.
+void BM_OrderKThreads(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), k = static_cast<int>(state.range(1));
+  const int threads = static_cast<int>(state.range(2));
+  const auto sites = uniform_sites(n);
+  std::size_t cells = 0;
+  for (auto _ : state) {
+    hovcov::OrderKDiagram d(sites, unit_square(), k, {threads});
+    cells = d.cells().size();
+    benchmark::DoNotOptimize(cells);
+  }
+  state.counters["cells"] = static_cast<double>(cells);
+}
+
 void BM_Delaunay(benchmark::State& state) {
   using K = CGAL::Epick;
   const int n = static_cast<int>(state.range(0));
@@ -68,3 +83,11 @@ BENCHMARK(BM_BruteForceOrderK)->Args({20, 2})->Args({20, 3})->Args({60, 3})->Uni
 BENCHMARK(BM_OrderK)->Args({20, 2})->Args({20, 3})->Args({60, 3})->Unit(benchmark::kMillisecond);
 // The build that BM_Evaluate (bench_coverage.cpp) is compared with.
 BENCHMARK(BM_OrderK)->Args({50, 2})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OrderKThreads)
+    ->Args({50, 2, 1})
+    ->Args({10000, 2, 1})
+    ->Args({10000, 2, 2})
+    ->Args({100000, 2, 1})
+    ->Args({100000, 2, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
