@@ -4,7 +4,11 @@
 
 #include <png.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <vector>
 #include <memory>
 #include <new>
 #include <string>
@@ -53,25 +57,97 @@ void on_write(png_structp png, png_bytep data, png_size_t length) {
 }
 void on_flush(png_structp) {}
 
-// Fixed settings, so the bytes depend on the pixels only: SUB filter on every row (no adaptive
-// choice), which turns runs of flat colour into runs of zeros, and zlib level 1 (its fastest
-// matcher). On the partition pictures this takes fewer instructions than zlib's RLE strategy
-// and gives files of half the size (callgrind: 94M against 102M instructions, 78 kB against
-// 146 kB, 100 cells; 163M against 189M, 516 kB against 964 kB, 10^4 cells), and is several
-// times faster than the adaptive filter. No chunks but IHDR, IDAT, IEND.
-bool encode_guarded(Encoder* e, const Image* image) {
+// An image of at most 256 colours as palette indices, one byte a pixel; the palette in order of
+// first appearance (row by row), so that it depends on the pixels only.
+struct Indexed {
+  std::vector<Rgb> palette;
+  std::vector<std::uint8_t> indices;
+};
+
+// False (and `out` unspecified) if the image has more than 256 colours. Pixels come in runs of
+// one colour, so only a run's first pixel is looked up, in a small open-addressing table of the
+// colours met so far; the run is then extended four pixels (12 bytes) at a time against the
+// colour repeated four times, and one at a time at its end.
+bool index_colours(const Image& image, Indexed& out) {
+  constexpr std::uint32_t empty = 0xffffffffu, slots = 1024;  // four times 256: short probes
+  std::uint32_t key[slots], value[slots];
+  std::fill(key, key + slots, empty);
+  const std::uint8_t* p = image.pixels().data();
+  const std::size_t n = static_cast<std::size_t>(image.width()) * static_cast<std::size_t>(image.height());
+  out.palette.clear();
+  out.indices.resize(n);
+  std::uint8_t* index = out.indices.data();
+  for (std::size_t i = 0; i < n;) {
+    const std::uint8_t* q = p + 3 * i;
+    const std::uint32_t c = std::uint32_t{q[0]} << 16 | std::uint32_t{q[1]} << 8 | q[2];
+    std::uint32_t h = (c * 2654435761u) >> 22;  // the top 10 bits
+    while (key[h] != empty && key[h] != c) h = (h + 1) & (slots - 1);
+    if (key[h] == empty) {
+      if (out.palette.size() == 256) return false;
+      key[h] = c;
+      value[h] = static_cast<std::uint32_t>(out.palette.size());
+      out.palette.push_back({q[0], q[1], q[2]});
+    }
+    const auto v = static_cast<std::uint8_t>(value[h]);
+    index[i++] = v;
+    // Short runs pixel by pixel; a run longer than eight goes on four pixels at a time.
+    int short_run = 0;
+    while (short_run < 8 && i < n && std::memcmp(p + 3 * i, q, 3) == 0) index[i++] = v, ++short_run;
+    if (short_run < 8) continue;
+    std::uint8_t four[12];
+    for (int k = 0; k < 12; ++k) four[k] = q[k % 3];
+    std::uint64_t four8;
+    std::uint32_t four4, v4 = v * 0x01010101u;
+    std::memcpy(&four8, four, 8);
+    std::memcpy(&four4, four + 8, 4);
+    for (; i + 4 <= n; i += 4) {
+      std::uint64_t a;
+      std::uint32_t b;
+      std::memcpy(&a, p + 3 * i, 8);
+      std::memcpy(&b, p + 3 * i + 8, 4);
+      if (a != four8 || b != four4) break;
+      std::memcpy(index + i, &v4, 4);
+    }
+    while (i < n && std::memcmp(p + 3 * i, q, 3) == 0) index[i++] = v;
+  }
+  return true;
+}
+
+// Fixed settings, so the bytes depend on the pixels only; no chunks but IHDR, PLTE (palette
+// images), IDAT, IEND. Callgrind, 1024x1024 partition pictures of 82 and 9799 cells (79 colours):
+// - an image of at most 256 colours (every opaque figure here: flat fills and their antialiased
+//   blends) is written as 8-bit palette indices, a third of the bytes to compress: 41M and 82M
+//   instructions against 93M and 161M as RGB, the files 36 kB and 270 kB against 78 kB and
+//   516 kB (the indexing pass costs 4M and 14M of that);
+// - palette rows unfiltered (filtering indices gains nothing: SUB or UP gave larger files for
+//   more instructions) and zlib's RLE strategy, which finds the runs of one index that these
+//   pictures are made of at less cost than its level-1 matcher (88M against 99M at 9799 cells,
+//   and 7% smaller);
+// - RGB rows (more than 256 colours, e.g. density shading) SUB filtered, which turns runs of flat
+//   colour into runs of zeros, and zlib level 1 (on the RGB partition pictures fewer
+//   instructions than RLE, and half the size); several times faster than the adaptive filter.
+bool encode_guarded(Encoder* e, const Image* image, const Indexed* indexed) {
   if (setjmp(png_jmpbuf(e->png))) return false;
   png_set_write_fn(e->png, e, on_write, on_flush);
   png_set_IHDR(e->png, e->info, static_cast<png_uint_32>(image->width()),
-               static_cast<png_uint_32>(image->height()), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               static_cast<png_uint_32>(image->height()), 8,
+               indexed ? PNG_COLOR_TYPE_PALETTE : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_filter(e->png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-  png_set_compression_strategy(e->png, 0 /* Z_DEFAULT_STRATEGY */);
+  if (indexed) {
+    png_color plte[256];
+    for (std::size_t i = 0; i < indexed->palette.size(); ++i) {
+      plte[i] = {indexed->palette[i].r, indexed->palette[i].g, indexed->palette[i].b};
+    }
+    png_set_PLTE(e->png, e->info, plte, static_cast<int>(indexed->palette.size()));
+  }
+  png_set_filter(e->png, PNG_FILTER_TYPE_BASE, indexed ? PNG_FILTER_NONE : PNG_FILTER_SUB);
+  png_set_compression_strategy(e->png, indexed ? 3 /* Z_RLE */ : 0 /* Z_DEFAULT_STRATEGY */);
   png_set_compression_level(e->png, 1);
   png_write_info(e->png, e->info);
-  const std::size_t stride = 3 * static_cast<std::size_t>(image->width());
+  const std::size_t stride = (indexed ? 1 : 3) * static_cast<std::size_t>(image->width());
+  const std::uint8_t* rows = indexed ? indexed->indices.data() : image->pixels().data();
   for (int y = 0; y < image->height(); ++y) {
-    png_write_row(e->png, image->pixels().data() + stride * static_cast<std::size_t>(y));
+    png_write_row(e->png, rows + stride * static_cast<std::size_t>(y));
   }
   png_write_end(e->png, nullptr);
   return true;
@@ -86,7 +162,9 @@ std::string encode_png(const Image& image) {
   if (e->png) e->info = png_create_info_struct(e->png);
   if (!e->png || !e->info) throw std::bad_alloc();
   e->bytes.reserve(image.pixels().size() / 8);
-  if (!encode_guarded(e.get(), &image)) throw InvalidInput(std::string("encode_png: ") + e->message);
+  Indexed indexed;
+  const bool palette = index_colours(image, indexed);
+  if (!encode_guarded(e.get(), &image, palette ? &indexed : nullptr)) throw InvalidInput(std::string("encode_png: ") + e->message);
   return std::move(e->bytes);
 }
 

@@ -400,7 +400,7 @@ def png_info(path):
         pos += 12 + length
     check(chunks[0] == b"IHDR" and chunks[-1] == b"IEND", f"{path}: chunks {chunks}")
     check(b"tIME" not in chunks, f"{path}: has a time stamp")
-    channels = {0: 1, 2: 3, 4: 2, 6: 4}[colour]
+    channels = {0: 1, 2: 3, 3: 1, 4: 2, 6: 4}[colour]  # 3: palette indices
     check(depth == 8 and interlace == 0, f"{path}: depth {depth}, interlace {interlace}")
     raw = zlib.decompress(idat)
     check(len(raw) == height * (1 + channels * width), f"{path}: pixel data of {len(raw)} bytes")

@@ -2,8 +2,9 @@
 /// @file
 /// Image: an 8-bit RGB raster (row 0 at the top), and its PNG encoding and decoding.
 ///
-/// PNG bytes are a function of the pixels only: no time, text or gamma chunks, fixed filter and
-/// zlib settings, so the same image always encodes to the same bytes.
+/// PNG bytes are a function of the pixels only: no time, text or gamma chunks, a palette in the
+/// order the colours first appear, fixed filter and zlib settings, so the same image always
+/// encodes to the same bytes.
 ///
 /// Thread-safety: an Image is a plain value (const member functions may be called concurrently,
 /// a non-const one needs exclusive access); the free functions keep no state and may be called
@@ -70,8 +71,10 @@ class Image {
   std::vector<std::uint8_t> pixels_;
 };
 
-/// The image as the bytes of a PNG file: 8-bit RGB, non-interlaced, SUB filter on every row,
-/// zlib level 1; deterministic (see the file comment).
+/// The image as the bytes of a PNG file, non-interlaced, lossless: for at most 256 distinct
+/// colours 8-bit palette indices (palette in order of first appearance, rows unfiltered, zlib's
+/// RLE strategy), otherwise 8-bit RGB (SUB filter on every row, zlib level 1); deterministic
+/// (see the file comment).
 /// @param image  at least 1 x 1.
 /// @return the PNG file's bytes.
 /// @throws InvalidInput  for an empty image or if libpng fails.  @throws std::bad_alloc  out of memory.

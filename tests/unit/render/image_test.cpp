@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "hovcov/error.hpp"
@@ -76,6 +77,77 @@ TEST(Image, PngBytesAreDeterministicAndCarryNoTimeStamp) {
     EXPECT_NE(t, "tIME");
     EXPECT_NE(t, "tEXt");
   }
+}
+
+// The chunk of that type (its data), or "" if there is none.
+std::string chunk(const std::string& png, const std::string& type) {
+  std::size_t pos = 8;
+  while (pos + 8 <= png.size()) {
+    const auto byte = [&](std::size_t i) { return static_cast<std::uint32_t>(static_cast<unsigned char>(png[i])); };
+    const std::uint32_t length = byte(pos) << 24 | byte(pos + 1) << 16 | byte(pos + 2) << 8 | byte(pos + 3);
+    if (png.substr(pos + 4, 4) == type) return png.substr(pos + 8, length);
+    pos += 12 + length;
+  }
+  return "";
+}
+
+// IHDR's colour type: 2 RGB, 3 palette.
+int colour_type(const std::string& png) { return static_cast<unsigned char>(chunk(png, "IHDR").at(9)); }
+
+// Runs of random length (1..40, so that both the short-run and the four-pixel paths and every
+// alignment of a run's end are met, across row ends too) of `colours` distinct colours; every
+// colour appears at least once.
+Image runs_of(int w, int h, int colours, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> length(1, 40), pick(0, colours - 1);
+  auto colour = [](int k) {
+    return Rgb{static_cast<std::uint8_t>(k * 37), static_cast<std::uint8_t>(k / 7), static_cast<std::uint8_t>(255 - k)};
+  };
+  Image im(w, h);
+  const int n = w * h;
+  int i = 0;
+  for (int k = 0; k < colours && i < n; ++k, ++i) im.set(i % w, i / w, colour(k));
+  while (i < n) {
+    const Rgb c = colour(pick(rng));
+    for (int r = length(rng); r > 0 && i < n; --r, ++i) im.set(i % w, i / w, c);
+  }
+  return im;
+}
+
+TEST(Image, UpTo256ColoursAreAPaletteInOrderOfFirstAppearance) {
+  for (const int colours : {1, 2, 79, 256}) {
+    for (const auto& [w, h] : {std::pair{1, 1}, {1, 300}, {300, 1}, {97, 61}, {1024, 64}}) {
+      if (w * h < colours) continue;
+      SCOPED_TRACE(std::to_string(colours) + " colours, " + std::to_string(w) + "x" + std::to_string(h));
+      const Image im = runs_of(w, h, colours, static_cast<unsigned>(w * 31 + h + colours));
+      const std::string png = encode_png(im);
+      EXPECT_EQ(colour_type(png), 3);
+      EXPECT_EQ(decode_png(png).pixels(), im.pixels());
+      // PLTE: each colour once, in the order a row-by-row scan meets them.
+      std::string expected;
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+          const Rgb c = im.at(x, y);
+          const std::string rgb{static_cast<char>(c.r), static_cast<char>(c.g), static_cast<char>(c.b)};
+          bool seen = false;
+          for (std::size_t k = 0; k < expected.size() && !seen; k += 3) seen = expected.compare(k, 3, rgb) == 0;
+          if (!seen) expected += rgb;
+        }
+      }
+      EXPECT_EQ(expected.size(), 3u * static_cast<unsigned>(colours));
+      EXPECT_EQ(chunk(png, "PLTE"), expected);
+      EXPECT_EQ(encode_png(im), png);
+    }
+  }
+}
+
+TEST(Image, MoreThan256ColoursAreRgb) {
+  const Image im = runs_of(97, 61, 257, 3);
+  const std::string png = encode_png(im);
+  EXPECT_EQ(colour_type(png), 2);
+  EXPECT_EQ(chunk(png, "PLTE"), "");
+  EXPECT_EQ(decode_png(png).pixels(), im.pixels());
+  EXPECT_EQ(colour_type(encode_png(test_pattern(64, 64))), 2);
 }
 
 TEST(Image, DecodeRejectsGarbage) {
