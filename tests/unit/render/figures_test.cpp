@@ -68,13 +68,15 @@ std::string str(Rgb c) {
   return "(" + std::to_string(c.r) + "," + std::to_string(c.g) + "," + std::to_string(c.b) + ")";
 }
 
-class PartitionPixels : public ::testing::TestWithParam<int> {};
+// (order, supersample): the default 2 has its own box filter, the other factors the general one.
+class PartitionPixels : public ::testing::TestWithParam<std::pair<int, int>> {};
 
 TEST_P(PartitionPixels, CellsEdgesAndOutsideHaveTheirColours) {
-  const int order = GetParam();
+  const auto [order, supersample] = GetParam();
   const ConvexPolygon region = hexagon();
   const OrderKDiagram diagram(random_sites(14, 5, region), region, order);
-  const FigureStyle style;
+  FigureStyle style;
+  style.supersample = supersample;
   const Image im = decode_png(encode_png(render_partition(diagram, style)));
   ASSERT_EQ(im.width(), 1024);
   ASSERT_EQ(im.height(), 1024);
@@ -136,7 +138,9 @@ TEST_P(PartitionPixels, CellsEdgesAndOutsideHaveTheirColours) {
   EXPECT_GT(outside, 100000);
 }
 
-INSTANTIATE_TEST_SUITE_P(Orders, PartitionPixels, ::testing::Values(1, 2, 3));
+INSTANTIATE_TEST_SUITE_P(OrdersAndSupersampling, PartitionPixels,
+                         ::testing::Values(std::pair{1, 2}, std::pair{2, 2}, std::pair{3, 2}, std::pair{2, 1},
+                                           std::pair{2, 3}));
 
 TEST(CellColouring, AdjacentCellsDifferAndItIsGreedy) {
   const ConvexPolygon region({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
