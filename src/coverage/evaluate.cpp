@@ -606,8 +606,9 @@ Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const 
   };
   const auto nn = static_cast<std::size_t>(n), K = static_cast<std::size_t>(k);
   Evaluation ev;
-  // Every entry of these is written below, so none is filled first (Points' Vec2 entries are
-  // left uninitialised by resize: no serial pass over ~MBs before the parallel ones).
+  // Every entry of these is written by the parallel passes below. resize leaves Points' Vec2
+  // entries uninitialised (only the double vectors are zeroed, ~0.5 MB at n = 10^4), so no
+  // serial pass over megabytes comes before them.
   ev.cell_H.resize(nc);
   ev.cell_mass.resize(nc);
   ev.cell_mass_centroid.resize(nc);
