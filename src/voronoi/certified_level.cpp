@@ -9,8 +9,10 @@
 //     power cell has interior and no four weighted points are co-circular;
 //   - every hidden point lies strictly inside a face and strictly above its lifted plane.
 // Cells whose power centres are certainly strictly inside Q are exact as they stand; the other
-// cells are clipped to Q exactly (Epeck). Any uncertain sign makes the level fall back to the
-// exact path.
+// cells are clipped to Q in intervals (a bounded cell's own polygon by Q's edges, a hull cell Q
+// by its axes), and exactly (Epeck) where a sign is uncertain. Any uncertain certificate makes
+// the level fall back to the exact path. Level 1 between levels is CGAL's plain Delaunay
+// triangulation instead (first_level: exact predicates on the sites themselves).
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Interval_nt.h>
