@@ -10,10 +10,6 @@
 // Mesa reads them, once per process. The price is speed on many cores; the figures keep the
 // triangle count low, since llvmpipe's cost here is mostly per triangle.
 //
-// Canvas format: BGRA, llvmpipe's native colour-buffer order: the same pixels as RGBA (checked
-// on the partition pictures) for 7% fewer instructions at 10^4 cells (callgrind, 424M against
-// 396M); the box filter swaps red and blue back.
-//
 // Antialiasing: OSMesa has no multisampled default framebuffer, and GL_LINE_SMOOTH coverage
 // differs between drivers; instead the scene is drawn at `supersample` times the size and
 // averaged down here with integer arithmetic (round half up), which is exact and portable.
@@ -119,7 +115,7 @@ OSMesaContext create_context() {
   // Read by llvmpipe once, when the first context creates the screen (see the file comment).
   ::setenv("GALLIUM_DRIVER", "llvmpipe", 1);
   ::setenv("LP_NUM_THREADS", "0", 1);
-  const int attributes[] = {OSMESA_FORMAT,       OSMESA_BGRA, OSMESA_DEPTH_BITS, 0,
+  const int attributes[] = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
                             OSMESA_STENCIL_BITS, 0,           OSMESA_ACCUM_BITS, 0,
                             OSMESA_PROFILE,      OSMESA_COMPAT_PROFILE,          0};
   OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
@@ -170,7 +166,7 @@ GLuint create_round_program() {
   return program;
 }
 
-// The 2x2 box filter, the default supersampling's: two canvas rows (BGRA) to one image row (RGB),
+// The 2x2 box filter, the default supersampling's: two canvas rows (RGBA) to one image row (RGB),
 // each channel the mean of four bytes rounded half up. First the two rows are added into 16-bit
 // sums, a loop the compiler vectorises; then neighbouring sums are added and packed to RGB.
 // (Callgrind: 26M instructions for a 1024x1024 image, against 37M for one pass.)
@@ -181,9 +177,9 @@ void downsample_2x2(const std::uint8_t* r0, const std::uint8_t* r1, std::uint8_t
   std::uint16_t* s = sum.data();
   for (std::size_t i = 0; i < n; ++i) s[i] = static_cast<std::uint16_t>(r0[i] + r1[i]);
   for (int x = 0; x < width; ++x, s += 8, dst += 3) {
-    dst[0] = static_cast<std::uint8_t>((s[2] + s[6] + 2) >> 2);
+    dst[0] = static_cast<std::uint8_t>((s[0] + s[4] + 2) >> 2);
     dst[1] = static_cast<std::uint8_t>((s[1] + s[5] + 2) >> 2);
-    dst[2] = static_cast<std::uint8_t>((s[0] + s[4] + 2) >> 2);
+    dst[2] = static_cast<std::uint8_t>((s[2] + s[6] + 2) >> 2);
   }
 }
 
@@ -280,10 +276,10 @@ Image rasterize(const Scene& scene, int width, int height, int supersample, Rgb 
       for (int x = 0; x < width; ++x) {
         const std::uint8_t* p = row + 4 * static_cast<std::size_t>(x) * ss;
         std::uint32_t r = 0, g = 0, b = 0;
-        for (int sx = 0; sx < ss; ++sx, p += 4) {  // BGRA
-          b += p[0];
+        for (int sx = 0; sx < ss; ++sx, p += 4) {
+          r += p[0];
           g += p[1];
-          r += p[2];
+          b += p[2];
         }
         sums[3 * x] += r;
         sums[3 * x + 1] += g;
