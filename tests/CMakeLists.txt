@@ -5,8 +5,22 @@ file(GLOB hovcov_test_support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 add_library(hovcov_test_support STATIC ${hovcov_test_support_sources})
 target_include_directories(hovcov_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hovcov_test_support PUBLIC hovcov_core PRIVATE CGAL::CGAL hovcov_warnings)
+# The sanitizer builds run the heaviest tests shorter (support/test_budget.hpp).
+if(HOVCOV_SANITIZE)
+  target_compile_definitions(hovcov_test_support PUBLIC HOVCOV_TEST_SANITIZED=1)
+endif()
 
-if(HOVCOV_BUILD_TESTS)
+if(HOVCOV_BUILD_TESTS AND HOVCOV_SANITIZE MATCHES "thread")
+  # The ThreadSanitizer build (a CI stage) runs only the tests that run threads, in one
+  # executable: compiling every module's tests under TSan would cost CI minutes for nothing.
+  add_executable(unit_threads
+    unit/voronoi/parallel_build_test.cpp unit/voronoi/certified_vs_exact_test.cpp
+    unit/coverage/determinism_test.cpp
+    unit/control/simulation_test.cpp unit/control/decentralised_test.cpp)
+  target_link_libraries(unit_threads PRIVATE hovcov_core hovcov_test_support
+    GTest::gtest GTest::gtest_main CGAL::CGAL TBB::tbb hovcov_warnings)
+  gtest_discover_tests(unit_threads DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads)
+elseif(HOVCOV_BUILD_TESTS)
   # One executable per module: tests/unit/<module>/*.cpp -> unit_<module>.
   file(GLOB hovcov_unit_modules LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
   foreach(dir ${hovcov_unit_modules})

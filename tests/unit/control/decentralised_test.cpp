@@ -8,6 +8,7 @@
 #include "control_test_helpers.hpp"
 #include "hovcov/control/decentralised.hpp"
 #include "hovcov/control/simulation.hpp"
+#include "support/test_budget.hpp"
 
 namespace hovcov::test {
 namespace {
@@ -75,7 +76,9 @@ void neighbour_stats(const Recording& rec, const char* label) {
 
 TEST(Decentralised, WholePaperRunMatchesCentralised) {
   const auto problem = paper_problem();
-  const auto in = paper_integrator();
+  auto in = paper_integrator();
+  // Sanitizer builds: the first 100 steps (the paper's N_i departs at step 28), not the 1000.
+  in.t_end = full_or_sanitized(in.t_end, 5.0);
   Recording central, dec_paper, dec_two;
   control::SimulationOptions o;
   o.mode = control::Mode::decentralised;

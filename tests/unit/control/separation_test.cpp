@@ -6,6 +6,7 @@
 
 #include "control_test_helpers.hpp"
 #include "hovcov/control/simulation.hpp"
+#include "support/test_budget.hpp"
 
 namespace hovcov::test {
 namespace {
@@ -33,19 +34,22 @@ TEST(Separation, PaperRunKeepsAgentsApart) {
 // closer than 1e-3 (the typical spacing is ~0.14).
 TEST(Separation, WithoutTheTermAcross20Seeds) {
   const auto problem = paper_problem();
+  const auto q = control_unit_square();
   // 20 independent runs of serial code (50 agents): one per core at a time, reported in order.
-  std::vector<Points> finals(20);
-  run_jobs_in_parallel(20, [&](int job) {
+  // Sanitizer builds: 2 of them, the same code.
+  const int seeds = full_or_sanitized(20, 2);
+  std::vector<control::SimulationResult> runs(static_cast<std::size_t>(seeds));
+  run_jobs_in_parallel(seeds, [&](int job) {
     control::SimulationOptions one;
     one.threads = 1;
-    finals[static_cast<std::size_t>(job)] =
-        control::simulate(problem, paper_agents(static_cast<std::uint64_t>(job) + 1), paper_integrator(), one)
-            .final_positions;
+    runs[static_cast<std::size_t>(job)] =
+        control::simulate(problem, paper_agents(static_cast<std::uint64_t>(job) + 1), paper_integrator(), one);
   });
   int runs_with_pairs = 0, total_pairs = 0;
   double smallest = 1e9;
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    const Points& p = finals[seed - 1];
+  for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
+    const auto& run = runs[seed - 1];
+    const Points& p = run.final_positions;
     int pairs = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
       for (std::size_t j = i + 1; j < p.size(); ++j) pairs += (p[i] - p[j]).norm() < 1e-3;
@@ -53,12 +57,17 @@ TEST(Separation, WithoutTheTermAcross20Seeds) {
     smallest = std::min(smallest, dmin);
     runs_with_pairs += pairs > 0;
     total_pairs += pairs;
-    std::printf("[no separation] seed %2llu final min separation %.4f collocated pairs %d\n",
-                static_cast<unsigned long long>(seed), dmin, pairs);
+    std::printf("[no separation] seed %2llu final min separation %.4f collocated pairs %d, H %.6g -> %.6g\n",
+                static_cast<unsigned long long>(seed), dmin, pairs, run.H_initial, run.H_final);
+    // What the report rests on: every run descended and stayed in Q, whatever its pairs did.
+    EXPECT_LT(run.H_final, run.H_initial) << "seed " << seed;
+    ASSERT_EQ(p.size(), 50u);
+    for (const auto& a : p) EXPECT_TRUE(q.contains(a)) << "seed " << seed << " " << a.transpose();
+    EXPECT_GE(run.min_separation, 0.0);
+    EXPECT_LE(run.min_separation, dmin) << "the run's smallest separation includes its last step";
   }
-  std::printf("[no separation] %d of 20 runs end with collocated pairs (%d pairs); smallest final "
-              "separation %.4f\n", runs_with_pairs, total_pairs, smallest);
-  SUCCEED();
+  std::printf("[no separation] %d of %d runs end with collocated pairs (%d pairs); smallest final "
+              "separation %.4f\n", runs_with_pairs, seeds, total_pairs, smallest);
 }
 
 }  // namespace
