@@ -114,15 +114,16 @@ bool index_colours(const Image& image, Indexed& out) {
 }
 
 // Fixed settings, so the bytes depend on the pixels only; no chunks but IHDR, PLTE (palette
-// images), IDAT, IEND. Callgrind, 1024x1024 partition pictures of 82 and 9799 cells (79 colours):
+// images), IDAT, IEND. Callgrind, BM_EncodePng's 1024x1024 partition pictures of 82 and 9799
+// cells (59 and 79 colours):
 // - an image of at most 256 colours (every opaque figure here: flat fills and their antialiased
-//   blends) is written as 8-bit palette indices, a third of the bytes to compress: 41M and 82M
-//   instructions against 93M and 161M as RGB, the files 36 kB and 270 kB against 78 kB and
-//   516 kB (the indexing pass costs 4M and 14M of that);
+//   blends) is written as 8-bit palette indices, a third of the bytes to compress: 41M and 84M
+//   instructions against 94M and 163M as RGB, files of 44 kB and 277 kB against 78 kB and
+//   516 kB (the indexing pass is 4M and 14M of that);
 // - palette rows unfiltered (filtering indices gains nothing: SUB or UP gave larger files for
 //   more instructions) and zlib's RLE strategy, which finds the runs of one index that these
-//   pictures are made of at less cost than its level-1 matcher (88M against 99M at 9799 cells,
-//   and 7% smaller);
+//   pictures are made of: at 9799 cells 84M instructions and 277 kB against 93M and 296 kB for
+//   the level-1 matcher (at 82 cells the same);
 // - RGB rows (more than 256 colours, e.g. density shading) SUB filtered, which turns runs of flat
 //   colour into runs of zeros, and zlib level 1 (on the RGB partition pictures fewer
 //   instructions than RLE, and half the size); several times faster than the adaptive filter.
