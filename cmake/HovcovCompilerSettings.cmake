@@ -21,6 +21,8 @@ if(HOVCOV_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "HOVCOV_FUZZ needs clang (libFuzzer): configure with the sanitize preset")
   endif()
-  # Coverage feedback for libFuzzer in every target; only the fuzz targets link its main.
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # Edge-coverage feedback for libFuzzer in every target; only the fuzz targets link its main.
+  # Not -fsanitize=fuzzer-no-link: its comparison tracing (trace-cmp) made the whole test suite,
+  # which shares this build, ~3x slower under ASan; edge counters cost little.
+  add_compile_options(-fsanitize-coverage=inline-8bit-counters,pc-table)
 endif()

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # The CI stages after the release build and its tests (issue 7), each timed:
-#   sanitize  clang, ASan + UBSan, asserts on: the whole test suite (ctest --preset sanitize);
+#   sanitize  clang, ASan + UBSan: the whole test suite (ctest --preset sanitize). The heaviest
+#             tests run shorter there (tests/support/test_budget.hpp). NDEBUG is defined: Eigen's
+#             and CGAL's own debug checks made the suite ~3x slower and are not what this stage
+#             is for (ASan sees out-of-bounds accesses itself); hovcov's code has no assert().
 #   fuzz      each libFuzzer target for HOVCOV_FUZZ_SECONDS (default 60) from the committed seed
 #             corpus; a crash or broken invariant fails the stage and leaves its input in
 #             build/sanitize/fuzz-findings/ (add it to tests/fuzz/regressions/<target>/);
-#   tsan      clang, ThreadSanitizer: the library and the multithreaded tests only.
+#   tsan      clang, ThreadSanitizer: the library and the tests that run threads (unit_threads).
 # Run from the source folder: bash scripts/ci-stages.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -48,7 +51,7 @@ done
 
 stage "tsan: configure and build the multithreaded tests (clang, ThreadSanitizer)"
 cmake --preset tsan >/dev/null
-cmake --build --preset tsan --target unit_voronoi unit_coverage unit_control hovcov-sim
+cmake --build --preset tsan --target unit_threads
 stage "tsan: the multithreaded tests"
-ctest --preset tsan -L 'unit|cli' -R 'Thread|Determinism|run_threads|ParallelBuild'
+ctest --preset tsan -L threads
 stage "done"

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "support/parallel_jobs.hpp"
+#include "support/test_budget.hpp"
 #include "hovcov/cost/bistatic_radar.hpp"
 #include "hovcov/cost/cost_function.hpp"
 #include "hovcov/cost/max.hpp"
@@ -129,6 +130,16 @@ inline std::unique_ptr<CostFunction> make_test_cost(CostKind kind) {
   return nullptr;
 }
 inline bool cost_accepts(CostKind c, int k) { return c != CostKind::bistatic_radar || k == 2; }
+
+/// Whether a (cost, density, k) case of the all-combinations suites runs its body in this build.
+/// Release: all of them. Sanitizer builds (support/test_budget.hpp): one order per cost x density,
+/// rotating through 1, 2, 3, so every cost, density and order still runs; the radar (k = 2
+/// only, and the slowest) with the uniform and raster densities.
+inline bool runs_in_this_build(CostKind c, DensityKind d, int k) {
+  if (!kSanitizedBuild) return true;
+  if (c == CostKind::bistatic_radar) return static_cast<int>(d) % 2 == 0;
+  return k == 1 + (static_cast<int>(c) + static_cast<int>(d)) % 3;
+}
 
 // ---- independent reference -----------------------------------------------------------------
 

@@ -21,6 +21,8 @@ class AgainstReference : public ::testing::TestWithParam<Case> {};
 TEST_P(AgainstReference, HMassAndGradient) {
   const auto [cost_kind, density_kind, k] = GetParam();
   if (!cost_accepts(cost_kind, k)) GTEST_SKIP() << "cost needs another order";
+  if (!runs_in_this_build(cost_kind, density_kind, k))
+    GTEST_SKIP() << "sanitizer build: one order per cost x density (support/test_budget.hpp)";
   const auto phi = make_density(density_kind);
   const auto cost = make_test_cost(cost_kind);
   const Points p = random_agents(6, 41);
