@@ -23,6 +23,8 @@ stage() {
 # Any sanitizer report is a failure: stop at the first, with a stack.
 export ASAN_OPTIONS="abort_on_error=1:detect_stack_use_after_return=0:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# Debian's OSMesa keeps a few hundred bytes per process (scripts/lsan-suppressions.txt).
+export LSAN_OPTIONS="suppressions=$here/scripts/lsan-suppressions.txt:print_suppressions=0"
 # Debian's libtbb is not TSan-instrumented: its internals are suppressed, our code is not.
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$here/scripts/tsan-suppressions.txt"
 

@@ -78,9 +78,14 @@ set(launcher_args)
 if(COMPILER_LAUNCHER)
   set(launcher_args -DCMAKE_CXX_COMPILER_LAUNCHER=${COMPILER_LAUNCHER})
 endif()
+# A sanitizer build's libraries need the sanitizer runtime in the consumer's link too.
+set(sanitize_args)
+if(SANITIZE)
+  set(sanitize_args -DCMAKE_CXX_FLAGS=-fsanitize=${SANITIZE} -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=${SANITIZE})
+endif()
 run("configuring the consumer" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${consumer_build}
   -G ${GENERATOR} -DCMAKE_BUILD_TYPE=${build_type} -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
-  ${launcher_args} -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+  ${launcher_args} ${sanitize_args} -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
   -DHOVCOV_EXPECTED_PREFIX=${prefix} -DHOVCOV_EXPECTED_VERSION=${HOVCOV_VERSION} ${hide_args})
 run("building the consumer" ${CMAKE_COMMAND} --build ${consumer_build} ${config_args})
 
