@@ -21,6 +21,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -53,6 +54,33 @@ int certain_sign(const I& v) {
 struct IWeighted {
   I x, y, w;
 };
+
+// A face's vertex infos (candidates) counter-clockwise from the smallest. Everything computed
+// from a face or a vertex's ring starts from here, so the results depend only on the
+// triangulation, not on how CGAL happens to store it (a warm-started level stores it otherwise).
+template <class FaceHandle>
+std::array<int, 3> canonical_face(const FaceHandle& f) {
+  const int a = f->vertex(0)->info(), b = f->vertex(1)->info(), c = f->vertex(2)->info();
+  if (a < b && a < c) return {a, b, c};
+  if (b < c) return {b, c, a};
+  return {c, a, b};
+}
+
+// The face of v's ring at which its outlines start: the one whose vertex after v
+// (counter-clockwise) has the smallest info, among finite faces (v's ring is all finite for the
+// bounded cells this is used for).
+template <class Tr>
+typename Tr::Face_handle ring_start(const Tr& tr, typename Tr::Vertex_handle v) {
+  auto fc = tr.incident_faces(v), done = fc;
+  typename Tr::Face_handle best;
+  int best_info = 0;
+  do {
+    if (tr.is_infinite(fc)) continue;
+    const int u = fc->vertex(Tr::ccw(fc->index(v)))->info();
+    if (best == typename Tr::Face_handle() || u < best_info) best = fc, best_info = u;
+  } while (++fc != done);
+  return best;
+}
 
 I orient(const I& ax, const I& ay, const I& bx, const I& by, const I& cx, const I& cy) {
   return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
@@ -388,10 +416,9 @@ std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>
   for_chunks(in.parallel, face_count, 1024, [&](int begin, int end) {
     CGAL::Protect_FPU_rounding<true> upward;
     for (int fi = begin; fi < end; ++fi) {
-      const auto f = faces[fi];
-      const int a = f->vertex(0)->info();
+      const auto [a, b, c] = canonical_face(faces[fi]);
       I orientation, x, y;
-      local_power_center(in.candidates, pos, exact, a, f->vertex(1)->info(), f->vertex(2)->info(), orientation, x, y);
+      local_power_center(in.candidates, pos, exact, a, b, c, orientation, x, y);
       x += exact[a].x;
       y += exact[a].y;
       bool in_q = certain_sign(orientation) == 1;
@@ -537,10 +564,9 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   for_chunks(in.parallel, face_count, 1024, [&](int begin, int end) {
     CGAL::Protect_FPU_rounding<true> upward;
     for (int fi = begin; fi < end; ++fi) {
-      const auto f = faces[fi];
-      const int a = f->vertex(0)->info();
+      const auto [a, b, c] = canonical_face(faces[fi]);
       I orientation, x, y;
-      local_power_center(in.candidates, pos, exact, a, f->vertex(1)->info(), f->vertex(2)->info(), orientation, x, y);
+      local_power_center(in.candidates, pos, exact, a, b, c, orientation, x, y);
       oriented[fi] = certain_sign(orientation) == 1;
       if (!oriented[fi]) continue;
       x += exact[a].x;
@@ -593,6 +619,11 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       neighbors[b].push_back(a);
     }
   }
+  // Ascending, so that the clipping (which takes the axes in this order) does not depend on
+  // CGAL's edge order.
+  for_chunks(in.parallel, m, 2048, [&](int begin, int end) {
+    for (int c = begin; c < end; ++c) std::sort(neighbors[c].begin(), neighbors[c].end());
+  });
   // Per edge / hidden point: 0 certified, 1 exactly degenerate (identically coplanar lifted
   // points), 2.. uncertain.
   enum : char { kCertified = 0, kDegenerate = 1, kUncertain = 2, kHiddenFace = 3, kHiddenLocation = 4 };
@@ -724,7 +755,8 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
         // triangulation neighbour along an edge.
         out.has_cell[c] = 1;
         kind[c] = kInterior;
-        auto fc = rt.incident_faces(v), done = fc;
+        auto fc = rt.incident_faces(v, ring_start(rt, v)), done = fc;
+        out.polygon[c].reserve(neighbors[c].size());
         Vec2 center;
         do {
           if (!tight_center(fc, center)) kind[c] = kInteriorExact;
@@ -746,7 +778,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
         if (bounded) {
           // Q's few edges clip the cell's polygon; Q by every axis only if that is uncertain.
           cell.clear();
-          auto fc = rt.incident_faces(v), done = fc;
+          auto fc = rt.incident_faces(v, ring_start(rt, v)), done = fc;
           do {
             const int at = fc->index(v);
             cell.push_back({cx[fc->info()] - exact[c].x, cy[fc->info()] - exact[c].y,
@@ -787,8 +819,8 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   // Pass 2, serial in candidate order: touching pairs and the exact work.
   std::optional<ExactWeights> weights;  // only for the cells marked exact
   auto exact_center = [&](RT::Face_handle f) {
-    const EPoint p = Epeck().construct_weighted_circumcenter_2_object()(
-        (*weights)(f->vertex(0)->info()), (*weights)(f->vertex(1)->info()), (*weights)(f->vertex(2)->info()));
+    const auto [a, b, c] = canonical_face(f);
+    const EPoint p = Epeck().construct_weighted_circumcenter_2_object()((*weights)(a), (*weights)(b), (*weights)(c));
     return p;
   };
   for (int c = 0; c < m; ++c) {
@@ -801,7 +833,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       if (kind[c] == kInterior) continue;
       if (!weights) weights.emplace(in);
       const auto v = vertex_of[c];
-      auto fc = rt.incident_faces(v), done = fc;
+      auto fc = rt.incident_faces(v, ring_start(rt, v)), done = fc;
       // Centres with wide enclosures rounded from the exact ones.
       std::size_t i = 0;
       do {
@@ -835,9 +867,6 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     }
     finish_final_cell(out, c, poly, j, scale);
   }
-  for_chunks(in.parallel, m, 2048, [&](int begin, int end) {
-    for (int c = begin; c < end; ++c) std::sort(neighbors[c].begin(), neighbors[c].end());
-  });
   out.empty_circle_neighbors = std::move(neighbors);
   return out;
 }
