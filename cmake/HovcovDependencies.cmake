@@ -2,7 +2,19 @@
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
-find_package(TBB REQUIRED)
+if(HOVCOV_SANITIZE MATCHES "thread")
+  # TSan needs every library that synchronises threads instrumented: the TSan-built oneTBB of
+  # scripts/build-tsan-tbb.sh (Debian's source package), never the system's uninstrumented one.
+  set(HOVCOV_TSAN_TBB "${PROJECT_SOURCE_DIR}/build/tsan-tbb" CACHE PATH
+    "Prefix of the ThreadSanitizer-instrumented oneTBB (scripts/build-tsan-tbb.sh)")
+  find_package(TBB CONFIG PATHS "${HOVCOV_TSAN_TBB}" NO_DEFAULT_PATH)
+  if(NOT TBB_FOUND)
+    message(FATAL_ERROR "HOVCOV_SANITIZE=thread needs a TSan-instrumented oneTBB in "
+      "HOVCOV_TSAN_TBB=${HOVCOV_TSAN_TBB}: run scripts/build-tsan-tbb.sh first")
+  endif()
+else()
+  find_package(TBB REQUIRED)
+endif()
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -7,7 +7,9 @@
 #   fuzz      each libFuzzer target for HOVCOV_FUZZ_SECONDS (default 60) from the committed seed
 #             corpus; a crash or broken invariant fails the stage and leaves its input in
 #             build/sanitize/fuzz-findings/ (add it to tests/fuzz/regressions/<target>/);
-#   tsan      clang, ThreadSanitizer: the library and the tests that run threads (unit_threads).
+#   tsan      clang, ThreadSanitizer: the library and the tests that run threads (unit_threads),
+#             linked with Debian's oneTBB rebuilt with TSan (scripts/build-tsan-tbb.sh), so no
+#             report is suppressed.
 # Run from the source folder: bash scripts/ci-stages.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,8 +27,7 @@ export ASAN_OPTIONS="abort_on_error=1:detect_stack_use_after_return=0:strict_str
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # Debian's OSMesa keeps a few hundred bytes per process (scripts/lsan-suppressions.txt).
 export LSAN_OPTIONS="suppressions=$here/scripts/lsan-suppressions.txt:print_suppressions=0"
-# Debian's libtbb is not TSan-instrumented: its internals are suppressed, our code is not.
-export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$here/scripts/tsan-suppressions.txt"
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
 
 stage "sanitize: configure and build (clang, ASan + UBSan)"
 cmake --preset sanitize >/dev/null
@@ -51,7 +52,8 @@ for target in scenario_loader order_k_diagram; do
   echo "ci-stages: fuzz_$target: $(grep -E '^Done [0-9]+ runs' "$log" || tail -n 1 "$log")" >&2
 done
 
-stage "tsan: configure and build the multithreaded tests (clang, ThreadSanitizer)"
+stage "tsan: Debian's oneTBB with ThreadSanitizer, then the multithreaded tests' build"
+bash scripts/build-tsan-tbb.sh "$here/build/tsan-tbb"
 cmake --preset tsan >/dev/null
 cmake --build --preset tsan --target unit_threads
 stage "tsan: the multithreaded tests"

@@ -12,6 +12,8 @@ packages=(
   # the sanitizer and fuzz stages (scripts/ci-stages.sh): clang with its ASan/UBSan/TSan and
   # libFuzzer runtimes
   clang libclang-rt-14-dev
+  # the tsan stage builds Debian's oneTBB source package with TSan (scripts/build-tsan-tbb.sh)
+  dpkg-dev
 )
 missing=()
 for p in "${packages[@]}"; do
