@@ -2,12 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <math.h>  // lgamma_r (POSIX)
 #include <limits>
 
 #include "hovcov/error.hpp"
 
 namespace hovcov {
 namespace {
+
+// ln(n!) by lgamma_r, not std::lgamma: glibc's lgamma writes the global `signgam`, a data race
+// when cells are integrated on several threads (the TSan stage found it). Same values.
+double log_factorial(double n) {
+  int sign = 0;
+  return ::lgamma_r(n + 1, &sign);
+}
 
 // lambda = K / (d1 d2)^2; the product of two finite distances is never NaN (at worst 0 or inf).
 double lambda_of(double K, double d1, double d2) {
@@ -42,7 +50,7 @@ BistaticRadarCost::BistaticRadarCost(double K, double pfa) : K_(K), pfa_(pfa) {
   for (std::size_t n = 0; n < size; ++n) {
     // Each term from logs (not by recurrence), so pfa near the underflow limit stays accurate.
     const double dn = static_cast<double>(n);
-    pmf_n_[n] = n == 0 ? pfa : std::exp(-b + dn * std::log(b) - std::lgamma(dn + 1));
+    pmf_n_[n] = n == 0 ? pfa : std::exp(-b + dn * std::log(b) - log_factorial(dn));
     cdf += pmf_n_[n];
     cdf_n_[n] = std::min(cdf, 1.0);
   }
@@ -81,7 +89,7 @@ DetectionProbability BistaticRadarCost::detection(double lambda) const {
   // p_{j-1} = p_j j / a downwards (no overflow, terms shrink away from the mode).
   const long mode = std::clamp(static_cast<long>(std::floor(a)), j_lo, j_hi);
   const double dm = static_cast<double>(mode);
-  const double p_mode = std::exp(-a + (mode == 0 ? 0.0 : dm * std::log(a)) - std::lgamma(dm + 1));
+  const double p_mode = std::exp(-a + (mode == 0 ? 0.0 : dm * std::log(a)) - log_factorial(dm));
   // P_D and 1 - P_D = P(N > J) both, so the smaller of the two is summed without cancellation.
   double p_d = 0, p_miss = 0, dp = 0;
   double p = p_mode;
