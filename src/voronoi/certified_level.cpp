@@ -358,6 +358,119 @@ bool clip_cell_to_q(const LevelInput& in, const std::vector<IWeighted>& exact, c
   return false;
 }
 
+// Warm start: makes the empty triangulation `tr` the one with the given finite faces
+// (LevelStructure::faces over `points`), its hull closed by infinite faces, vertex infos the
+// point indices. False when the faces are not a closed-up triangulated disk that uses every
+// point once (then `tr` is to be discarded). Only the combinatorics is built here; that it is
+// the right triangulation is for the caller's certificates.
+template <class Tr, class Point>
+bool triangulation_from_faces(Tr& tr, const std::vector<Point>& points, const std::vector<int>& faces,
+                              std::vector<typename Tr::Vertex_handle>& vertex_of) {
+  using VH = typename Tr::Vertex_handle;
+  using FH = typename Tr::Face_handle;
+  const int m = static_cast<int>(points.size());
+  const int nf = static_cast<int>(faces.size() / 3);
+  if (m < 3 || nf == 0 || faces.size() % 3 != 0) return false;
+  for (int v : faces)
+    if (v < 0 || v >= m) return false;
+  // The finite faces' directed edges (face f's edge i runs from corner i+1 to corner i+2),
+  // bucketed by their first vertex: a twin is found among its second vertex's few edges.
+  std::vector<int> start(m + 1, 0), edge(3 * static_cast<std::size_t>(nf));
+  auto corner = [&](int f, int i) { return faces[3 * f + i % 3]; };
+  for (int f = 0; f < nf; ++f)
+    for (int i = 0; i < 3; ++i) ++start[corner(f, i + 1) + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int f = 0; f < nf; ++f)
+      for (int i = 0; i < 3; ++i) edge[fill[corner(f, i + 1)]++] = 3 * f + i;
+  }
+  auto twin = [&](int f, int i) {  // the finite face-edge from corner i+2 to corner i+1, or -1
+    const int a = corner(f, i + 2), b = corner(f, i + 1);
+    int found = -1;
+    for (int e = start[a]; e < start[a + 1]; ++e)
+      if (corner(edge[e] / 3, edge[e] % 3 + 2) == b) {
+        if (found >= 0) return -2;  // an edge twice the same way: no surface
+        found = edge[e];
+      }
+    return found;
+  };
+  // Hull edges (no twin) a -> b, each closed by the infinite face (inf, b, a); its other two
+  // neighbours are the infinite faces of the hull edges ending at a and starting at b.
+  std::vector<int> twin_of(3 * static_cast<std::size_t>(nf));
+  std::vector<int> hull_from(m, -1), hull_to(m, -1);  // infinite face of the hull edge from / to v
+  int hull = 0;
+  for (int f = 0; f < nf; ++f)
+    for (int i = 0; i < 3; ++i) {
+      const int t = twin(f, i);
+      if (t == -2) return false;
+      twin_of[3 * f + i] = t;
+      if (t >= 0) continue;
+      const int a = corner(f, i + 1), b = corner(f, i + 2);
+      if (hull_from[a] >= 0 || hull_to[b] >= 0) return false;  // the hull is no simple cycle
+      hull_from[a] = hull_to[b] = hull++;
+      twin_of[3 * f + i] = -1 - (hull - 1);
+    }
+  // A sphere (the disk closed by the infinite vertex): V - E + F = 2 with E = 3F/2.
+  if (2 * (m + 1) != nf + hull + 4) return false;
+  auto& tds = tr.tds();
+  const VH inf = tr.infinite_vertex();
+  vertex_of.assign(m, VH());
+  for (int c = 0; c < m; ++c) {
+    vertex_of[c] = tds.create_vertex();
+    vertex_of[c]->set_point(points[c]);
+    vertex_of[c]->info() = c;
+  }
+  tds.set_dimension(2);
+  std::vector<FH> finite(nf), infinite(hull);
+  for (int f = 0; f < nf; ++f)
+    finite[f] = tds.create_face(vertex_of[corner(f, 0)], vertex_of[corner(f, 1)], vertex_of[corner(f, 2)]);
+  std::vector<int> hull_a(hull);  // the hull edge's first vertex
+  for (int f = 0; f < nf; ++f)
+    for (int i = 0; i < 3; ++i) {
+      const int t = twin_of[3 * f + i];
+      if (t >= 0) {
+        finite[f]->set_neighbor(i, finite[t / 3]);
+        continue;
+      }
+      const int h = -1 - t, a = corner(f, i + 1), b = corner(f, i + 2);
+      hull_a[h] = a;
+      infinite[h] = tds.create_face(inf, vertex_of[b], vertex_of[a]);
+      infinite[h]->set_neighbor(0, finite[f]);
+      finite[f]->set_neighbor(i, infinite[h]);
+    }
+  for (int h = 0; h < hull; ++h) {
+    const int a = hull_a[h], b = infinite[h]->vertex(1)->info();
+    if (hull_to[a] < 0 || hull_from[b] < 0) return false;
+    infinite[h]->set_neighbor(1, infinite[hull_to[a]]);
+    infinite[h]->set_neighbor(2, infinite[hull_from[b]]);
+  }
+  for (int f = 0; f < nf; ++f)
+    for (int i = 0; i < 3; ++i) finite[f]->vertex(i)->set_face(finite[f]);
+  if (hull == 0) return false;
+  inf->set_face(infinite[0]);
+  for (int c = 0; c < m; ++c)
+    if (vertex_of[c]->face() == FH()) return false;
+  return true;
+}
+
+// True when the closed polygon whose edge vectors are given (dx[i], dy[i] as certain-sign
+// tests) turns around once: its edge directions pass from the lower to the upper half-plane
+// exactly once. A polygon whose every turn has one sign is convex iff so (a pentagram is not).
+// `upper(i)`: 1 upper, 0 lower, -1 uncertain.
+template <class Upper>
+bool winds_once(std::size_t h, const Upper& upper) {
+  int changes = 0, first = upper(0), previous = first;
+  if (first < 0) return false;
+  for (std::size_t i = 1; i <= h; ++i) {
+    const int u = i == h ? first : upper(i);
+    if (u < 0) return false;
+    changes += u != previous;
+    previous = u;
+  }
+  return changes == 2;
+}
+
 // Level 1 between levels (k >= 2): the Delaunay triangulation of the distinct locations, by
 // CGAL's plain Delaunay triangulation, about half the cost of the regular one. Epick's
 // predicates are exact on the given doubles, so the triangulation needs no interval certificate,
@@ -371,35 +484,59 @@ std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>
   using DT = CGAL::Delaunay_triangulation_2<K, CGAL::Triangulation_data_structure_2<Vb1, Fb1>>;
   const auto& pos = in.locations.position;
   const int m = in.candidates.size();
-  std::vector<std::pair<K::Point_2, int>> order;
-  order.reserve(m);
-  for (int c = 0; c < m; ++c) order.emplace_back(K::Point_2(pos[c].x(), pos[c].y()), c);
-  using Map = CGAL::First_of_pair_property_map<std::pair<K::Point_2, int>>;
-  CGAL::hilbert_sort(order.begin(), order.end(), CGAL::Spatial_sort_traits_adapter_2<K, Map>(Map(), K()));
   DT dt;
   std::vector<DT::Vertex_handle> vertex_of(m);
-  DT::Face_handle hint;
-  for (const auto& [p, c] : order) {
-    const auto v = dt.insert(p, hint);
-    v->info() = c;
-    vertex_of[c] = v;
-    hint = v->face();
+  const bool warm = in.hint_faces != nullptr;
+  if (warm) {
+    // The earlier triangulation is the Delaunay one of these sites iff it is a triangulation
+    // (every face counter-clockwise, the hull convex and turning once) whose every interior edge
+    // is strictly locally Delaunay; all exact on the given doubles.
+    std::vector<K::Point_2> points;
+    points.reserve(m);
+    for (int c = 0; c < m; ++c) points.emplace_back(pos[c].x(), pos[c].y());
+    if (!triangulation_from_faces(dt, points, *in.hint_faces, vertex_of)) return std::nullopt;
+    for (auto f : dt.finite_face_handles())
+      if (CGAL::orientation(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()) != CGAL::LEFT_TURN)
+        return std::nullopt;
+  } else {
+    std::vector<std::pair<K::Point_2, int>> order;
+    order.reserve(m);
+    for (int c = 0; c < m; ++c) order.emplace_back(K::Point_2(pos[c].x(), pos[c].y()), c);
+    using Map = CGAL::First_of_pair_property_map<std::pair<K::Point_2, int>>;
+    CGAL::hilbert_sort(order.begin(), order.end(), CGAL::Spatial_sort_traits_adapter_2<K, Map>(Map(), K()));
+    DT::Face_handle hint;
+    for (const auto& [p, c] : order) {
+      const auto v = dt.insert(p, hint);
+      v->info() = c;
+      vertex_of[c] = v;
+      hint = v->face();
+    }
   }
   if (dt.dimension() != 2 || static_cast<int>(dt.number_of_vertices()) != m) return std::nullopt;
   for (const auto& [f, i] : dt.finite_edges()) {
     const auto g = f->neighbor(i);
     if (dt.is_infinite(f) || dt.is_infinite(g)) continue;
-    if (dt.side_of_oriented_circle(f, g->vertex(dt.mirror_index(f, i))->point()) == CGAL::ON_ORIENTED_BOUNDARY)
-      return std::nullopt;
+    const auto side = dt.side_of_oriented_circle(f, g->vertex(dt.mirror_index(f, i))->point());
+    if (side == CGAL::ON_ORIENTED_BOUNDARY || (warm && side != CGAL::ON_NEGATIVE_SIDE)) return std::nullopt;
   }
   {
     std::vector<DT::Vertex_handle> hull;
     auto vc = dt.incident_vertices(dt.infinite_vertex()), done = vc;
     do hull.push_back(vc);
     while (++vc != done);
-    for (std::size_t i = 0; i < hull.size(); ++i)
-      if (CGAL::collinear(hull[i]->point(), hull[(i + 1) % hull.size()]->point(), hull[(i + 2) % hull.size()]->point()))
-        return std::nullopt;
+    const std::size_t h = hull.size();
+    CGAL::Orientation turn = CGAL::COLLINEAR;
+    for (std::size_t i = 0; i < h; ++i) {
+      const auto o = CGAL::orientation(hull[i]->point(), hull[(i + 1) % h]->point(), hull[(i + 2) % h]->point());
+      if (o == CGAL::COLLINEAR || (warm && turn != CGAL::COLLINEAR && o != turn)) return std::nullopt;
+      turn = o;
+    }
+    // The sign of a difference of doubles is their comparison, exactly.
+    if (warm && !winds_once(h, [&](std::size_t i) {
+          const auto &a = hull[i]->point(), &b = hull[(i + 1) % h]->point();
+          return b.y() != a.y() ? int(b.y() > a.y()) : int(b.x() > a.x());
+        }))
+      return std::nullopt;
   }
   // Circumcentres certainly strictly inside Q, in intervals.
   std::vector<IWeighted> exact(m);
@@ -428,6 +565,13 @@ std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>
     }
   });
   LevelCells out;
+  if (in.record) {
+    out.faces.reserve(3 * faces.size());
+    for (const auto& f : faces) {
+      const auto t = canonical_face(f);
+      out.faces.insert(out.faces.end(), t.begin(), t.end());
+    }
+  }
   out.has_cell.assign(m, 1);
   out.interior.assign(m, 0);
   out.empty_circle_neighbors.assign(m, {});
@@ -474,8 +618,10 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       qdy.push_back(qy[(i + 1) % qy.size()] - qy[i]);
     }
   }
-  if (j == 1 && !in.final_level)
+  if (j == 1 && !in.final_level) {
     if (auto first = first_level(in, qx, qy, qdx, qdy)) return first;
+    if (in.hint_faces != nullptr) HOVCOV_UNCERTAIN("warm start");
+  }
 
   // Enclosures of the exact weighted points, and their midpoints for the double triangulation.
   std::vector<IWeighted> exact(m);
@@ -517,11 +663,17 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   points.reserve(m);
   for (const auto& entry : input) points.push_back(entry.first);
   RT rt(Traits::for_points(points));
-  insert_in_hilbert_order(rt, input);
+  const bool warm = in.hint_faces != nullptr;
+  std::vector<RT::Vertex_handle> vertex_of(m);
+  if (warm) {
+    // The earlier triangulation; the certificates below decide whether it is this one's.
+    if (!triangulation_from_faces(rt, points, *in.hint_faces, vertex_of)) HOVCOV_UNCERTAIN("warm start");
+  } else {
+    insert_in_hilbert_order(rt, input);
+  }
   if (rt.dimension() != 2) HOVCOV_UNCERTAIN("not two-dimensional");
 
   // Every candidate must be a vertex or a hidden vertex exactly once.
-  std::vector<RT::Vertex_handle> vertex_of(m);
   std::vector<char> seen(m, 0);
   for (auto v : rt.finite_vertex_handles()) {
     vertex_of[v->info()] = v;
@@ -602,6 +754,15 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       if (s == 0 || (turn != 0 && s != turn)) HOVCOV_UNCERTAIN("hull convexity");
       turn = s;
     }
+    // A warm start's hull could also turn around more than once (a pentagram turns one way).
+    if (warm && !winds_once(h, [&](std::size_t i) {
+          const IWeighted &a = exact[hull[i]], &b = exact[hull[(i + 1) % h]];
+          const I dy = b.y - a.y, dx = b.x - a.x;
+          const int sy = certain_sign(dy), sx = certain_sign(dx);
+          if (sy != 0) return int(sy > 0);
+          return dy.inf() == 0 && dy.sup() == 0 && sx != 0 ? int(sx > 0) : -1;
+        }))
+      HOVCOV_UNCERTAIN("warm start");
   }
 
   // Triangulation neighbours, each list in the order of CGAL's edge iteration, allocated once.
@@ -681,6 +842,17 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     if (hidden_status[hi] == kDegenerate) degenerate_faces.push_back(hidden[hi]->face()->info());
   }
 
+  // A warm start stands only for a unique triangulation (a degenerate edge could go either way,
+  // and a fresh build might take the other diagonal); and only such a level is kept as one.
+  if (warm && !degenerate_faces.empty()) HOVCOV_UNCERTAIN("warm start");
+  LevelCells out;
+  if (in.record && hidden.empty() && degenerate_faces.empty()) {
+    out.faces.reserve(3 * faces.size());
+    for (const auto& f : faces) {
+      const auto t = canonical_face(f);
+      out.faces.insert(out.faces.end(), t.begin(), t.end());
+    }
+  }
   // A degenerate power vertex inside or near Q would need the exact path's cluster handling.
   std::vector<char> degenerate(face_count, 0);
   for (int f : degenerate_faces) {
@@ -688,7 +860,6 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     degenerate[f] = 1;
   }
 
-  LevelCells out;
   out.has_cell.assign(m, 0);
   out.interior.assign(m, 0);
   if (in.final_level) {

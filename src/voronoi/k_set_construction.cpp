@@ -140,7 +140,16 @@ Candidates next_candidates(const Candidates& cand, const LevelCells& level, cons
   return next;
 }
 
-LevelCells run_level(const LevelInput& in, bool force_exact) {
+LevelCells run_level(LevelInput in, bool force_exact) {
+  if (!force_exact && in.hint_faces != nullptr) {
+    const char* rejected = "";  // a warm start that does not certify is no fallback: build afresh
+    if (auto warm = certified_level(in, rejected)) {
+      ++stats.certified_levels;
+      ++stats.warm_levels;
+      return std::move(*warm);
+    }
+  }
+  in.hint_faces = nullptr;
   if (!force_exact)
     if (auto certified = certified_level(in, stats.fallback_reason)) {
       ++stats.certified_levels;
@@ -159,16 +168,45 @@ int& parallel_grain_override() {
   return grain;
 }
 
-KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, bool force_exact, bool parallel) {
+KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, bool force_exact, bool parallel,
+                         const BuildStructure* warm_start, BuildStructure* record) {
   stats = {};
   const Locations loc = group_locations(sites);
   Candidates cand;
   cand.flat.resize(loc.size());
   std::iota(cand.flat.begin(), cand.flat.end(), 0);
+  if (record != nullptr) {
+    record->members.clear();
+    record->member_start.clear();
+    record->levels.clear();
+    for (const auto& mem : loc.members) {
+      record->member_start.push_back(static_cast<int>(record->members.size()));
+      record->members.insert(record->members.end(), mem.begin(), mem.end());
+    }
+  }
+  // The warm start's levels are candidates for the same locations only.
+  if (warm_start != nullptr && record != nullptr &&
+      (warm_start->members != record->members || warm_start->member_start != record->member_start))
+    warm_start = nullptr;
+  if (warm_start != nullptr && record == nullptr) {
+    std::vector<int> members, member_start;
+    for (const auto& mem : loc.members) {
+      member_start.push_back(static_cast<int>(members.size()));
+      members.insert(members.end(), mem.begin(), mem.end());
+    }
+    if (warm_start->members != members || warm_start->member_start != member_start) warm_start = nullptr;
+  }
 
   std::vector<std::vector<int>> delaunay;
   for (int j = 1;; ++j) {
-    LevelCells level = run_level({loc, cand, region_ccw, j == k, parallel}, force_exact);
+    LevelInput input{loc, cand, region_ccw, j == k, parallel};
+    input.record = record != nullptr;
+    if (warm_start != nullptr && j <= static_cast<int>(warm_start->levels.size())) {
+      const LevelStructure& hint = warm_start->levels[j - 1];
+      if (!hint.faces.empty() && hint.candidates == cand.flat) input.hint_faces = &hint.faces;
+    }
+    LevelCells level = run_level(input, force_exact);
+    if (record != nullptr) record->levels.push_back({cand.flat, std::move(level.faces)});
     stats.candidates.push_back(cand.size());
     stats.cells.push_back(static_cast<int>(std::count(level.has_cell.begin(), level.has_cell.end(), 1)));
     if (j == 1) delaunay = level.empty_circle_neighbors;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "hovcov/geometry/vec2.hpp"
+#include "level.hpp"
 
 namespace hovcov::detail {
 
@@ -20,10 +21,19 @@ struct KSetResult {
   std::vector<std::vector<int>> adjacency;  // per cell: the cells its closure touches, ascending
 };
 
+// The triangulations of a build, kept as a warm start for a later one: the sites' grouping into
+// locations (members in location order, and where each location starts) and the recordable
+// levels (LevelStructure, empty faces where not recordable).
+struct BuildStructure {
+  std::vector<int> members, member_start;
+  std::vector<LevelStructure> levels;
+};
+
 // How the levels of the last build on this thread were decided (for tests and benchmarks).
 struct BuildStats {
   int certified_levels = 0;  // fast path, certified
   int exact_levels = 0;      // exact fallback
+  int warm_levels = 0;       // certified from the warm start's triangulation (also counted certified)
   const char* fallback_reason = "";  // the first uncertain certificate of the last fallback
   std::vector<int> candidates, cells;  // per level: candidate j-sets inserted, cells kept
 };
@@ -38,7 +48,11 @@ int& parallel_grain_override();
 // (checked by OrderKDiagram): 1 <= k < sites.size(), finite coordinates.
 // `force_exact` skips the certified fast path (tests compare the two). `parallel` lets the
 // certified levels use oneTBB (in the caller's task arena); the result is bitwise the same.
+// `warm_start` (may be null): the structure of an earlier build, whose triangulations are tried
+// first where the candidates are the same; the result is bitwise the same as without it.
+// `record` (may be null): receives this build's structure.
 KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, bool force_exact = false,
-                         bool parallel = false);
+                         bool parallel = false, const BuildStructure* warm_start = nullptr,
+                         BuildStructure* record = nullptr);
 
 }  // namespace hovcov::detail

@@ -25,12 +25,25 @@ struct Candidates {
   const int* tuple(int c) const { return flat.data() + static_cast<std::ptrdiff_t>(c) * j; }
 };
 
+// A certified level's triangulation, kept as a warm start for a later build: the candidates it
+// triangulates (Candidates::flat) and its finite faces, three candidate indices each,
+// counter-clockwise from the smallest. Only levels without hidden or degenerate points are kept
+// (their triangulation is then unique, so a later build that certifies it gets the same one).
+struct LevelStructure {
+  std::vector<int> candidates;
+  std::vector<int> faces;
+};
+
 struct LevelInput {
   const Locations& locations;
   const Candidates& candidates;
   const Points& region;   // ccw, validated
   bool final_level;       // polygons and touching pairs are wanted
   bool parallel = false;  // may use oneTBB (in the caller's arena); the result is the same
+  // Warm start: faces of an earlier triangulation of the same candidates, tried instead of
+  // building one; the level is nullopt (to be built afresh) when they do not certify.
+  const std::vector<int>* hint_faces = nullptr;
+  bool record = false;  // fill LevelCells::faces (when the level is recordable)
 };
 
 struct LevelCells {
@@ -45,6 +58,8 @@ struct LevelCells {
   // degenerate vertex, so it is its true order-j cell and its triangulation neighbours are its
   // true neighbour cells (empty_circle_neighbors). 0 when unknown.
   std::vector<char> interior;
+  // LevelInput::record: the finite faces as in LevelStructure; empty when not recordable.
+  std::vector<int> faces;
 };
 
 // Fast path: double-precision regular triangulation whose every decision is certified with

@@ -48,14 +48,20 @@ OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order, cons
   const bool parallel = options.threads != 1;
   if (options.threads > 1) {
     tbb::task_arena arena(options.threads);
-    arena.execute([&] { build(parallel); });
+    arena.execute([&] { build(parallel, options); });
   } else {
-    build(parallel);
+    build(parallel, options);
   }
 }
 
-void OrderKDiagram::build(bool parallel) {
-  detail::KSetResult raw = detail::build_order_k(sites_, region_.vertices(), order_, false, parallel);
+void OrderKDiagram::build(bool parallel, const OrderKOptions& options) {
+  const detail::BuildStructure* warm =
+      options.warm_start != nullptr ? options.warm_start->structure_.get() : nullptr;
+  std::shared_ptr<detail::BuildStructure> kept;
+  if (options.keep_structure) kept = std::make_shared<detail::BuildStructure>();
+  detail::KSetResult raw =
+      detail::build_order_k(sites_, region_.vertices(), order_, false, parallel, warm, kept.get());
+  structure_ = std::move(kept);
   using detail::for_chunks;
   const int num_cells = static_cast<int>(raw.cells.size());
 

@@ -37,9 +37,19 @@
 /// Ties (coincident sites) follow docs/mathematics.md: the lower index is closer, so a cell's T contains the
 /// lowest-indexed copies of a coincident group. Sites on Q's boundary or outside Q are legal.
 ///
+/// Warm start (OrderKOptions::warm_start): a diagram built before, e.g. at the previous step of a
+/// simulation, whose triangulations were kept (OrderKOptions::keep_structure). A level whose
+/// candidate k-sets are the same as there first tries the earlier triangulation instead of
+/// building one, and takes it only if the same certificates as a fresh build's prove it is this
+/// input's (unique) triangulation: every face counter-clockwise, the hull convex and turning once,
+/// every edge strictly locally regular; otherwise the level is built afresh. Everything computed
+/// from a triangulation depends only on the triangulation itself, so the diagram is bitwise the
+/// same with or without a warm start.
+///
 /// Deterministic: the same input gives the same bits. Thread-safety: a constructed diagram is
 /// immutable, and its const member functions may be called concurrently; concurrent
 /// constructions are independent.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -47,6 +57,12 @@
 #include "hovcov/geometry/vec2.hpp"
 
 namespace hovcov {
+
+namespace detail {
+struct BuildStructure;  // the kept triangulations (src/voronoi/k_set_construction.hpp)
+}
+
+class OrderKDiagram;
 
 /// One order-k cell V(T) ∩ Q of positive area (coordinates in Q's length unit).
 struct OrderKCell {
@@ -69,6 +85,13 @@ struct OrderKOptions {
   /// n >= 1 runs in a tbb::task_arena of n threads (1 = the calling thread only). The diagram is
   /// bitwise identical for every value.
   int threads = 0;
+  /// A diagram to warm-start from (see the file comment), or nullptr. Any diagram will do (it
+  /// helps when the sites moved little); it must outlive the construction only. The result does
+  /// not depend on it.
+  const OrderKDiagram* warm_start = nullptr;
+  /// Keep this diagram's triangulations, for use as a later warm start (a few ints per
+  /// candidate k-set of every level).
+  bool keep_structure = false;
 };
 
 /// Result of `OrderKDiagram::check()`: empty `problems` means valid.
@@ -130,9 +153,11 @@ class OrderKDiagram {
   ValidityReport check() const;
   /// @return check().ok().
   bool is_valid() const { return check().ok(); }
+  /// @return true when the triangulations were kept (OrderKOptions::keep_structure).
+  bool has_structure() const { return structure_ != nullptr; }
 
  private:
-  void build(bool parallel);
+  void build(bool parallel, const OrderKOptions& options);
 
   Points sites_;
   ConvexPolygon region_;
@@ -141,6 +166,7 @@ class OrderKDiagram {
   std::vector<std::vector<int>> adjacency_;
   std::vector<std::vector<int>> cells_of_;
   std::vector<std::vector<int>> neighbors_;
+  std::shared_ptr<const detail::BuildStructure> structure_;  // OrderKOptions::keep_structure
 };
 
 }  // namespace hovcov

@@ -3,6 +3,9 @@
 // On a shared machine instruction counts are the figure that does not move with the load.
 //   MODE dt     CGAL's plain Delaunay triangulation of the n sites (the peer of BM_OrderK)
 //        ok     OrderKDiagram(sites, unit square, k, {threads})
+//        warm   OrderKDiagram warm-started from a diagram of the same sites built before the
+//               repetitions (every level certifies the kept triangulation: the best case of a
+//               simulation step), keeping its own structure as a simulation does
 //        brute  all k-subsets in one regular triangulation (BM_BruteForceOrderK)
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -10,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 
 #include "../bench_sites.hpp"
 #include "../brute_force_build.hpp"
@@ -17,7 +21,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 5) {
-    std::fprintf(stderr, "usage: hovcov-icount dt|ok|brute N K REPS [THREADS]\n");
+    std::fprintf(stderr, "usage: hovcov-icount dt|ok|warm|brute N K REPS [THREADS]\n");
     return 2;
   }
   const char* mode = argv[1];
@@ -29,6 +33,11 @@ int main(int argc, char** argv) {
   for (const auto& p : sites) points.emplace_back(p.x(), p.y());
   const auto brute = std::strcmp(mode, "brute") == 0 ? hovcov::bench::all_k_subsets(sites, k)
                                                      : hovcov::bench::BruteForceInput{};
+  hovcov::OrderKOptions keep;
+  keep.threads = threads;
+  keep.keep_structure = true;
+  const auto start = std::strcmp(mode, "warm") == 0 ? std::optional<hovcov::OrderKDiagram>(std::in_place, sites, square, k, keep)
+                                                   : std::nullopt;
   std::size_t out = 0;
   for (int r = 0; r < reps; ++r) {
     if (std::strcmp(mode, "dt") == 0) {
@@ -36,6 +45,10 @@ int main(int argc, char** argv) {
       out = dt.number_of_faces();
     } else if (std::strcmp(mode, "ok") == 0) {
       out = hovcov::OrderKDiagram(sites, square, k, {threads}).cells().size();
+    } else if (std::strcmp(mode, "warm") == 0) {
+      hovcov::OrderKOptions o = keep;
+      o.warm_start = &*start;
+      out = hovcov::OrderKDiagram(sites, square, k, o).cells().size();
     } else if (std::strcmp(mode, "brute") == 0) {
       out = hovcov::bench::brute_force_cells(brute, square);
     } else {
