@@ -80,6 +80,27 @@ void validate(const Problem& problem, const Points& initial, const IntegratorOpt
   if (o.threads < 0) throw InvalidInput("simulate: threads must be >= 0");
 }
 
+// evaluate_dynamics with the diagram warm-started from `previous` (may be null) and, when
+// `keep`, keeping its triangulations for the next one (OrderKOptions).
+Dynamics evaluate_dynamics_from(const Problem& problem, const Points& positions,
+                                const coverage::EvaluateOptions& options, const OrderKDiagram* previous,
+                                bool keep) {
+  if (options.threads < 0) throw InvalidInput("evaluate_dynamics: threads must be >= 0");
+  std::optional<Dynamics> d;
+  // One arena for the build, the evaluation and the controller (the build runs in the arena it
+  // is called from, so `threads` must hold for it too).
+  with_threads(options.threads, [&] {
+    OrderKOptions build;
+    build.warm_start = previous;
+    build.keep_structure = keep;
+    OrderKDiagram diagram(positions, problem.region, problem.order, build);
+    coverage::Evaluation e = coverage::evaluate(diagram, *problem.density, *problem.cost, options);
+    Points v = velocities(problem.controller, positions, e);
+    d.emplace(Dynamics{std::move(diagram), std::move(e), std::move(v)});
+  });
+  return std::move(*d);
+}
+
 // Everything the right-hand side learnt at one state.
 struct Record {
   State x;
@@ -143,7 +164,10 @@ class ClosedLoop {
     r.positions = to_points(x);
     const int n = static_cast<int>(r.positions.size());
     if (options_.mode == Mode::centralised) {
-      Dynamics d = evaluate_dynamics(problem_, r.positions, eval_options_);
+      // Warm start from the latest diagram: consecutive states differ little, so its
+      // triangulations mostly certify for this one; the diagram is the same bits either way.
+      const OrderKDiagram* previous = last_ && last_->dynamics ? &last_->dynamics->diagram : nullptr;
+      Dynamics d = evaluate_dynamics_from(problem_, r.positions, eval_options_, previous, true);
       r.H = d.evaluation.H;
       double g2 = 0.0;
       for (const auto& g : d.evaluation.gradient) g2 += g.squaredNorm();
@@ -281,17 +305,7 @@ SimulationResult run(const Problem& problem, const Points& initial, const Integr
 
 Dynamics evaluate_dynamics(const Problem& problem, const Points& positions,
                            const coverage::EvaluateOptions& options) {
-  if (options.threads < 0) throw InvalidInput("evaluate_dynamics: threads must be >= 0");
-  std::optional<Dynamics> d;
-  // One arena for the build, the evaluation and the controller (the build runs in the arena it
-  // is called from, so `threads` must hold for it too).
-  with_threads(options.threads, [&] {
-    OrderKDiagram diagram(positions, problem.region, problem.order);
-    coverage::Evaluation e = coverage::evaluate(diagram, *problem.density, *problem.cost, options);
-    Points v = velocities(problem.controller, positions, e);
-    d.emplace(Dynamics{std::move(diagram), std::move(e), std::move(v)});
-  });
-  return std::move(*d);
+  return evaluate_dynamics_from(problem, positions, options, nullptr, false);
 }
 
 SimulationResult simulate(const Problem& problem, const Points& initial,
