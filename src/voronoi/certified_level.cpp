@@ -375,23 +375,27 @@ bool triangulation_from_faces(Tr& tr, const std::vector<Point>& points, const st
     if (v < 0 || v >= m) return false;
   // The finite faces' directed edges (face f's edge i runs from corner i+1 to corner i+2),
   // bucketed by their first vertex: a twin is found among its second vertex's few edges.
-  std::vector<int> start(m + 1, 0), edge(3 * static_cast<std::size_t>(nf));
-  auto corner = [&](int f, int i) { return faces[3 * f + i % 3]; };
-  for (int f = 0; f < nf; ++f)
-    for (int i = 0; i < 3; ++i) ++start[corner(f, i + 1) + 1];
+  constexpr int next[5] = {0, 1, 2, 0, 1};
+  auto corner = [&](int f, int i) { return faces[3 * f + next[i]]; };
+  struct Out {
+    int to, face_edge;  // 3 f + i
+  };
+  std::vector<int> start(m + 1, 0);
+  std::vector<Out> edge(3 * static_cast<std::size_t>(nf));
+  for (int v : faces) ++start[v + 1];  // every corner starts one edge of its face
   std::partial_sum(start.begin(), start.end(), start.begin());
   {
     std::vector<int> fill(start.begin(), start.end() - 1);
     for (int f = 0; f < nf; ++f)
-      for (int i = 0; i < 3; ++i) edge[fill[corner(f, i + 1)]++] = 3 * f + i;
+      for (int i = 0; i < 3; ++i) edge[fill[corner(f, i + 1)]++] = {corner(f, i + 2), 3 * f + i};
   }
   auto twin = [&](int f, int i) {  // the finite face-edge from corner i+2 to corner i+1, or -1
     const int a = corner(f, i + 2), b = corner(f, i + 1);
     int found = -1;
     for (int e = start[a]; e < start[a + 1]; ++e)
-      if (corner(edge[e] / 3, edge[e] % 3 + 2) == b) {
+      if (edge[e].to == b) {
         if (found >= 0) return -2;  // an edge twice the same way: no surface
-        found = edge[e];
+        found = edge[e].face_edge;
       }
     return found;
   };
