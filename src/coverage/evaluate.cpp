@@ -9,6 +9,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
 #include "cell_pieces.hpp"
@@ -202,11 +203,12 @@ long start_triangles(const Context& ctx, const OrderKCell& cell, const CellFrame
   return count;
 }
 
-// Work of an adaptive cell between the two passes.
+// Work of an adaptive cell between the two passes (its pilot sums are in a flat array beside,
+// so that the serial pass over them reads contiguous memory). Pass 2 releases it: freeing
+// 10^4-10^5 cells' vectors after the passes was a serial tail.
 struct CellWork {
   std::vector<Element> tris;
   std::vector<double> high;   // #tris * m: the high rule on each start element
-  std::vector<double> pilot;  // m: their sum
   long pieces = 0;
 };
 
@@ -256,19 +258,22 @@ void make_frame(const Context& ctx, const OrderKCell& cell, CellBuffers& b) {
   b.scratch.lo.resize(static_cast<std::size_t>(ctx.m));
 }
 
-// Pass 1: triangles and the high rule on each.
-void prepare_cell(const Context& ctx, const OrderKCell& cell, CellWork& work) {
+// Pass 1: triangles and the high rule on each; pilot[0..m) = their sum.
+void prepare_cell(const Context& ctx, const OrderKCell& cell, CellWork& work, double* pilot) {
   const BorrowedBuffers borrowed;
   CellBuffers& b = *borrowed;
   make_frame(ctx, cell, b);
-  work.pilot.assign(static_cast<std::size_t>(ctx.m), 0.0);
+  std::fill(pilot, pilot + ctx.m, 0.0);
   if (cell.polygon.size() < 3) return;  // one-point cell, see integrate_cell
-  work.pieces = start_triangles(ctx, cell, b.frame, work.tris);
+  // Fanned into the thread's buffer, then copied once at its final size (no growth per cell).
+  b.tris.clear();
+  work.pieces = start_triangles(ctx, cell, b.frame, b.tris);
+  work.tris.assign(b.tris.begin(), b.tris.end());
   work.high.resize(work.tris.size() * static_cast<std::size_t>(ctx.m));
   for (std::size_t i = 0; i < work.tris.size(); ++i) {
     double* v = &work.high[i * static_cast<std::size_t>(ctx.m)];
     integrate_element(ctx, b.frame, *ctx.high, work.tris[i], v, b.scratch);
-    for (int j = 0; j < ctx.m; ++j) work.pilot[static_cast<std::size_t>(j)] += v[j];
+    for (int j = 0; j < ctx.m; ++j) pilot[j] += v[j];
   }
 }
 
@@ -287,10 +292,10 @@ double bbox_diameter(const Points& p) {
   return (hi - lo).norm();
 }
 
-// Pass 2: global adaptive refinement of one cell (see the header for the scales). Reads `work`
-// (pass 1's triangles and high values) without changing it.
+// Pass 2: global adaptive refinement of one cell (see the header for the scales), from `work`
+// (pass 1's triangles and high values, released here) and its pilot sums P[0..m).
 // gradient[t] and gradient_error[t] (per coordinate), t in T, are the cell's parts of dH/dp_t.
-void integrate_cell(const Context& ctx, const OrderKCell& cell, const CellWork& work,
+void integrate_cell(const Context& ctx, const OrderKCell& cell, CellWork& work, const double* P,
                     const Magnitudes& mag, CellResult& res, Vec2* gradient, Vec2* gradient_error) {
   const BorrowedBuffers borrowed;
   CellBuffers& b = *borrowed;
@@ -312,7 +317,6 @@ void integrate_cell(const Context& ctx, const OrderKCell& cell, const CellWork& 
   } else {
     const double share = cell.area / ctx.diagram.region().area();
     const double L = std::max(bbox_diameter(cell.polygon), kTiny);
-    const std::vector<double>& P = work.pilot;
     std::vector<double>& scale = b.scale;
     scale.assign(M, 0.0);
     scale[0] = std::max({std::abs(P[0]), mag.H * share, kTiny});
@@ -329,6 +333,8 @@ void integrate_cell(const Context& ctx, const OrderKCell& cell, const CellWork& 
     std::vector<double>& high = b.high;
     tris.assign(work.tris.begin(), work.tris.end());
     high.assign(work.high.begin(), work.high.end());
+    res.pieces = work.pieces;
+    work = CellWork{};  // the last reader: freed here, in parallel
     std::vector<double>& errs = b.errs;
     std::vector<double>& keys = b.keys;
     std::vector<char>& alive = b.alive;
@@ -404,7 +410,6 @@ void integrate_cell(const Context& ctx, const OrderKCell& cell, const CellWork& 
     }
     res.converged = !(exact_total() > target);
     res.elements = live;
-    res.pieces = work.pieces;
     for (std::size_t i = 0; i < tris.size(); ++i) {
       if (!alive[i]) continue;
       for (std::size_t j = 0; j < M; ++j) {
@@ -470,19 +475,23 @@ void closed_form_cell(const Context& ctx, const OrderKCell& cell, CellResult& re
   res.first = mom.first + mom.area * o;
 }
 
-// Runs body(i) for i in [0, n) in the current task arena, in parallel when it pays; each i
-// writes only its own slots, so the result does not depend on the split.
+// Runs body(i) for i in [0, n) in the current task arena: in parallel, runs of at most
+// config::coverage_adaptive_cells_per_task members, each a task of its own (simple_partitioner),
+// taken by whichever thread is free, so that cells of very different cost leave no thread
+// waiting behind another's long block; or in order on this thread. Each i writes only its own
+// slots, so the result does not depend on the split.
 template <class Body>
-void for_each_slot(std::size_t n, bool parallel, std::size_t serial_below, std::size_t grain,
-                   const Body& body) {
-  if (!parallel || n < serial_below) {
+void for_each_run(std::size_t n, bool parallel, const Body& body) {
+  if (!parallel || n < 2) {
     for (std::size_t i = 0; i < n; ++i) body(i);
     return;
   }
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
-                    });
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, n, config::coverage_adaptive_cells_per_task),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
+      },
+      tbb::simple_partitioner());
 }
 
 // The sums over cells and the maxima over agents are taken in fixed chunks of
@@ -645,20 +654,27 @@ Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const 
         cell_totals[j] = totals;
       });
     } else {
-      // Adaptive cells vary a lot in cost: one cell per task, then the chunked sums.
+      // Adaptive cells vary ~100x in cost: small runs of cells handed out on demand, then the
+      // chunked sums.
+      const auto M = static_cast<std::size_t>(ctx.m);
       std::vector<CellWork> work(nc);
+      std::vector<double> pilots(nc * M);
       std::vector<CellResult> slots(nc);
-      for_each_slot(nc, parallel, 2, 1, [&](std::size_t c) { prepare_cell(ctx, cells[c], work[c]); });
-      Magnitudes mag;  // serial, in cell order
-      for (const CellWork& w : work) {
-        mag.H += std::abs(w.pilot[0]);
-        mag.mass += std::abs(w.pilot[1]);
+      for_each_run(nc, parallel, [&](std::size_t c) {
+        prepare_cell(ctx, cells[c], work[c], &pilots[c * M]);
+      });
+      Magnitudes mag;  // serial, in cell order (~10^-3 of the passes)
+      for (std::size_t c = 0; c < nc; ++c) {
+        const double* P = &pilots[c * M];
+        mag.H += std::abs(P[0]);
+        mag.mass += std::abs(P[1]);
         double g = 0;
-        for (std::size_t j = 4; j < w.pilot.size(); ++j) g = std::max(g, std::abs(w.pilot[j]));
+        for (std::size_t j = 4; j < M; ++j) g = std::max(g, std::abs(P[j]));
         mag.gradient += g;
       }
-      for_each_slot(nc, parallel, 2, 1, [&](std::size_t c) {
-        integrate_cell(ctx, cells[c], work[c], mag, slots[c], &grad[c * K], &grad_err[c * K]);
+      for_each_run(nc, parallel, [&](std::size_t c) {
+        integrate_cell(ctx, cells[c], work[c], &pilots[c * M], mag, slots[c], &grad[c * K],
+                       &grad_err[c * K]);
       });
       for_each_chunk(nc, parallel_over(nc), [&](std::size_t begin, std::size_t end, std::size_t j) {
         CellTotals totals;

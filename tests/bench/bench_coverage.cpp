@@ -7,7 +7,9 @@
 // CPU time of building the same diagram (measured beside the benchmark loop, median of 5),
 // `elements`, `cells`.
 // BM_EvaluateThreads/n/k/cost/density/threads: the same with a fixed thread count (task_arena),
-// in real (wall) time; its x_build compares wall time with the build's CPU time.
+// in real (wall) time; its x_build compares wall time with the build's CPU time. Every cost and
+// density at n = 10^4, the 1- and 2-thread runs of a configuration one after the other, so that
+// their ratio (the speedup) is taken from back-to-back runs on a machine whose load drifts.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -100,6 +102,13 @@ void BM_EvaluateThreads(benchmark::State& state) {
   run_evaluate(state, static_cast<int>(state.range(4)));
 }
 
+// Every cost and density at n = 10^4, order 2; threads 1 and 2 adjacent.
+void thread_configurations(benchmark::internal::Benchmark* b) {
+  for (int density : {0, 1, 2})
+    for (int cost : {0, 1, 2, 3, 4})
+      for (int threads : {1, 2}) b->Args({10000, 2, cost, density, threads});
+}
+
 }  // namespace
 
 // BM_OrderK/50/2, /1000/2, /10000/2 of the same sites are registered in bench_order_k.cpp.
@@ -108,6 +117,6 @@ BENCHMARK(BM_Evaluate)
     ->ArgsProduct({{1000}, {1, 2, 3}, {0, 3}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EvaluateThreads)
-    ->ArgsProduct({{10000}, {2}, {0, 1, 3}, {0, 1}, {1, 2}})
+    ->Apply(thread_configurations)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -23,6 +23,11 @@ inline constexpr int coverage_default_high_degree = 21;  ///< 11 x 11 nodes
 /// (the results are the same either way).
 inline constexpr std::size_t coverage_parallel_min_closed_form_cells = 512;
 
+/// Adaptive cells are handed to the threads in runs of at most this many consecutive cells, one
+/// task each, on demand: a cell costs ~10 us to ~10 ms, so runs of ~0.3 ms keep both the task
+/// overhead (~1 us) and the wait for the last run small. Results do not depend on it.
+inline constexpr std::size_t coverage_adaptive_cells_per_task = 8;
+
 /// Sums over cells (H, its error, the statistics) and maxima over agents are taken in fixed
 /// chunks of this many consecutive members, the chunks then in order: a split that does not
 /// depend on the thread count (bitwise identical results) yet leaves no serial pass over all
