@@ -580,6 +580,7 @@ std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>
   out.interior.assign(m, 0);
   out.empty_circle_neighbors.assign(m, {});
   for_chunks(in.parallel, m, 1024, [&](int begin, int end) {
+    std::vector<int> nb;  // collected here, then copied once (one allocation per list)
     for (int c = begin; c < end; ++c) {
       const auto v = vertex_of[c];
       bool interior = true;
@@ -587,12 +588,13 @@ std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>
       do interior = fc->info() >= 0 && inside[fc->info()];
       while (interior && ++fc != done);
       out.interior[c] = interior;
-      auto& nb = out.empty_circle_neighbors[c];
+      nb.clear();
       auto vc = dt.incident_vertices(v), vdone = vc;
       do
         if (!dt.is_infinite(vc)) nb.push_back(vc->info());
       while (++vc != vdone);
       std::sort(nb.begin(), nb.end());
+      out.empty_circle_neighbors[c].assign(nb.begin(), nb.end());
     }
   });
   return out;

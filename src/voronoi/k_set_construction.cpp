@@ -209,9 +209,10 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
     if (record != nullptr) record->levels.push_back({cand.flat, std::move(level.faces)});
     stats.candidates.push_back(cand.size());
     stats.cells.push_back(static_cast<int>(std::count(level.has_cell.begin(), level.has_cell.end(), 1)));
-    if (j == 1) delaunay = level.empty_circle_neighbors;
     if (j < k) {
-      cand = next_candidates(cand, level, loc, delaunay);
+      // Level 1's neighbour lists are the Delaunay neighbours (kept for the later levels).
+      cand = next_candidates(cand, level, loc, j == 1 ? level.empty_circle_neighbors : delaunay);
+      if (j == 1) delaunay = std::move(level.empty_circle_neighbors);
       continue;
     }
     std::vector<int> with_cell;  // candidates with a cell
