@@ -13,6 +13,12 @@
 // by its axes), and exactly (Epeck) where a sign is uncertain. Any uncertain certificate makes
 // the level fall back to the exact path. Level 1 between levels is CGAL's plain Delaunay
 // triangulation instead (first_level: exact predicates on the sites themselves).
+// Warm start (LevelInput::hint_faces): the triangulation is made from an earlier build's faces
+// (triangulation_from_faces, no insertion) and must pass the same certificates, strictly (no
+// degenerate edge), with the hull also turning exactly once: then it is the unique regular
+// (Delaunay) triangulation, the one a fresh build finds. Everything computed from it starts
+// from canonical faces and rings (canonical_face, ring_start, sorted neighbours), so both give
+// the same bits.
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Interval_nt.h>

@@ -32,6 +32,25 @@ void BM_OrderK(benchmark::State& state) {
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// BM_OrderKWarm/n/k: the build warm-started from a kept diagram of the same sites (every level
+// certifies the kept triangulation: a simulation step's best case), keeping its own.
+void BM_OrderKWarm(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), k = static_cast<int>(state.range(1));
+  const auto sites = uniform_sites(n);
+  hovcov::OrderKOptions keep;
+  keep.keep_structure = true;
+  const hovcov::OrderKDiagram start(sites, unit_square(), k, keep);
+  hovcov::OrderKOptions o = keep;
+  o.warm_start = &start;
+  std::size_t cells = 0;
+  for (auto _ : state) {
+    hovcov::OrderKDiagram d(sites, unit_square(), k, o);
+    cells = d.cells().size();
+    benchmark::DoNotOptimize(cells);
+  }
+  state.counters["cells"] = static_cast<double>(cells);
+}
+
 // BM_OrderKThreads/n/k/threads: the same build with OrderKOptions{threads} (BM_OrderK takes
 // oneTBB's default); wall time, since the work is spread over threads.
 void BM_OrderKThreads(benchmark::State& state) {
@@ -83,6 +102,7 @@ BENCHMARK(BM_BruteForceOrderK)->Args({20, 2})->Args({20, 3})->Args({60, 3})->Uni
 BENCHMARK(BM_OrderK)->Args({20, 2})->Args({20, 3})->Args({60, 3})->Unit(benchmark::kMillisecond);
 // The build that BM_Evaluate (bench_coverage.cpp) is compared with.
 BENCHMARK(BM_OrderK)->Args({50, 2})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OrderKWarm)->Args({50, 2})->Args({10000, 2})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OrderKThreads)
     ->Args({50, 2, 1})
     ->Args({10000, 2, 1})
