@@ -48,7 +48,7 @@ if(hovcov_render_sources AND TARGET hovcov_io)
   set_target_properties(hovcov_render PROPERTIES OUTPUT_NAME hovcov_render EXPORT_NAME render
     DEFINE_SYMBOL "" VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
   target_link_libraries(hovcov_render PUBLIC hovcov_core
-    PRIVATE hovcov_io PkgConfig::OSMESA PNG::PNG Freetype::Freetype hovcov_warnings)
+    PRIVATE hovcov_io PkgConfig::OSMESA PNG::PNG Freetype::Freetype TBB::tbb hovcov_warnings)
   # The label font (fonts-dejavu-core), located now; FigureStyle::font_path overrides it.
   find_file(HOVCOV_RENDER_FONT DejaVuSans.ttf
     PATHS /usr/share/fonts/truetype/dejavu /usr/share/fonts/dejavu /usr/share/fonts/TTF

@@ -387,7 +387,7 @@ Image render_partition(const OrderKDiagram& diagram, const FigureStyle& style,
   if (picture.trail) check_trajectories(*picture.trail, "partition trail");
   const double s = length_scale(style);
   Scene scene;
-  scene.reserve(16 * diagram.cells().size() + 24 * diagram.sites().size() + 64);
+  scene.reserve(16 * diagram.cells().size() + 64, diagram.sites().size());
   if (picture.density) shade_density(scene, *picture.density, diagram.region(), frame, style.background);
   const std::uint8_t alpha = picture.density
       ? static_cast<std::uint8_t>(std::lround(255 * std::clamp(style.density_cell_opacity, 0.0, 1.0)))

@@ -2,22 +2,29 @@
 //
 // Driver and determinism. Debian's libOSMesa is Mesa's gallium front end with a choice of
 // software drivers: llvmpipe (JIT-compiled, fast) and softpipe (interpreted, ~15x slower here).
-// They rasterise edges slightly differently, so the driver is pinned: GALLIUM_DRIVER=llvmpipe.
-// llvmpipe bins primitives into 64x64 tiles and gives each tile to one thread in primitive
-// order, so its pixels should not depend on the thread count; to rule even that out the
-// context is created with LP_NUM_THREADS=0 (rasterise on the calling thread). Both variables are
-// set (overriding the environment) just before the first context is created, which is when
-// Mesa reads them, once per process. The price is speed on many cores; the figures keep the
-// triangle count low, since llvmpipe's cost here is mostly per triangle.
+// They rasterise edges slightly differently, so the driver is pinned: GALLIUM_DRIVER=llvmpipe
+// (set, overriding the environment, just before the first context is created, which is when
+// Mesa reads it, once per process). llvmpipe bins primitives into 64x64 tiles and gives each
+// tile to one thread, which draws the tile's primitives in order, so its pixels do not depend on
+// the number of rasterising threads: tests/unit/render/threads_test.cpp renders a 10^4-cell
+// partition, a shaded one, trajectories and a cost plot in processes with LP_NUM_THREADS = 0, 1
+// and 2 and finds the same bytes. LP_NUM_THREADS is therefore left to the environment (a user's
+// value wins); unset, llvmpipe starts one rasteriser per core. On two cores that halves the
+// rasterisation, about two thirds of a 10^4-cell picture's instructions (callgrind: the calling
+// thread's share of render + encode falls from 387M to 178M instructions, the two rasterisers
+// take 103M each).
+//
+// After OpenGL the rounds (discs, rings) are painted into the canvas and the canvas box-filtered
+// down, in parallel over blocks of rows (oneTBB), which gives the same bytes for any thread count.
 //
 // Antialiasing: OSMesa has no multisampled default framebuffer, and GL_LINE_SMOOTH coverage
 // differs between drivers; instead the scene is drawn at `supersample` times the size and
 // averaged down here with integer arithmetic (round half up), which is exact and portable.
 #include "gl_canvas.hpp"
 
-#define GL_GLEXT_PROTOTYPES  // OpenGL 2.0 shader functions, which libOSMesa exports
 #include <GL/osmesa.h>
-#include <GL/glext.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -29,22 +36,19 @@
 
 namespace hovcov::render::detail {
 
-void Scene::vertex(const Vec2& p, Rgba8 c, bool round, float u, float v, float inner2) {
-  if (runs_.empty() || runs_.back().round != round) runs_.push_back({round, vertex_count(), 0});
-  ++runs_.back().count;
+void Scene::vertex(const Vec2& p, Rgba8 c) {
   xy_.push_back(static_cast<float>(p.x()));
   xy_.push_back(static_cast<float>(p.y()));
   rgba_.insert(rgba_.end(), {c.r, c.g, c.b, c.a});
-  round_.insert(round_.end(), {u, v, inner2});
   translucent_ = translucent_ || c.a != 255;
 }
 
 void Scene::triangle(const Vec2& a, const Vec2& b, const Vec2& c, Rgba8 ca, Rgba8 cb, Rgba8 cc) {
   auto same = [](Rgba8 x, Rgba8 y) { return x.r == y.r && x.g == y.g && x.b == y.b && x.a == y.a; };
   shaded_ = shaded_ || !same(ca, cb) || !same(ca, cc);
-  vertex(a, ca, false);
-  vertex(b, cb, false);
-  vertex(c, cc, false);
+  vertex(a, ca);
+  vertex(b, cb);
+  vertex(c, cc);
 }
 
 void Scene::convex_fill(const Points& polygon, Rgba8 colour) {
@@ -77,32 +81,87 @@ void Scene::polyline(const Points& points, double width, Rgba8 colour, bool clos
   if (closed && points.size() > 2) segment(points.back(), points.front(), width, colour);
 }
 
-void Scene::round_shape(const Vec2& centre, double outer, double inner, Rgba8 colour) {
-  if (!(outer > 0.0)) return;
-  const double ratio = std::max(0.0, inner) / outer;
-  const auto inner2 = static_cast<float>(ratio * ratio);
-  // The square circumscribing the outer circle, corners at u, v = +-1.
-  auto corner = [&](double u, double v) {
-    vertex(centre + outer * Vec2(u, v), colour, true, static_cast<float>(u), static_cast<float>(v), inner2);
-  };
-  corner(-1, -1), corner(1, -1), corner(1, 1);
-  corner(-1, -1), corner(1, 1), corner(-1, 1);
+void Scene::disc(const Vec2& centre, double radius, Rgba8 colour) {
+  if (radius > 0.0) rounds_.push_back({centre, radius, 0.0, colour});
 }
 
-void Scene::disc(const Vec2& centre, double radius, Rgba8 colour) { round_shape(centre, radius, 0.0, colour); }
-
 void Scene::ring(const Vec2& centre, double radius, double width, Rgba8 colour) {
-  round_shape(centre, radius + width / 2, radius - width / 2, colour);
+  const double outer = radius + width / 2;
+  if (outer > 0.0) rounds_.push_back({centre, outer, std::max(0.0, radius - width / 2), colour});
+}
+
+void paint_round(const Scene::Round& round, int scale, std::uint8_t* canvas, int cw, int ch, int row0, int row1) {
+  static_assert(sizeof(Rgba8) == 4, "a canvas pixel is copied as one Rgba8");
+  // Canvas coordinates: pixel (i, j) has its centre at (i + 0.5, j + 0.5).
+  const double cx = round.centre.x() * scale, cy = round.centre.y() * scale;
+  const double R2 = round.outer * scale * round.outer * scale;
+  const double r2 = round.inner * scale * round.inner * scale;
+  if (!std::isfinite(cx) || !std::isfinite(cy) || !std::isfinite(R2) || !(round.outer > 0.0)) return;
+  const double R = std::sqrt(R2);
+  const Rgba8 c = round.colour;
+  const std::uint32_t a = c.a, na = 255u - a;
+  auto blend = [&](std::uint8_t* p, int from, int to) {  // pixels [from, to) of a row
+    if (from >= to) return;
+    if (a == 255) {
+      for (int i = from; i < to; ++i) std::memcpy(p + 4 * static_cast<std::size_t>(i), &c, 4);
+      return;
+    }
+    for (int i = from; i < to; ++i) {
+      std::uint8_t* q = p + 4 * static_cast<std::size_t>(i);
+      q[0] = static_cast<std::uint8_t>((c.r * a + q[0] * na + 127) / 255);
+      q[1] = static_cast<std::uint8_t>((c.g * a + q[1] * na + 127) / 255);
+      q[2] = static_cast<std::uint8_t>((c.b * a + q[2] * na + 127) / 255);
+    }
+  };
+  // The columns of row offset dy whose centres satisfy dx^2 + dy^2 <= rr (strictly < if
+  // `strict`), as [lo, hi) within [-1, cw + 1). The square root gives the ends to within
+  // rounding; they are then moved by the exact test itself, so that the span is exactly the
+  // pixels on the canvas that pass it.
+  auto span = [cx, cw](double dy, double rr, bool strict, int& lo, int& hi) {
+    auto in = [&](int i) {
+      const double dx = i + 0.5 - cx, d2 = dx * dx + dy * dy;
+      return strict ? d2 < rr : d2 <= rr;
+    };
+    const double h = std::sqrt(std::max(0.0, rr - dy * dy)), edge = cw;
+    lo = static_cast<int>(std::clamp(std::ceil(cx - h - 0.5), -1.0, edge));
+    hi = static_cast<int>(std::clamp(std::floor(cx + h - 0.5), -1.0, edge));
+    while (lo > -1 && in(lo - 1)) --lo;
+    while (lo <= hi && !in(lo)) ++lo;
+    while (hi < cw && in(hi + 1)) ++hi;
+    while (hi >= lo && !in(hi)) --hi;
+    ++hi;
+  };
+  // Only rows and columns on the canvas (a huge round costs its visible part only, and no cast
+  // to int overflows).
+  if (cx + R < -1.0 || cx - R > cw + 1.0 || cy + R < -1.0 || cy - R > ch + 1.0) return;
+  row0 = std::max(row0, 0), row1 = std::min(row1, ch);
+  const int j0 = static_cast<int>(std::max<double>(row0, std::floor(cy - R - 0.5)));
+  const int j1 = static_cast<int>(std::min<double>(row1 - 1, std::ceil(cy + R - 0.5)));
+  for (int j = j0; j <= j1; ++j) {
+    const double dy = j + 0.5 - cy;
+    if (dy * dy > R2) continue;
+    int lo = 0, hi = 0;
+    span(dy, R2, false, lo, hi);
+    std::uint8_t* row = canvas + 4 * static_cast<std::size_t>(cw) * static_cast<std::size_t>(j);
+    lo = std::max(lo, 0), hi = std::min(hi, cw);
+    if (r2 > 0.0 && dy * dy < r2) {
+      int ilo = 0, ihi = 0;  // the hole: centres strictly inside the inner circle
+      span(dy, r2, true, ilo, ihi);
+      blend(row, lo, std::min(hi, std::max(lo, ilo)));
+      blend(row, std::max(lo, std::min(hi, ihi)), hi);
+    } else {
+      blend(row, lo, hi);
+    }
+  }
 }
 
 namespace {
 
-// The process-wide context, its round shader and the canvas. Never destroyed: tearing Mesa down
+// The process-wide context and the canvas. Never destroyed: tearing Mesa down
 // from a static destructor races with Mesa's own exit handlers, and the OS reclaims them.
 struct GlState {
   std::mutex mutex;
   OSMesaContext context = nullptr;
-  GLuint round_program = 0;
   std::vector<std::uint8_t> canvas;
 };
 
@@ -112,58 +171,14 @@ GlState& gl_state() {
 }
 
 OSMesaContext create_context() {
-  // Read by llvmpipe once, when the first context creates the screen (see the file comment).
+  // Read by Mesa once, when the first context creates the screen (see the file comment).
   ::setenv("GALLIUM_DRIVER", "llvmpipe", 1);
-  ::setenv("LP_NUM_THREADS", "0", 1);
   const int attributes[] = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
                             OSMESA_STENCIL_BITS, 0,           OSMESA_ACCUM_BITS, 0,
                             OSMESA_PROFILE,      OSMESA_COMPAT_PROFILE,          0};
   OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!context) throw std::runtime_error("hovcov::render: OSMesa cannot create an OpenGL context");
   return context;
-}
-
-// Rounds: the fixed-function transform and colour; the fragment is kept where the offset (u, v)
-// from the centre, in outer radii, lies in the annulus [sqrt(inner2), 1] (GLSL 1.10, which the
-// compatibility profile of every Mesa has).
-constexpr const char* round_vertex_shader = R"(#version 110
-void main() {
-  gl_Position = ftransform();
-  gl_FrontColor = gl_Color;
-  gl_TexCoord[0] = gl_MultiTexCoord0;
-})";
-constexpr const char* round_fragment_shader = R"(#version 110
-void main() {
-  vec3 t = gl_TexCoord[0].xyz;
-  float d2 = dot(t.xy, t.xy);
-  if (d2 > 1.0 || d2 < t.z) discard;
-  gl_FragColor = gl_Color;
-})";
-
-GLuint compile(GLenum type, const char* source) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[512] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("hovcov::render: the round shader does not compile: ") + log);
-  }
-  return shader;
-}
-
-// Needs the context current.
-GLuint create_round_program() {
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, compile(GL_VERTEX_SHADER, round_vertex_shader));
-  glAttachShader(program, compile(GL_FRAGMENT_SHADER, round_fragment_shader));
-  glLinkProgram(program);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) throw std::runtime_error("hovcov::render: the round shader does not link");
-  return program;
 }
 
 // The 2x2 box filter, the default supersampling's: two canvas rows (RGBA) to one image row (RGB),
@@ -183,6 +198,56 @@ void downsample_2x2(const std::uint8_t* r0, const std::uint8_t* r1, std::uint8_t
   }
 }
 
+// The work after OpenGL: the rounds painted into the canvas (RGBA, ss times the image's size),
+// then each image pixel the rounded mean of its ss x ss canvas pixels. Both are row by row, so
+// blocks of image rows are done in parallel, each painting every round's rows within the block
+// in scene order: the same bytes for any thread count. Isolated, so that a thread waiting here
+// (under the GL lock) never picks up an outer task that could want the lock too.
+void finish(const std::vector<Scene::Round>& rounds, std::uint8_t* canvas, int ss, Image& image) {
+  const int width = image.width(), height = image.height();
+  std::uint8_t* out = image.pixels().data();
+  const std::size_t canvas_row = 4 * static_cast<std::size_t>(width) * static_cast<std::size_t>(ss);
+  const std::size_t image_row = 3 * static_cast<std::size_t>(width);
+  auto rows = [&](int y0, int y1) {
+    for (const Scene::Round& round : rounds) paint_round(round, ss, canvas, width * ss, height * ss, y0 * ss, y1 * ss);
+    if (ss == 2) {
+      std::vector<std::uint16_t> sum;
+      for (int y = y0; y < y1; ++y) {
+        const std::uint8_t* r0 = canvas + static_cast<std::size_t>(2 * y) * canvas_row;
+        downsample_2x2(r0, r0 + canvas_row, out + image_row * static_cast<std::size_t>(y), width, sum);
+      }
+      return;
+    }
+    const std::uint32_t count = static_cast<std::uint32_t>(ss * ss);
+    std::vector<std::uint32_t> sums(image_row);
+    for (int y = y0; y < y1; ++y) {
+      std::fill(sums.begin(), sums.end(), 0u);
+      for (int sy = 0; sy < ss; ++sy) {
+        const std::uint8_t* row = canvas + (static_cast<std::size_t>(y) * ss + sy) * canvas_row;
+        for (int x = 0; x < width; ++x) {
+          const std::uint8_t* p = row + 4 * static_cast<std::size_t>(x) * ss;
+          std::uint32_t r = 0, g = 0, b = 0;
+          for (int sx = 0; sx < ss; ++sx, p += 4) {
+            r += p[0];
+            g += p[1];
+            b += p[2];
+          }
+          sums[3 * x] += r;
+          sums[3 * x + 1] += g;
+          sums[3 * x + 2] += b;
+        }
+      }
+      std::uint8_t* dst = out + image_row * static_cast<std::size_t>(y);
+      for (std::size_t i = 0; i < sums.size(); ++i) dst[i] = static_cast<std::uint8_t>((sums[i] + count / 2) / count);
+    }
+  };
+  constexpr int block = 64;  // image rows per task: 64 x 1024 pixels is ~1.6M instructions
+  tbb::this_task_arena::isolate([&] {
+    tbb::parallel_for(0, (height + block - 1) / block,
+                      [&](int b) { rows(b * block, std::min(height, (b + 1) * block)); });
+  });
+}
+
 }  // namespace
 
 Image rasterize(const Scene& scene, int width, int height, int supersample, Rgb clear) {
@@ -199,7 +264,6 @@ Image rasterize(const Scene& scene, int width, int height, int supersample, Rgb 
                              std::to_string(ch) + " canvas");
   }
   OSMesaPixelStore(OSMESA_Y_UP, 0);  // canvas row 0 is the top row
-  if (!gl.round_program) gl.round_program = create_round_program();
 
   glViewport(0, 0, cw, ch);
   glMatrixMode(GL_PROJECTION);
@@ -229,21 +293,14 @@ Image rasterize(const Scene& scene, int width, int height, int supersample, Rgb 
   if (scene.vertex_count() > 0) {
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
-    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
     glVertexPointer(2, GL_FLOAT, 0, scene.xy().data());
     glColorPointer(4, GL_UNSIGNED_BYTE, 0, scene.rgba().data());
-    glTexCoordPointer(3, GL_FLOAT, 0, scene.round().data());
-    for (const Scene::Run& run : scene.runs()) {
-      glUseProgram(run.round ? gl.round_program : 0);
-      // In batches of whole triangles, in order.
-      constexpr std::size_t batch = 3 * (1u << 18);
-      for (std::size_t done = 0; done < run.count; done += batch) {
-        glDrawArrays(GL_TRIANGLES, static_cast<GLint>(run.first + done),
-                     static_cast<GLsizei>(std::min(batch, run.count - done)));
-      }
+    // In batches of whole triangles, in order.
+    constexpr std::size_t batch = 3 * (1u << 18);
+    const std::size_t count = scene.vertex_count();
+    for (std::size_t done = 0; done < count; done += batch) {
+      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(done), static_cast<GLsizei>(std::min(batch, count - done)));
     }
-    glUseProgram(0);
-    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);
   }
@@ -253,44 +310,7 @@ Image rasterize(const Scene& scene, int width, int height, int supersample, Rgb 
   if (error != GL_NO_ERROR) {
     throw std::runtime_error("hovcov::render: OpenGL error " + std::to_string(error));
   }
-
-  // Box filter: each image pixel is the rounded mean of its ss x ss canvas pixels.
-  auto& out = image.pixels();
-  const std::size_t canvas_row = 4 * static_cast<std::size_t>(cw);
-  if (ss == 2) {
-    std::vector<std::uint16_t> sum;
-    for (int y = 0; y < height; ++y) {
-      const std::uint8_t* r0 = gl.canvas.data() + static_cast<std::size_t>(2 * y) * canvas_row;
-      downsample_2x2(r0, r0 + canvas_row,
-                     out.data() + 3 * static_cast<std::size_t>(y) * static_cast<std::size_t>(width), width,
-                     sum);
-    }
-    return image;
-  }
-  const std::uint32_t count = static_cast<std::uint32_t>(ss * ss);
-  std::vector<std::uint32_t> sums(3 * static_cast<std::size_t>(width));
-  for (int y = 0; y < height; ++y) {
-    std::fill(sums.begin(), sums.end(), 0u);
-    for (int sy = 0; sy < ss; ++sy) {
-      const std::uint8_t* row = gl.canvas.data() + (static_cast<std::size_t>(y) * ss + sy) * canvas_row;
-      for (int x = 0; x < width; ++x) {
-        const std::uint8_t* p = row + 4 * static_cast<std::size_t>(x) * ss;
-        std::uint32_t r = 0, g = 0, b = 0;
-        for (int sx = 0; sx < ss; ++sx, p += 4) {
-          r += p[0];
-          g += p[1];
-          b += p[2];
-        }
-        sums[3 * x] += r;
-        sums[3 * x + 1] += g;
-        sums[3 * x + 2] += b;
-      }
-    }
-    std::uint8_t* dst = out.data() + 3 * static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
-    for (std::size_t i = 0; i < sums.size(); ++i) {
-      dst[i] = static_cast<std::uint8_t>((sums[i] + count / 2) / count);
-    }
-  }
+  finish(scene.rounds(), gl.canvas.data(), ss, image);
   return image;
 }
 

@@ -15,11 +15,12 @@ struct Rgba8 {
 inline Rgba8 opaque(Rgb c, std::uint8_t alpha = 255) { return {c.r, c.g, c.b, alpha}; }
 
 /// Triangles in the final image's pixel coordinates (x right, y down), drawn in insertion order
-/// (with alpha blending if some colour is translucent). Lines are tessellated here, not drawn
-/// by OpenGL's line mode, so wide lines look the same on every driver. Discs and rings are
-/// "rounds": one square (two triangles) each, whose fragments outside the annulus a fragment
-/// shader discards: an exact circle at the cost of two triangles, where a polygon of the same
-/// accuracy takes a dozen and more (llvmpipe's cost is mostly per triangle).
+/// (with alpha blending if some colour is translucent), then the rounds (discs and rings) on top
+/// of all triangles, in their insertion order. Lines are tessellated here, not drawn by OpenGL's
+/// line mode, so wide lines look the same on every driver. Rounds are not triangles: rasterize
+/// paints the canvas pixels whose centres lie in the annulus straight into the canvas after
+/// OpenGL, a few row spans per round (an exact circle; on llvmpipe a square cut by a discarding
+/// shader cost a quarter of a 10^4-cell picture, its fragments a third of the canvas again).
 class Scene {
  public:
   void triangle(const Vec2& a, const Vec2& b, const Vec2& c, Rgba8 ca, Rgba8 cb, Rgba8 cc);
@@ -32,25 +33,21 @@ class Scene {
   /// the joints of polylines with turns of up to 90 degrees.
   void segment(const Vec2& a, const Vec2& b, double width, Rgba8 colour);
   void polyline(const Points& points, double width, Rgba8 colour, bool closed);
-  /// The points within `radius` of `centre`.
+  /// The points within `radius` of `centre` (drawn after all triangles).
   void disc(const Vec2& centre, double radius, Rgba8 colour);
-  /// The points within width/2 of the circle of `radius` about `centre`.
+  /// The points within width/2 of the circle of `radius` about `centre` (drawn after all
+  /// triangles).
   void ring(const Vec2& centre, double radius, double width, Rgba8 colour);
 
-  /// Room for `triangles` more triangles without reallocating.
-  void reserve(std::size_t triangles) {
+  /// Room for `triangles` more triangles and `rounds` more rounds without reallocating.
+  void reserve(std::size_t triangles, std::size_t rounds = 0) {
     xy_.reserve(xy_.size() + 6 * triangles);
     rgba_.reserve(rgba_.size() + 12 * triangles);
-    round_.reserve(round_.size() + 9 * triangles);
+    rounds_.reserve(rounds_.size() + rounds);
   }
-  /// Consecutive vertices drawn alike: plain triangles, or rounds (through the round shader).
-  struct Run {
-    bool round = false;
-    std::size_t first = 0, count = 0;  ///< vertices
-  };
-  const std::vector<Run>& runs() const { return runs_; }
   std::size_t vertex_count() const { return rgba_.size() / 4; }
-  /// Whether some vertex has alpha < 255; if none has, the scene is drawn without blending.
+  /// Whether some triangle vertex has alpha < 255; if none has, the triangles are drawn without
+  /// blending.
   bool translucent() const { return translucent_; }
   /// Whether some triangle has vertices of different colours (Gouraud shading); if none has,
   /// the scene is drawn with flat shading.
@@ -59,22 +56,30 @@ class Scene {
   const std::vector<float>& xy() const { return xy_; }
   /// Per vertex: r, g, b, a.
   const std::vector<std::uint8_t>& rgba() const { return rgba_; }
-  /// Per vertex, for rounds: u, v (the offset from the centre over the outer radius) and the
-  /// squared ratio of inner to outer radius; fragments with u^2 + v^2 outside [that, 1] are
-  /// discarded. Zeros for plain triangles.
-  const std::vector<float>& round() const { return round_; }
+  /// An annulus: the points p with inner <= |p - centre| <= outer (pixels; inner 0 for a disc).
+  struct Round {
+    Vec2 centre;
+    double outer = 0, inner = 0;
+    Rgba8 colour;
+  };
+  const std::vector<Round>& rounds() const { return rounds_; }
 
  private:
-  void vertex(const Vec2& p, Rgba8 c, bool round, float u = 0, float v = 0, float inner2 = 0);
-  void round_shape(const Vec2& centre, double outer, double inner, Rgba8 colour);
+  void vertex(const Vec2& p, Rgba8 c);
 
   std::vector<float> xy_;
   std::vector<std::uint8_t> rgba_;
-  std::vector<float> round_;
-  std::vector<Run> runs_;
+  std::vector<Round> rounds_;
   bool translucent_ = false;
   bool shaded_ = false;
 };
+
+/// Paints `round` into an RGBA canvas of cw x ch pixels (row 0 at the top) that is `scale` times
+/// the scene's pixel size, in canvas rows [row0, row1) only: every canvas pixel whose centre, in
+/// scene pixels, lies in the annulus takes the round's colour (alpha-blended if translucent:
+/// (src a + dst (255 - a)) / 255, rounded). Exposed for the tests.
+void paint_round(const Scene::Round& round, int scale, std::uint8_t* canvas, int cw, int ch, int row0 = 0,
+                 int row1 = 1 << 30);
 
 /// Draws the scene on a `supersample`-times larger canvas cleared to `clear` and box-filters it
 /// down to width x height. Serialised on one process-wide OSMesa context, created on first use.

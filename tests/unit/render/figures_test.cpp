@@ -223,7 +223,7 @@ TEST(Trajectories, StartDotsFinalRingsAndCurves) {
   EXPECT_THROW(render_trajectories(region, Trajectories{}, style), InvalidInput);
 }
 
-// Discs and rings are true circles (drawn as squares cut by a shader): every pixel whose centre
+// Discs and rings are true circles (painted into the canvas after OpenGL): every pixel whose centre
 // is more than one pixel inside a shape's ideal boundary has the shape's colour, every pixel more
 // than one pixel outside it has what is underneath (here the background).
 TEST(Trajectories, DotsAndRingsAreCircles) {
