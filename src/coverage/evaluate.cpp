@@ -663,7 +663,7 @@ Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const 
       for_each_run(nc, parallel, [&](std::size_t c) {
         prepare_cell(ctx, cells[c], work[c], &pilots[c * M]);
       });
-      Magnitudes mag;  // serial, in cell order (~10^-3 of the passes)
+      Magnitudes mag;  // serial, in cell order: ~10^-5 of the instructions (callgrind)
       for (std::size_t c = 0; c < nc; ++c) {
         const double* P = &pilots[c * M];
         mag.H += std::abs(P[0]);
