@@ -9,14 +9,20 @@
 // BM_EvaluateThreads/n/k/cost/density/threads: the same with a fixed thread count (task_arena),
 // in real (wall) time; its x_build compares wall time with the build's CPU time. Every cost and
 // density at n = 10^4, the 1- and 2-thread runs of a configuration one after the other, so that
-// their ratio (the speedup) is taken from back-to-back runs on a machine whose load drifts.
+// their ratio (the speedup) is taken from back-to-back runs on a machine whose load drifts. Its
+// counter `offered` is the speedup the machine offered at that moment: a fixed loop of exp() calls
+// (no shared memory) on `threads` std::threads against one, timed right after the benchmark loop;
+// a speedup is only evidence about the code where `offered` is close to the thread count.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <memory>
 #include <random>
+#include <thread>
+#include <vector>
 
 #include "hovcov/hovcov.hpp"
 #include "bench_sites.hpp"
@@ -97,9 +103,28 @@ void run_evaluate(benchmark::State& state, int threads) {
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// Wall seconds of a fixed amount of exp() (~0.15 s on one core) split over `threads` threads.
+double exp_loop_seconds(int threads) {
+  constexpr long kCalls = 20000000;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::thread> pool;
+  std::vector<double> sums(static_cast<std::size_t>(threads));
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back([&sums, t, threads] {
+      double s = 0, x = 0.1 + t;
+      for (long i = 0; i < kCalls / threads; ++i, x += 1e-9) s += std::exp(-x);
+      sums[static_cast<std::size_t>(t)] = s;
+    });
+  for (auto& p : pool) p.join();
+  benchmark::DoNotOptimize(sums.data());
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 void BM_Evaluate(benchmark::State& state) { run_evaluate(state, 1); }
 void BM_EvaluateThreads(benchmark::State& state) {
-  run_evaluate(state, static_cast<int>(state.range(4)));
+  const int threads = static_cast<int>(state.range(4));
+  run_evaluate(state, threads);
+  state.counters["offered"] = exp_loop_seconds(1) / exp_loop_seconds(threads);
 }
 
 // Every cost and density at n = 10^4, order 2; threads 1 and 2 adjacent.
