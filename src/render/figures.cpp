@@ -8,6 +8,8 @@
 #include <string>
 #include <system_error>
 
+#include <tbb/parallel_for.h>
+
 #include "gl_canvas.hpp"
 #include "hovcov/error.hpp"
 #include "hovcov/io/error.hpp"
@@ -409,15 +411,23 @@ Image render_partition(const OrderKDiagram& diagram, const FigureStyle& style,
     // cell inset by half the edge width. What stays uncovered is a band of the edge width
     // centred on every cell boundary, with mitred corners and no cracks, at a third of the
     // triangles of drawing edges as segments; and the canvas is covered about once, not twice.
+    // The cells in fixed chunks, each into a scene of its own, in parallel, appended in order:
+    // the same scene for any thread count.
     outside_region(scene, diagram.region(), frame, style, opaque(style.background));
     const double half = style.edge_width * s / 2 / frame.scale;
-    Points inner, scratch;
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      inset(cells[c].polygon, half, inner, scratch);
-      if (inner.size() < 3) continue;
-      for (Vec2& q : inner) q = frame.to_pixel(q);
-      scene.convex_fill(inner, opaque(pastel_colour(colour[c])));
-    }
+    constexpr std::size_t chunk = 1024;
+    std::vector<Scene> parts((cells.size() + chunk - 1) / chunk);
+    tbb::parallel_for(std::size_t{0}, parts.size(), [&](std::size_t k) {
+      Points inner, scratch;
+      parts[k].reserve(6 * chunk);
+      for (std::size_t c = k * chunk; c < std::min(cells.size(), (k + 1) * chunk); ++c) {
+        inset(cells[c].polygon, half, inner, scratch);
+        if (inner.size() < 3) continue;
+        for (Vec2& q : inner) q = frame.to_pixel(q);
+        parts[k].convex_fill(inner, opaque(pastel_colour(colour[c])));
+      }
+    });
+    for (const Scene& part : parts) scene.append(part);
   }
   scene.polyline(to_pixels(diagram.region().vertices(), frame), style.outline_width * s,
                  opaque(style.outline_colour), true);

@@ -51,6 +51,14 @@ void Scene::triangle(const Vec2& a, const Vec2& b, const Vec2& c, Rgba8 ca, Rgba
   vertex(c, cc);
 }
 
+void Scene::append(const Scene& other) {
+  xy_.insert(xy_.end(), other.xy_.begin(), other.xy_.end());
+  rgba_.insert(rgba_.end(), other.rgba_.begin(), other.rgba_.end());
+  rounds_.insert(rounds_.end(), other.rounds_.begin(), other.rounds_.end());
+  translucent_ = translucent_ || other.translucent_;
+  shaded_ = shaded_ || other.shaded_;
+}
+
 void Scene::convex_fill(const Points& polygon, Rgba8 colour) {
   for (std::size_t i = 1; i + 1 < polygon.size(); ++i) {
     triangle(polygon[0], polygon[i], polygon[i + 1], colour);
@@ -208,8 +216,22 @@ void finish(const std::vector<Scene::Round>& rounds, std::uint8_t* canvas, int s
   std::uint8_t* out = image.pixels().data();
   const std::size_t canvas_row = 4 * static_cast<std::size_t>(width) * static_cast<std::size_t>(ss);
   const std::size_t image_row = 3 * static_cast<std::size_t>(width);
-  auto rows = [&](int y0, int y1) {
-    for (const Scene::Round& round : rounds) paint_round(round, ss, canvas, width * ss, height * ss, y0 * ss, y1 * ss);
+  constexpr int block = 64;  // image rows per task: 64 x 1024 pixels is ~1.6M instructions
+  const int blocks = (height + block - 1) / block;
+  // Each block's rounds, in scene order: those whose rows [centre - outer, centre + outer] meet it.
+  std::vector<std::vector<std::uint32_t>> in_block(static_cast<std::size_t>(blocks));
+  const double block_side = static_cast<double>(block);
+  for (std::size_t i = 0; i < rounds.size(); ++i) {
+    const double y = rounds[i].centre.y(), r = rounds[i].outer;
+    if (!std::isfinite(y) || !std::isfinite(r)) continue;  // paint_round would skip it too
+    const double b0 = std::clamp(std::floor((y - r) / block_side - 1e-9), 0.0, static_cast<double>(blocks));
+    const double b1 = std::clamp(std::floor((y + r) / block_side + 1e-9), -1.0, blocks - 1.0);
+    for (int b = static_cast<int>(b0); b <= static_cast<int>(b1); ++b) {
+      in_block[static_cast<std::size_t>(b)].push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+  auto rows = [&](int y0, int y1, const std::vector<std::uint32_t>& mine) {
+    for (std::uint32_t i : mine) paint_round(rounds[i], ss, canvas, width * ss, height * ss, y0 * ss, y1 * ss);
     if (ss == 2) {
       std::vector<std::uint16_t> sum;
       for (int y = y0; y < y1; ++y) {
@@ -241,10 +263,10 @@ void finish(const std::vector<Scene::Round>& rounds, std::uint8_t* canvas, int s
       for (std::size_t i = 0; i < sums.size(); ++i) dst[i] = static_cast<std::uint8_t>((sums[i] + count / 2) / count);
     }
   };
-  constexpr int block = 64;  // image rows per task: 64 x 1024 pixels is ~1.6M instructions
   tbb::this_task_arena::isolate([&] {
-    tbb::parallel_for(0, (height + block - 1) / block,
-                      [&](int b) { rows(b * block, std::min(height, (b + 1) * block)); });
+    tbb::parallel_for(0, blocks, [&](int b) {
+      rows(b * block, std::min(height, (b + 1) * block), in_block[static_cast<std::size_t>(b)]);
+    });
   });
 }
 

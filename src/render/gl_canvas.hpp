@@ -45,6 +45,8 @@ class Scene {
     rgba_.reserve(rgba_.size() + 12 * triangles);
     rounds_.reserve(rounds_.size() + rounds);
   }
+  /// Appends `other`'s triangles after these and its rounds after these.
+  void append(const Scene& other);
   std::size_t vertex_count() const { return rgba_.size() / 4; }
   /// Whether some triangle vertex has alpha < 255; if none has, the triangles are drawn without
   /// blending.

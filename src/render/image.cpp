@@ -24,7 +24,12 @@ Image::Image(int width, int height, Rgb fill) : width_(width), height_(height) {
     throw InvalidInput("image size " + std::to_string(width) + "x" + std::to_string(height) +
                        " is out of range 1.." + std::to_string(config::max_image_side));
   }
-  pixels_.resize(3 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+  const std::size_t n = 3 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  if (fill.r == fill.g && fill.g == fill.b) {  // grey, e.g. the default black: one byte repeated
+    pixels_.assign(n, fill.r);
+    return;
+  }
+  pixels_.resize(n);
   for (std::size_t i = 0; i < pixels_.size(); i += 3) {
     pixels_[i] = fill.r;
     pixels_[i + 1] = fill.g;

@@ -34,7 +34,8 @@ TEST(Rounds, PicturePixelsAreTheMeanOfCanvasPixelsInTheAnnulus) {
   const ConvexPolygon region({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
   Trajectories tr;
   tr.times = {0.0};
-  tr.positions = {{Vec2(0.4137, 0.5821), Vec2(0.7071, 0.3003), Vec2(0.25, 0.25)}};
+  // The last agent sits on image row 128, a boundary of the row blocks painted in parallel.
+  tr.positions = {{Vec2(0.4137, 0.5821), Vec2(0.7071, 0.3003), Vec2(0.25, 0.25), Vec2(0.6, 0.7717391304347826)}};
   for (int ss : {1, 2, 3}) {
     FigureStyle style;
     style.width = style.height = 512;  // lengths scale by 1/2
