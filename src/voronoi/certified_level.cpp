@@ -189,6 +189,47 @@ struct ClipScratch {
   std::vector<int> side;
 };
 
+// Q's edges as lines local to s_c (wc): Q lies to the left of edge i, n . y > h with n its left
+// normal.
+void local_q_edges(const std::vector<I>& qx, const std::vector<I>& qy, const IWeighted& wc, std::vector<ILine>& q_edge) {
+  const int nq = static_cast<int>(qx.size());
+  q_edge.resize(nq);
+  for (int i = 0; i < nq; ++i) {
+    const int i1 = (i + 1) % nq;
+    const I ax = qx[i] - wc.x, ay = qy[i] - wc.y;
+    const I nx = -(qy[i1] - qy[i]), ny = qx[i1] - qx[i];
+    q_edge[i] = {nx, ny, nx * ax + ny * ay};
+  }
+}
+
+// How a line splits a polygon whose every vertex is on a certain side of it.
+enum class Split { uncertain, none_in, all_in, crossed };
+
+// The certain side (+1 in, -1 out) of every vertex of `poly`, by the interval `inside(v)`, into
+// `side`; uncertain when one is a vertex on (or too near) the line.
+template <class Inside>
+Split split_by(const std::vector<IVertex>& poly, const Inside& inside, std::vector<int>& side) {
+  side.clear();
+  bool any_in = false, any_out = false;
+  for (const auto& v : poly) {
+    const int sign = certain_sign(inside(v));
+    if (sign == 0) return Split::uncertain;
+    side.push_back(sign);
+    any_in |= sign > 0;
+    any_out |= sign < 0;
+  }
+  if (!any_in) return Split::none_in;
+  return any_out ? Split::crossed : Split::all_in;
+}
+
+// True when the convex polygon (vertices ccw) certainly has positive area.
+bool certainly_positive_area(const std::vector<IVertex>& poly) {
+  for (std::size_t i = 1; i + 1 < poly.size(); ++i)
+    if (certain_sign(orient(poly[0].x, poly[0].y, poly[i].x, poly[i].y, poly[i + 1].x, poly[i + 1].y)) > 0)
+      return true;
+  return false;
+}
+
 // Q ∩ power cell of c, decided with interval arithmetic: every side test must be certain. The
 // result (in s.poly) matches clip_power_cell (same vertices, same tags); false when a test is
 // uncertain. Runs under the caller's upward-rounding guard. `empty` is set when the cell has no
@@ -204,15 +245,9 @@ bool interval_clip(const LevelInput& in, const std::vector<IWeighted>& exact, co
   auto& poly = s.poly;
   auto& next = s.next;
   auto& side = s.side;
-  q_edge.resize(nq);
+  local_q_edges(qx, qy, wc, q_edge);
   poly.clear();
-  for (int i = 0; i < nq; ++i) {
-    const int i1 = (i + 1) % nq;
-    const I ax = qx[i] - wc.x, ay = qy[i] - wc.y;
-    const I nx = -(qy[i1] - qy[i]), ny = qx[i1] - qx[i];
-    q_edge[i] = {nx, ny, nx * ax + ny * ay};
-    poly.push_back({ax, ay, {-1 - ((i + nq - 1) % nq), -1 - i}});
-  }
+  for (int i = 0; i < nq; ++i) poly.push_back({qx[i] - wc.x, qy[i] - wc.y, {-1 - ((i + nq - 1) % nq), -1 - i}});
   axis_of.resize(neighbors.size());
   auto line_of_tag = [&](int t, std::size_t& slot) -> const ILine* {
     if (t < 0) return &q_edge[-1 - t];
@@ -234,21 +269,14 @@ bool interval_clip(const LevelInput& in, const std::vector<IWeighted>& exact, co
     // pow_c(x) <= pow_u(x)  <=>  2 y.e <= |e|^2 - (w_u - w_c)
     const ILine axis{2 * ex, 2 * ey, CGAL::square(ex) + CGAL::square(ey) - (exact[u].w - wc.w)};
     axis_of[slot_u] = axis;
-    side.clear();
-    bool any_in = false, any_out = false;
-    for (const auto& v : poly) {
-      const int sign = certain_sign(axis.h - axis.nx * v.x - axis.ny * v.y);
-      if (sign == 0) return false;  // a vertex on (or too near) the axis
-      side.push_back(sign);
-      any_in |= sign > 0;
-      any_out |= sign < 0;
-    }
-    if (!any_in) {
+    const Split split = split_by(poly, [&](const IVertex& v) { return axis.h - axis.nx * v.x - axis.ny * v.y; }, side);
+    if (split == Split::uncertain) return false;
+    if (split == Split::none_in) {
       empty = true;
       poly.clear();
       return true;
     }
-    if (!any_out) continue;
+    if (split == Split::all_in) continue;
     next.clear();
     const std::size_t m = poly.size();
     for (std::size_t i = 0; i < m; ++i) {
@@ -272,12 +300,7 @@ bool interval_clip(const LevelInput& in, const std::vector<IWeighted>& exact, co
     }
     std::swap(poly, next);
   }
-  // Positive area, certainly.
-  for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
-    if (certain_sign(orient(poly[0].x, poly[0].y, poly[i].x, poly[i].y, poly[i + 1].x, poly[i + 1].y)) > 0)
-      return true;
-  }
-  return false;
+  return certainly_positive_area(poly);
 }
 
 // The same polygon as interval_clip for a bounded power cell, found the other way round: the
@@ -295,13 +318,7 @@ bool clip_cell_to_q(const LevelInput& in, const std::vector<IWeighted>& exact, c
   auto& poly = s.poly;
   auto& next = s.next;
   auto& side = s.side;
-  q_edge.resize(nq);
-  for (int i = 0; i < nq; ++i) {
-    const int i1 = (i + 1) % nq;
-    const I ax = qx[i] - wc.x, ay = qy[i] - wc.y;
-    const I nx = -(qy[i1] - qy[i]), ny = qx[i1] - qx[i];
-    q_edge[i] = {nx, ny, nx * ax + ny * ay};
-  }
+  local_q_edges(qx, qy, wc, q_edge);
   poly = cell;
   auto line_of_tag = [&](int t, ILine& line) {
     if (t < 0) {
@@ -314,22 +331,14 @@ bool clip_cell_to_q(const LevelInput& in, const std::vector<IWeighted>& exact, c
   };
   for (int e = 0; e < nq; ++e) {
     const ILine& edge = q_edge[e];
-    side.clear();
-    bool any_in = false, any_out = false;
-    for (const auto& v : poly) {
-      // Q lies to the left of its edge: n . v > h with n the edge's left normal.
-      const int sign = certain_sign(edge.nx * v.x + edge.ny * v.y - edge.h);
-      if (sign == 0) return false;  // a vertex on (or too near) Q's edge
-      side.push_back(sign);
-      any_in |= sign > 0;
-      any_out |= sign < 0;
-    }
-    if (!any_in) {
+    const Split split = split_by(poly, [&](const IVertex& v) { return edge.nx * v.x + edge.ny * v.y - edge.h; }, side);
+    if (split == Split::uncertain) return false;
+    if (split == Split::none_in) {
       empty = true;
       poly.clear();
       return true;
     }
-    if (!any_out) continue;
+    if (split == Split::all_in) continue;
     next.clear();
     const std::size_t m = poly.size();
     for (std::size_t i = 0; i < m; ++i) {
@@ -357,11 +366,7 @@ bool clip_cell_to_q(const LevelInput& in, const std::vector<IWeighted>& exact, c
     }
     std::swap(poly, next);
   }
-  for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
-    if (certain_sign(orient(poly[0].x, poly[0].y, poly[i].x, poly[i].y, poly[i + 1].x, poly[i + 1].y)) > 0)
-      return true;
-  }
-  return false;
+  return certainly_positive_area(poly);
 }
 
 // Warm start: makes the empty triangulation `tr` the one with the given finite faces
