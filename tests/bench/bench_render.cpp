@@ -2,7 +2,10 @@
 // as a 1024x1024 PNG in memory (render_partition, then encode_png; the default style: 2x
 // supersampled OSMesa canvas, box filter), beside BM_OrderKBuild/cells, the OrderKDiagram
 // construction of the very same diagram (the target: rendering takes at most the time of
-// building). Writing the file would add only the operating system's copy.
+// building). Writing the file would add only the operating system's copy. Both use every core:
+// the build oneTBB's default threads, the render llvmpipe's default rasterisers (one per core,
+// LP_NUM_THREADS unset) and oneTBB for the cells' triangles and the canvas's row blocks; for
+// one-thread instruction counts run with LP_NUM_THREADS=0 and one oneTBB thread.
 //
 // The phases, so that the reason for what stays is visible:
 //   BM_RenderPixels/cells  render_partition alone (scene, OpenGL, box filter);
