@@ -36,6 +36,7 @@
 #include "filtered_power_traits.hpp"
 #include "for_chunks.hpp"
 #include "insert_in_hilbert_order.hpp"
+#include "power_side_filter.hpp"
 #include "hovcov/config.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
 
@@ -57,9 +58,7 @@ int certain_sign(const I& v) {
   return 0;
 }
 
-struct IWeighted {
-  I x, y, w;
-};
+using IWeighted = WeightedEnclosure;
 
 // A face's vertex infos (candidates) counter-clockwise from the smallest. Everything computed
 // from a face or a vertex's ring starts from here, so the results depend only on the
@@ -730,6 +729,9 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     while (++vc != done);
   }
   auto E = [&](RT::Vertex_handle v) -> const IWeighted& { return exact[v->info()]; };
+  // Power tests on the exact points: one double evaluation on the triangulation's points (the
+  // enclosures' midpoints) where one bound for the level makes it certain, else intervals.
+  const PowerSideFilter side_filter = PowerSideFilter::for_enclosures(exact);
   for_chunks(in.parallel, face_count, 1024, [&](int begin, int end) {
     CGAL::Protect_FPU_rounding<true> upward;
     for (int fi = begin; fi < end; ++fi) {
@@ -813,7 +815,8 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       const auto g = f->neighbor(i);
       if (rt.is_infinite(f) || rt.is_infinite(g)) continue;
       const auto mirror = g->vertex(rt.mirror_index(f, i));
-      const int s = certain_sign(power_side(E(f->vertex(0)), E(f->vertex(1)), E(f->vertex(2)), E(mirror)));
+      int s = side_filter.sign(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point(), mirror->point());
+      if (s == 0) s = certain_sign(power_side(E(f->vertex(0)), E(f->vertex(1)), E(f->vertex(2)), E(mirror)));
       if (s == -1) continue;
       const int quad[4] = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info(), mirror->info()};
       edge_status[ei] = s == 1 || !identically_coplanar(in.candidates, quad) ? kUncertain : kDegenerate;
@@ -845,7 +848,8 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
         if (certain_sign(orient(a.x, a.y, b.x, b.y, p.x, p.y)) != 1) status = kHiddenLocation;
       }
       if (status != kCertified) continue;
-      const int s = certain_sign(power_side(E(f->vertex(0)), E(f->vertex(1)), E(f->vertex(2)), p));
+      int s = side_filter.sign(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point(), hv->point());
+      if (s == 0) s = certain_sign(power_side(E(f->vertex(0)), E(f->vertex(1)), E(f->vertex(2)), p));
       if (s == -1) continue;
       const int quad[4] = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info(), hv->info()};
       status = s == 1 || !identically_coplanar(in.candidates, quad) ? kUncertain : kDegenerate;
