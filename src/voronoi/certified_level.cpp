@@ -31,6 +31,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <span>
 
 #include "epeck_power.hpp"
 #include "filtered_power_traits.hpp"
@@ -234,7 +235,7 @@ bool certainly_positive_area(const std::vector<IVertex>& poly) {
 // uncertain. Runs under the caller's upward-rounding guard. `empty` is set when the cell has no
 // interior.
 bool interval_clip(const LevelInput& in, const std::vector<IWeighted>& exact, const std::vector<I>& qx,
-                   const std::vector<I>& qy, int c, const std::vector<int>& neighbors, ClipScratch& s,
+                   const std::vector<I>& qy, int c, std::span<const int> neighbors, ClipScratch& s,
                    bool& empty) {
   empty = false;
   const IWeighted& wc = exact[c];
@@ -784,25 +785,26 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       HOVCOV_UNCERTAIN("warm start");
   }
 
-  // Triangulation neighbours, each list in the order of CGAL's edge iteration, allocated once.
+  // Triangulation neighbours of each candidate, in one array (nbr_start[c] .. nbr_start[c + 1]).
   std::vector<RT::Edge> edges;
   edges.reserve(rt.number_of_vertices() * 3);
   for (auto e : rt.finite_edges()) edges.push_back(e);
-  std::vector<std::vector<int>> neighbors(m);
+  std::vector<int> nbr_start(m + 1, 0), nbr(2 * edges.size());
   {
-    std::vector<int> degree(m, 0);
-    for (const auto& [f, i] : edges) ++degree[f->vertex(RT::cw(i))->info()], ++degree[f->vertex(RT::ccw(i))->info()];
-    for (int c = 0; c < m; ++c) neighbors[c].reserve(degree[c]);
+    for (const auto& [f, i] : edges) ++nbr_start[f->vertex(RT::cw(i))->info() + 1], ++nbr_start[f->vertex(RT::ccw(i))->info() + 1];
+    std::partial_sum(nbr_start.begin(), nbr_start.end(), nbr_start.begin());
+    std::vector<int> fill(nbr_start.begin(), nbr_start.end() - 1);
     for (const auto& [f, i] : edges) {
       const int a = f->vertex(RT::cw(i))->info(), b = f->vertex(RT::ccw(i))->info();
-      neighbors[a].push_back(b);
-      neighbors[b].push_back(a);
+      nbr[fill[a]++] = b;
+      nbr[fill[b]++] = a;
     }
   }
+  auto neighbors = [&](int c) { return std::span<const int>(nbr.data() + nbr_start[c], nbr.data() + nbr_start[c + 1]); };
   // Ascending, so that the clipping (which takes the axes in this order) does not depend on
   // CGAL's edge order.
   for_chunks(in.parallel, m, 2048, [&](int begin, int end) {
-    for (int c = begin; c < end; ++c) std::sort(neighbors[c].begin(), neighbors[c].end());
+    for (int c = begin; c < end; ++c) std::sort(nbr.begin() + nbr_start[c], nbr.begin() + nbr_start[c + 1]);
   });
   // Per edge / hidden point: 0 certified, 1 exactly degenerate (identically coplanar lifted
   // points), 2.. uncertain.
@@ -948,7 +950,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
         out.has_cell[c] = 1;
         kind[c] = kInterior;
         auto fc = rt.incident_faces(v, ring_start(rt, v)), done = fc;
-        out.polygon[c].reserve(neighbors[c].size());
+        out.polygon[c].reserve(neighbors(c).size());
         Vec2 center;
         do {
           if (!tight_center(fc, center)) kind[c] = kInteriorExact;
@@ -978,7 +980,8 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
           } while (++fc != done);
           clipped = clip_cell_to_q(in, exact, qx, qy, c, cell, scratch, empty);
         }
-        if (!clipped) clipped = interval_clip(in, exact, qx, qy, c, neighbors[c], scratch, empty);
+        if (!clipped) clipped = interval_clip(in, exact, qx, qy, c, neighbors(c), scratch, empty);
+        if (clipped && !empty) rounded.reserve(corners.size());
         if (clipped && !empty)
           for (const IVertex& corner : corners) {
             const I x = (corner.x + exact[c].x) / j, y = (corner.y + exact[c].y) / j;
@@ -994,6 +997,11 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       }
       out.has_cell[c] = 1;
       kind[c] = kClipped;
+      {
+        std::size_t tags = 0;
+        for (const IVertex& corner : corners) tags += corner.tags.size();
+        clip_tags[c].reserve(tags);
+      }
       for (const IVertex& corner : corners)
         for (int u : corner.tags)
           if (u >= 0) clip_tags[c].push_back(u);
@@ -1020,7 +1028,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     if (kind[c] == kInterior || kind[c] == kInteriorExact) {
       // Each pair from its lower index only: an interior neighbour reports it likewise, and a
       // clipped neighbour reports it from the tags of the corners it shares with this cell.
-      for (int u : neighbors[c])
+      for (int u : neighbors(c))
         if (c < u) out.touching.emplace_back(c, u);
       if (kind[c] == kInterior) continue;
       if (!weights) weights.emplace(in);
@@ -1048,7 +1056,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     for (int u : clip_tags[c]) out.touching.emplace_back(std::min(c, u), std::max(c, u));
     if (kind[c] == kClipped) continue;
     if (!weights) weights.emplace(in);
-    const auto tagged = clip_power_cell(*weights, c, neighbors[c]);
+    const auto tagged = clip_power_cell(*weights, c, neighbors(c));
     if (tagged.empty()) continue;
     out.has_cell[c] = 1;
     std::vector<EPoint> poly;
@@ -1059,7 +1067,10 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     }
     finish_final_cell(out, c, poly, j, scale);
   }
-  out.empty_circle_neighbors = std::move(neighbors);
+  if (!in.final_level) {  // the next level's candidates read them
+    out.empty_circle_neighbors.resize(m);
+    for (int c = 0; c < m; ++c) out.empty_circle_neighbors[c].assign(neighbors(c).begin(), neighbors(c).end());
+  }
   return out;
 }
 

@@ -38,7 +38,7 @@ const EWPoint& ExactWeights::operator()(int c) {
   return *slot;
 }
 
-std::vector<TaggedVertex> clip_power_cell(ExactWeights& w, int c, const std::vector<int>& neighbors) {
+std::vector<TaggedVertex> clip_power_cell(ExactWeights& w, int c, std::span<const int> neighbors) {
   const EWPoint wc = w(c);
   const auto& q = w.scaled_region();
   const int nq = static_cast<int>(q.size());

@@ -5,6 +5,7 @@
 
 #include <boost/container/small_vector.hpp>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "level.hpp"
@@ -44,7 +45,7 @@ struct TaggedVertex {
 // Q ∩ { pow(., c) <= pow(., u) for every u in neighbors }, exact, in scaled coordinates, each
 // vertex tagged with the lines through it (see Tags). Empty when the
 // intersection has no interior.
-std::vector<TaggedVertex> clip_power_cell(ExactWeights& w, int c, const std::vector<int>& neighbors);
+std::vector<TaggedVertex> clip_power_cell(ExactWeights& w, int c, std::span<const int> neighbors);
 
 // True when the exact convex polygon has positive area.
 bool has_positive_area(const std::vector<EPoint>& poly);

@@ -53,7 +53,8 @@ struct LevelCells {
   // rounded polygon to give them accurately (nullopt otherwise)
   std::vector<std::optional<std::pair<double, Vec2>>> moments;
   std::vector<std::pair<int, int>> touching;  // final level: candidate pairs (a < b), may repeat
-  std::vector<std::vector<int>> empty_circle_neighbors;  // per candidate: share an empty circle
+  // between levels (the certified path fills it there only), per candidate: share an empty circle
+  std::vector<std::vector<int>> empty_circle_neighbors;
   // between levels, per candidate: its power cell is certainly strictly inside Q with no
   // degenerate vertex, so it is its true order-j cell and its triangulation neighbours are its
   // true neighbour cells (empty_circle_neighbors). 0 when unknown.
