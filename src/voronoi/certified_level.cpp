@@ -8,6 +8,9 @@
 //     circle), so the triangulation is the regular triangulation of its vertices, every vertex's
 //     power cell has interior and no four weighted points are co-circular;
 //   - every hidden point lies strictly inside a face and strictly above its lifted plane.
+// The power tests of the last two go first through a semi-static filter (PowerSideFilter: one
+// double evaluation on the triangulation's points with one error bound per level), and to the
+// intervals only where it is not certain.
 // Cells whose power centres are certainly strictly inside Q are exact as they stand; the other
 // cells are clipped to Q in intervals (a bounded cell's own polygon by Q's edges, a hull cell Q
 // by its axes), and exactly (Epeck) where a sign is uncertain. Any uncertain certificate makes
