@@ -178,7 +178,19 @@ ValidityReport OrderKDiagram::check() const {
     }
     if (c > 0 && !(cells_[c - 1].sites < cell.sites)) problem(name + ": cells not sorted by T");
     if (cell.polygon.empty()) problem(name + ": no vertices");
-    if (!(cell.area > 0.0)) problem(name + ": area not positive");
+    if (!(cell.area >= 0.0)) {
+      problem(name + ": area negative or NaN");
+    } else if (cell.area == 0.0) {
+      // Allowed only for a cell whose exact area is positive but thinner than the rounding of
+      // its corners (e.g. sites a subnormal distance off a co-circular grid): its rounded
+      // polygon has collapsed to a point or a segment along x or y.
+      double w = 0.0, h = 0.0;
+      for (const Vec2& v : cell.polygon) {
+        w = std::max(w, std::abs(v.x() - cell.polygon.front().x()));
+        h = std::max(h, std::abs(v.y() - cell.polygon.front().y()));
+      }
+      if (std::min(w, h) > rounding) problem(name + ": zero area but wider than the rounding");
+    }
     const AreaCentroid ac = polygon_area_centroid(cell.polygon);
     if (std::abs(ac.area - cell.area) > tol) problem(name + ": area differs from its polygon's");
     // Convex and counter-clockwise: no right turn beyond the rounding of the vertices.

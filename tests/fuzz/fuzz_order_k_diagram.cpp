@@ -152,7 +152,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!report.ok()) fail("check() failed: " + report.problems.front(), region, sites, k);
   double sum = 0;
   for (const hovcov::OrderKCell& c : diagram.cells()) {
-    if (!(c.area > 0) || !c.centroid.allFinite()) fail("cell with bad area or centroid", region, sites, k);
+    // area 0 only for a cell below the double range, which check() has already vetted
+    // (regressions/order_k_diagram/subnormal_offset_grid).
+    if (!(c.area >= 0) || !c.centroid.allFinite()) fail("cell with bad area or centroid", region, sites, k);
     sum += c.area;
   }
   if (std::abs(sum - q->area()) > 1e-9 * q->area())

@@ -73,7 +73,8 @@ struct OrderKCell {
   /// fewer than 3 vertices.
   Points polygon;
   /// |V(T) ∩ Q| > 0 (area unit): from the rounded polygon, or from the exact one for a cell too
-  /// small for the rounded polygon to give it to about 1e-3 relative.
+  /// small for the rounded polygon to give it to about 1e-3 relative. An exact area below the
+  /// smallest double (sites a subnormal distance apart) rounds to 0: the cell is still listed.
   double area = 0.0;
   /// The centroid of V(T) ∩ Q, computed like `area`.
   Vec2 centroid = Vec2::Zero();

@@ -62,6 +62,27 @@ TEST(ExtremeInputs, AgentsOneEMinus13Apart) {
   }
 }
 
+// User sees: an agent a subnormal distance (1e-323) off a co-circular grid breaks the tie
+// exactly: the order-2 cell this creates is listed with its T (as the oracle says), but its area
+// is below the smallest double, so it reads 0 and its corners round to one point. Found by
+// fuzz_order_k_diagram (regressions/order_k_diagram/subnormal_offset_grid), which then failed
+// is_valid() on "area not positive".
+TEST(ExtremeInputs, SubnormalOffsetKeepsTheCellWithZeroArea) {
+  Points sites;
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 5 && sites.size() < 13; ++i) sites.emplace_back(0.0625 * i, 0.0625 * j);
+  }
+  sites[0].x() = -9.8813129168249309e-324;  // -2 x the smallest subnormal
+  const Points square2{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  const OrderKDiagram d(sites, ConvexPolygon(square2), 2);
+  ASSERT_TRUE(d.is_valid()) << d.check().problems.front();
+  EXPECT_NEAR(area_sum(d), 4.0, 1e-12);
+  EXPECT_TRUE(matches_oracle(d, brute_force_order_k(sites, square2, 2), square2));
+  int zero_area = 0;
+  for (const auto& cell : d.cells()) zero_area += cell.area == 0.0 ? 1 : 0;
+  EXPECT_EQ(zero_area, 1);  // T = {1, 5}: exactly positive, below the double range
+}
+
 // User sees: when all agents stand on one point, the partition is the single cell Q owned by
 // the k lowest indices (the documented tie rule); no error, no empty diagram.
 TEST(ExtremeInputs, AllAgentsCollocated) {
