@@ -15,6 +15,26 @@
 
 namespace hovcov::detail {
 
+// CGAL's power_side_of_oriented_power_circleC2(p, q, r, t) in plain double: the sign of
+//   | dpx dpy dpz |
+//   | dqx dqy dqz |,  d = point - t, dz = dx^2 + dy^2 - w + w_t,
+//   | drx dry drz |
+// with the differences kept for the callers' error bounds.
+struct PowerDeterminant {
+  double dpx, dpy, dqx, dqy, drx, dry, dpz, dqz, drz, det;
+  template <class WP>
+  PowerDeterminant(const WP& p, const WP& q, const WP& r, const WP& t) {
+    const double tx = t.x(), ty = t.y(), tw = t.weight();
+    dpx = p.x() - tx, dpy = p.y() - ty;
+    dqx = q.x() - tx, dqy = q.y() - ty;
+    drx = r.x() - tx, dry = r.y() - ty;
+    dpz = dpx * dpx + dpy * dpy - p.weight() + tw;
+    dqz = dqx * dqx + dqy * dqy - q.weight() + tw;
+    drz = drx * drx + dry * dry - r.weight() + tw;
+    det = dpx * (dqy * drz - dqz * dry) - dpy * (dqx * drz - dqz * drx) + dpz * (dqx * dry - dqy * drx);
+  }
+};
+
 struct FilteredPowerTraits : CGAL::Epick {
   // Bound on |computed - exact| of the determinant below valid for every four of the points
   // (0: none known). P <= 6 X Y Z for differences |dx| <= X, |dy| <= Y, |dz| <= Z.
@@ -46,34 +66,24 @@ struct FilteredPowerTraits : CGAL::Epick {
     using result_type = CGAL::Oriented_side;
     using WP = CGAL::Epick::Weighted_point_2;
 
-    // CGAL's power_side_of_oriented_power_circleC2(p, q, r, t): the sign of
-    //   | dpx dpy dpz |
-    //   | dqx dqy dqz |,  d = point - t, dz = dx^2 + dy^2 - w + w_t.
-    //   | drx dry drz |
-    // Error bound: with the differences d taken as the leaves, every monomial passes through at
-    // most 13 roundings (products count the roundings of both factors), so
+    // The sign of PowerDeterminant. Error bound: with the differences d taken as the leaves,
+    // every monomial passes through at most 13 roundings (products count both factors'), so
     // |computed - exact| <= gamma_13 * P, where P is the same expression on absolute values with
     // every subtraction made an addition; 16 u * P (computed) bounds it with room to spare. Tiny
     // or non-finite P (underflow, overflow) goes to the base predicate.
     CGAL::Oriented_side operator()(const WP& p, const WP& q, const WP& r, const WP& t) const {
-      const double tx = t.x(), ty = t.y(), tw = t.weight();
-      const double dpx = p.x() - tx, dpy = p.y() - ty;
-      const double dqx = q.x() - tx, dqy = q.y() - ty;
-      const double drx = r.x() - tx, dry = r.y() - ty;
-      const double dpz = dpx * dpx + dpy * dpy - p.weight() + tw;
-      const double dqz = dqx * dqx + dqy * dqy - q.weight() + tw;
-      const double drz = drx * drx + dry * dry - r.weight() + tw;
-      const double det = dpx * (dqy * drz - dqz * dry) - dpy * (dqx * drz - dqz * drx) + dpz * (dqx * dry - dqy * drx);
+      const PowerDeterminant d(p, q, r, t);
+      const double det = d.det;
       if (static_bound > 0) {
         if (det > static_bound) return CGAL::ON_POSITIVE_SIDE;
         if (det < -static_bound) return CGAL::ON_NEGATIVE_SIDE;
       }
-      const double atw = std::abs(tw);
-      const double apx = std::abs(dpx), apy = std::abs(dpy), aqx = std::abs(dqx), aqy = std::abs(dqy);
-      const double arx = std::abs(drx), ary = std::abs(dry);
-      const double apz = dpx * dpx + dpy * dpy + std::abs(p.weight()) + atw;
-      const double aqz = dqx * dqx + dqy * dqy + std::abs(q.weight()) + atw;
-      const double arz = drx * drx + dry * dry + std::abs(r.weight()) + atw;
+      const double atw = std::abs(t.weight());
+      const double apx = std::abs(d.dpx), apy = std::abs(d.dpy), aqx = std::abs(d.dqx), aqy = std::abs(d.dqy);
+      const double arx = std::abs(d.drx), ary = std::abs(d.dry);
+      const double apz = d.dpx * d.dpx + d.dpy * d.dpy + std::abs(p.weight()) + atw;
+      const double aqz = d.dqx * d.dqx + d.dqy * d.dqy + std::abs(q.weight()) + atw;
+      const double arz = d.drx * d.drx + d.dry * d.dry + std::abs(r.weight()) + atw;
       const double perm = apx * (aqy * arz + aqz * ary) + apy * (aqx * arz + aqz * arx) + apz * (aqx * ary + aqy * arx);
       constexpr double u = std::numeric_limits<double>::epsilon() / 2;
       if (perm > 1e-200 && perm < 1e300) {  // false for NaN too

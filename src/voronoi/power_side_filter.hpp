@@ -14,6 +14,8 @@
 #include <cmath>
 #include <limits>
 
+#include "filtered_power_traits.hpp"
+
 namespace hovcov::detail {
 
 struct WeightedEnclosure {
@@ -65,14 +67,7 @@ class PowerSideFilter {
   // +1 / -1: the certain sign on the exact points whose midpoints are p, q, r, t; 0: unknown.
   int sign(const WP& p, const WP& q, const WP& r, const WP& t) const {
     if (bound_ == 0) return 0;
-    const double tx = t.x(), ty = t.y(), tw = t.weight();
-    const double dpx = p.x() - tx, dpy = p.y() - ty;
-    const double dqx = q.x() - tx, dqy = q.y() - ty;
-    const double drx = r.x() - tx, dry = r.y() - ty;
-    const double dpz = dpx * dpx + dpy * dpy - p.weight() + tw;
-    const double dqz = dqx * dqx + dqy * dqy - q.weight() + tw;
-    const double drz = drx * drx + dry * dry - r.weight() + tw;
-    const double det = dpx * (dqy * drz - dqz * dry) - dpy * (dqx * drz - dqz * drx) + dpz * (dqx * dry - dqy * drx);
+    const double det = PowerDeterminant(p, q, r, t).det;
     if (det > bound_) return 1;
     if (det < -bound_) return -1;
     return 0;
