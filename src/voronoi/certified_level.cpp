@@ -41,6 +41,7 @@
 #include "for_chunks.hpp"
 #include "insert_in_hilbert_order.hpp"
 #include "power_side_filter.hpp"
+#include "scratch_pool.hpp"
 #include "hovcov/config.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
 
@@ -592,9 +593,14 @@ std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>
   }
   out.has_cell.assign(m, 1);
   out.interior.assign(m, 0);
-  out.empty_circle_neighbors.assign(m, {});
+  // Neighbour lists in one array: sizes from the edges, then each list filled and sorted.
+  Lists& nb = out.empty_circle_neighbors;
+  nb.start.assign(m + 1, 0);
+  for (const auto& [f, i] : dt.finite_edges())
+    ++nb.start[f->vertex(DT::cw(i))->info() + 1], ++nb.start[f->vertex(DT::ccw(i))->info() + 1];
+  std::partial_sum(nb.start.begin(), nb.start.end(), nb.start.begin());
+  nb.list.resize(nb.start[m]);
   for_chunks(in.parallel, m, 1024, [&](int begin, int end) {
-    std::vector<int> nb;  // collected here, then copied once (one allocation per list)
     for (int c = begin; c < end; ++c) {
       const auto v = vertex_of[c];
       bool interior = true;
@@ -602,19 +608,39 @@ std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>
       do interior = fc->info() >= 0 && inside[fc->info()];
       while (interior && ++fc != done);
       out.interior[c] = interior;
-      nb.clear();
+      int* out_nb = nb.list.data() + nb.start[c];
       auto vc = dt.incident_vertices(v), vdone = vc;
       do
-        if (!dt.is_infinite(vc)) nb.push_back(vc->info());
+        if (!dt.is_infinite(vc)) *out_nb++ = vc->info();
       while (++vc != vdone);
-      std::sort(nb.begin(), nb.end());
-      out.empty_circle_neighbors[c].assign(nb.begin(), nb.end());
+      std::sort(nb.list.data() + nb.start[c], out_nb);
     }
   });
   return out;
 }
 
 }  // namespace
+
+// The per-level arrays of certified_level, leased (scratch_pool.hpp) so that a small level
+// reuses the capacity of the last one on its thread; each is reset before it is read.
+struct CertifiedScratch {
+  std::vector<I> qx, qy, qdx, qdy;
+  std::vector<IWeighted> exact;
+  std::vector<char> finite, seen, inside, outside, oriented, edge_status, hidden_status, degenerate, kind;
+  std::vector<RT::Vertex_handle> hidden;
+  std::vector<RT::Face_handle> faces;
+  std::vector<I> cx, cy;
+  std::vector<std::uint64_t> outside_edges;
+  std::vector<int> degenerate_faces, hull, nbr_start, nbr, fill;
+  std::vector<RT::Edge> edges;
+  std::vector<std::vector<int>> clip_tags;  // inner capacities kept too
+};
+
+// Pass 1's per-chunk buffers, leased likewise.
+struct ClipChunkScratch {
+  ClipScratch clip;
+  std::vector<IVertex> cell;
+};
 
 #define HOVCOV_UNCERTAIN(reason) \
   do {                           \
@@ -626,7 +652,11 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   const int m = in.candidates.size();
   const int j = in.candidates.j;
   const auto& pos = in.locations.position;
-  std::vector<I> qx, qy, qdx, qdy;  // Q scaled by j; qd: edge vectors
+  Lease<CertifiedScratch> lease;
+  CertifiedScratch& work = *lease;
+  if (m > kKeptScratchItems) lease.discard();
+  auto &qx = work.qx, &qy = work.qy, &qdx = work.qdx, &qdy = work.qdy;  // Q scaled by j; qd: edge vectors
+  qx.clear(), qy.clear(), qdx.clear(), qdy.clear();
   {
     CGAL::Protect_FPU_rounding<true> upward;
     for (const Vec2& q : in.region) {
@@ -644,9 +674,11 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   }
 
   // Enclosures of the exact weighted points, and their midpoints for the double triangulation.
-  std::vector<IWeighted> exact(m);
+  auto& exact = work.exact;
+  reset(exact, m);
   std::vector<std::pair<RT::Weighted_point, int>> input(m);
-  std::vector<char> finite(m);
+  auto& finite = work.finite;
+  reset(finite, m);
   for_chunks(in.parallel, m, 2048, [&](int begin, int end) {
     CGAL::Protect_FPU_rounding<true> upward;
     for (int c = begin; c < end; ++c) {
@@ -694,12 +726,14 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   if (rt.dimension() != 2) HOVCOV_UNCERTAIN("not two-dimensional");
 
   // Every candidate must be a vertex or a hidden vertex exactly once.
-  std::vector<char> seen(m, 0);
+  auto& seen = work.seen;
+  seen.assign(m, 0);
   for (auto v : rt.finite_vertex_handles()) {
     vertex_of[v->info()] = v;
     ++seen[v->info()];
   }
-  std::vector<RT::Vertex_handle> hidden;
+  auto& hidden = work.hidden;
+  hidden.clear();
   for (auto it = rt.hidden_vertices_begin(); it != rt.hidden_vertices_end(); ++it) {
     hidden.push_back(RT::Vertex_handle(it));
     ++seen[it->info()];
@@ -710,7 +744,8 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   // The certificates below are independent per face, edge and hidden point: each writes only
   // its own slots, and the first failure in the fixed (serial) order names the reason, so the
   // outcome does not depend on the number of threads.
-  std::vector<RT::Face_handle> faces;
+  auto& faces = work.faces;
+  faces.clear();
   faces.reserve(rt.number_of_faces());
   for (auto f : rt.all_face_handles()) f->info() = -1;
   for (auto f : rt.finite_face_handles()) {
@@ -718,15 +753,21 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     faces.push_back(f);
   }
   const int face_count = static_cast<int>(faces.size());
-  std::vector<I> cx(face_count), cy(face_count);
-  std::vector<char> inside(face_count);   // certainly strictly inside Q
-  std::vector<char> outside(face_count);  // certainly outside closed Q
+  auto &cx = work.cx, &cy = work.cy;
+  reset(cx, face_count), reset(cy, face_count);
+  auto& inside = work.inside;    // certainly strictly inside Q
+  auto& outside = work.outside;  // certainly outside closed Q
+  reset(inside, face_count), reset(outside, face_count);
   // Bit e (e < 64): certainly strictly outside Q's edge e. A bounded power cell whose centres
   // all share a bit lies outside Q, with no clipping to do.
-  std::vector<std::uint64_t> outside_edges(face_count);
-  std::vector<char> oriented(face_count);
-  std::vector<int> degenerate_faces;      // centres shared by exactly degenerate quadruples
-  std::vector<int> hull;
+  auto& outside_edges = work.outside_edges;
+  reset(outside_edges, face_count);
+  auto& oriented = work.oriented;
+  reset(oriented, face_count);
+  auto& degenerate_faces = work.degenerate_faces;  // centres shared by exactly degenerate quadruples
+  degenerate_faces.clear();
+  auto& hull = work.hull;
+  hull.clear();
   {
     auto vc = rt.incident_vertices(rt.infinite_vertex()), done = vc;
     do hull.push_back(vc->info());
@@ -789,14 +830,18 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   }
 
   // Triangulation neighbours of each candidate, in one array (nbr_start[c] .. nbr_start[c + 1]).
-  std::vector<RT::Edge> edges;
+  auto& edges = work.edges;
+  edges.clear();
   edges.reserve(rt.number_of_vertices() * 3);
   for (auto e : rt.finite_edges()) edges.push_back(e);
-  std::vector<int> nbr_start(m + 1, 0), nbr(2 * edges.size());
+  auto &nbr_start = work.nbr_start, &nbr = work.nbr;
+  nbr_start.assign(m + 1, 0);
+  reset(nbr, 2 * edges.size());
   {
     for (const auto& [f, i] : edges) ++nbr_start[f->vertex(RT::cw(i))->info() + 1], ++nbr_start[f->vertex(RT::ccw(i))->info() + 1];
     std::partial_sum(nbr_start.begin(), nbr_start.end(), nbr_start.begin());
-    std::vector<int> fill(nbr_start.begin(), nbr_start.end() - 1);
+    auto& fill = work.fill;
+    fill.assign(nbr_start.begin(), nbr_start.end() - 1);
     for (const auto& [f, i] : edges) {
       const int a = f->vertex(RT::cw(i))->info(), b = f->vertex(RT::ccw(i))->info();
       nbr[fill[a]++] = b;
@@ -812,7 +857,8 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   // Per edge / hidden point: 0 certified, 1 exactly degenerate (identically coplanar lifted
   // points), 2.. uncertain.
   enum : char { kCertified = 0, kDegenerate = 1, kUncertain = 2, kHiddenFace = 3, kHiddenLocation = 4 };
-  std::vector<char> edge_status(edges.size(), kCertified);
+  auto& edge_status = work.edge_status;
+  edge_status.assign(edges.size(), kCertified);
   for_chunks(in.parallel, static_cast<int>(edges.size()), 1024, [&](int begin, int end) {
     CGAL::Protect_FPU_rounding<true> upward;
     for (int ei = begin; ei < end; ++ei) {
@@ -836,7 +882,8 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       degenerate_faces.push_back(f->neighbor(i)->info());
     }
   }
-  std::vector<char> hidden_status(hidden.size(), kCertified);
+  auto& hidden_status = work.hidden_status;
+  hidden_status.assign(hidden.size(), kCertified);
   for_chunks(in.parallel, static_cast<int>(hidden.size()), 1024, [&](int begin, int end) {
     CGAL::Protect_FPU_rounding<true> upward;
     for (int hi = begin; hi < end; ++hi) {
@@ -880,7 +927,8 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     }
   }
   // A degenerate power vertex inside or near Q would need the exact path's cluster handling.
-  std::vector<char> degenerate(face_count, 0);
+  auto& degenerate = work.degenerate;
+  degenerate.assign(face_count, 0);
   for (int f : degenerate_faces) {
     if (in.final_level && !outside[f]) HOVCOV_UNCERTAIN("degenerate power vertex near Q");
     degenerate[f] = 1;
@@ -919,11 +967,16 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     kClipped,         // boundary cell clipped in intervals
     kClippedExact,    // boundary cell to clip exactly (its interval tags, if any, kept)
   };
-  std::vector<char> kind(m, kNone);
-  std::vector<std::vector<int>> clip_tags(m);  // kClipped*: the touching candidates
+  auto& kind = work.kind;
+  kind.assign(m, kNone);
+  auto& clip_tags = work.clip_tags;  // kClipped*: the touching candidates
+  if (clip_tags.size() > static_cast<std::size_t>(m)) clip_tags.resize(m);
+  for (auto& tags : clip_tags) tags.clear();
+  clip_tags.resize(m);
   for_chunks(in.parallel, m, 512, [&](int begin, int end) {
-    ClipScratch scratch;
-    std::vector<IVertex> cell;  // a bounded power cell: its centres, local to s_c
+    Lease<ClipChunkScratch> chunk_lease;
+    ClipScratch& scratch = chunk_lease->clip;
+    std::vector<IVertex>& cell = chunk_lease->cell;  // a bounded power cell: its centres, local to s_c
     for (int c = begin; c < end; ++c) {
       const auto v = vertex_of[c];
       if (v == RT::Vertex_handle()) continue;
@@ -1071,8 +1124,8 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     finish_final_cell(out, c, poly, j, scale);
   }
   if (!in.final_level) {  // the next level's candidates read them
-    out.empty_circle_neighbors.resize(m);
-    for (int c = 0; c < m; ++c) out.empty_circle_neighbors[c].assign(neighbors(c).begin(), neighbors(c).end());
+    out.empty_circle_neighbors.start.assign(nbr_start.begin(), nbr_start.end());
+    out.empty_circle_neighbors.list.assign(nbr.begin(), nbr.end());
   }
   return out;
 }

@@ -195,7 +195,7 @@ LevelCells exact_level(const LevelInput& in) {
       if (out.has_cell[c]) finish_final_cell(out, c, exact_polygon[c], j, scale);
     out.touching = touching_pairs(weights, out.has_cell, exact_polygon, out.polygon, scale);
   }
-  out.empty_circle_neighbors = std::move(neighbors);
+  for (const auto& nb : neighbors) out.empty_circle_neighbors.push_back(nb);
   return out;
 }
 

@@ -23,14 +23,15 @@ Locations group_locations(const Points& sites) {
     return sites[a].x() != sites[b].x() ? sites[a].x() < sites[b].x() : sites[a].y() < sites[b].y();
   });
   Locations loc;
+  loc.position.reserve(sites.size());
+  loc.members.start.reserve(sites.size() + 1);
   for (std::size_t i = 0; i < order.size(); ++i) {
     const Vec2& p = sites[order[i]];
-    if (i == 0 || p != sites[order[i - 1]]) {
-      loc.position.push_back(p);
-      loc.members.emplace_back();
-    }
-    loc.members.back().push_back(order[i]);  // stable sort: ascending within a location
+    if (i > 0 && p != sites[order[i - 1]]) loc.members.start.push_back(static_cast<int>(i));
+    if (i == 0 || p != sites[order[i - 1]]) loc.position.push_back(p);
   }
+  loc.members.start.push_back(static_cast<int>(order.size()));
+  loc.members.list = std::move(order);  // stable sort: ascending within a location
   return loc;
 }
 
@@ -44,7 +45,7 @@ std::uint64_t location_key(int loc) {
 }
 
 Candidates next_candidates(const Candidates& cand, const LevelCells& level, const Locations& loc,
-                           const std::vector<std::vector<int>>& delaunay) {
+                           const Lists& delaunay) {
   const int j = cand.j, w = j + 1;
   Candidates next;
   next.j = w;
@@ -175,29 +176,14 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
   Candidates cand;
   cand.flat.resize(loc.size());
   std::iota(cand.flat.begin(), cand.flat.end(), 0);
-  if (record != nullptr) {
-    record->members.clear();
-    record->member_start.clear();
-    record->levels.clear();
-    for (const auto& mem : loc.members) {
-      record->member_start.push_back(static_cast<int>(record->members.size()));
-      record->members.insert(record->members.end(), mem.begin(), mem.end());
-    }
-  }
   // The warm start's levels are candidates for the same locations only.
-  if (warm_start != nullptr && record != nullptr &&
-      (warm_start->members != record->members || warm_start->member_start != record->member_start))
-    warm_start = nullptr;
-  if (warm_start != nullptr && record == nullptr) {
-    std::vector<int> members, member_start;
-    for (const auto& mem : loc.members) {
-      member_start.push_back(static_cast<int>(members.size()));
-      members.insert(members.end(), mem.begin(), mem.end());
-    }
-    if (warm_start->members != members || warm_start->member_start != member_start) warm_start = nullptr;
+  if (warm_start != nullptr && warm_start->locations != loc.members) warm_start = nullptr;
+  if (record != nullptr) {
+    record->locations = loc.members;
+    record->levels.clear();
   }
 
-  std::vector<std::vector<int>> delaunay;
+  Lists delaunay;
   for (int j = 1;; ++j) {
     LevelInput input{loc, cand, region_ccw, j == k, parallel};
     input.record = record != nullptr;
@@ -229,7 +215,7 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
         for (int a = 0; a < k; ++a)
           if (a == 0 || t[a] != t[a - 1]) {
             const auto count = std::count(t, t + k, t[a]);
-            const auto& mem = loc.members[t[a]];
+            const auto mem = loc.members[t[a]];
             out = std::copy(mem.begin(), mem.begin() + count, out);
           }
         std::sort(t_of(i), t_of(i) + k);

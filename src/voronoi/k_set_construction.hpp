@@ -22,10 +22,10 @@ struct KSetResult {
 };
 
 // The triangulations of a build, kept as a warm start for a later one: the sites' grouping into
-// locations (members in location order, and where each location starts) and the recordable
-// levels (LevelStructure, empty faces where not recordable).
+// locations (Locations::members) and the recordable levels (LevelStructure, empty faces where
+// not recordable).
 struct BuildStructure {
-  std::vector<int> members, member_start;
+  Lists locations;
   std::vector<LevelStructure> levels;
 };
 

@@ -2,7 +2,10 @@
 // Internal: one level j of the k-set construction. Candidates are j-sets of site locations; a
 // level decides which have a cell of positive area in Q and, at the final level, the cells'
 // polygons and which cells touch.
+#include <initializer_list>
+#include <iterator>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -10,11 +13,32 @@
 
 namespace hovcov::detail {
 
+// Lists of ints, one per item, in one array: item c's list is list[start[c] .. start[c + 1]).
+// (One array instead of a vector per item: a small build spent a good share of its time
+// allocating them.)
+struct Lists {
+  std::vector<int> start{0}, list;
+  int size() const { return static_cast<int>(start.size()) - 1; }
+  std::span<const int> operator[](int c) const { return {list.data() + start[c], list.data() + start[c + 1]}; }
+  void clear() {
+    start.assign(1, 0);
+    list.clear();
+  }
+  // Appends a list as the next item.
+  template <class Range>
+  void push_back(const Range& r) {
+    list.insert(list.end(), std::begin(r), std::end(r));
+    start.push_back(static_cast<int>(list.size()));
+  }
+  void push_back(std::initializer_list<int> r) { push_back(std::span<const int>(r.begin(), r.size())); }
+  bool operator==(const Lists&) const = default;
+};
+
 // Distinct site positions; coincident sites share one location, members ascending.
 struct Locations {
   Points position;
-  std::vector<std::vector<int>> members;
-  int size() const { return static_cast<int>(members.size()); }
+  Lists members;  // per location: its sites
+  int size() const { return members.size(); }
 };
 
 // Candidate j-sets as sorted tuples of location ids (a location repeats for coincident sites).
@@ -54,7 +78,7 @@ struct LevelCells {
   std::vector<std::optional<std::pair<double, Vec2>>> moments;
   std::vector<std::pair<int, int>> touching;  // final level: candidate pairs (a < b), may repeat
   // between levels (the certified path fills it there only), per candidate: share an empty circle
-  std::vector<std::vector<int>> empty_circle_neighbors;
+  Lists empty_circle_neighbors;
   // between levels, per candidate: its power cell is certainly strictly inside Q with no
   // degenerate vertex, so it is its true order-j cell and its triangulation neighbours are its
   // true neighbour cells (empty_circle_neighbors). 0 when unknown.
