@@ -389,7 +389,7 @@ Image render_partition(const OrderKDiagram& diagram, const FigureStyle& style,
   if (picture.trail) check_trajectories(*picture.trail, "partition trail");
   const double s = length_scale(style);
   Scene scene;
-  scene.reserve(16 * diagram.cells().size() + 64, diagram.sites().size());
+  scene.reserve(picture.density || picture.trail ? 16 * diagram.cells().size() + 64 : 64, diagram.sites().size());
   if (picture.density) shade_density(scene, *picture.density, diagram.region(), frame, style.background);
   const std::uint8_t alpha = picture.density
       ? static_cast<std::uint8_t>(std::lround(255 * std::clamp(style.density_cell_opacity, 0.0, 1.0)))
@@ -411,26 +411,32 @@ Image render_partition(const OrderKDiagram& diagram, const FigureStyle& style,
     // cell inset by half the edge width. What stays uncovered is a band of the edge width
     // centred on every cell boundary, with mitred corners and no cracks, at a third of the
     // triangles of drawing edges as segments; and the canvas is covered about once, not twice.
-    // The cells in fixed chunks, each into a scene of its own, in parallel, appended in order:
-    // the same scene for any thread count.
+    // The cells are painted fills (straight into the canvas after OpenGL: see gl_canvas.hpp),
+    // built in fixed chunks, each into a scene of its own, in parallel, appended in order: the
+    // same scene for any thread count.
     outside_region(scene, diagram.region(), frame, style, opaque(style.background));
     const double half = style.edge_width * s / 2 / frame.scale;
     constexpr std::size_t chunk = 1024;
     std::vector<Scene> parts((cells.size() + chunk - 1) / chunk);
     tbb::parallel_for(std::size_t{0}, parts.size(), [&](std::size_t k) {
       Points inner, scratch;
-      parts[k].reserve(6 * chunk);
+      parts[k].reserve_fills(chunk, 8 * chunk);
       for (std::size_t c = k * chunk; c < std::min(cells.size(), (k + 1) * chunk); ++c) {
         inset(cells[c].polygon, half, inner, scratch);
         if (inner.size() < 3) continue;
         for (Vec2& q : inner) q = frame.to_pixel(q);
-        parts[k].convex_fill(inner, opaque(pastel_colour(colour[c])));
+        parts[k].paint_convex(inner, opaque(pastel_colour(colour[c])));
       }
     });
     for (const Scene& part : parts) scene.append(part);
   }
-  scene.polyline(to_pixels(diagram.region().vertices(), frame), style.outline_width * s,
-                 opaque(style.outline_colour), true);
+  // The outline on top of the fills: painted too where they are.
+  const Points outline = to_pixels(diagram.region().vertices(), frame);
+  if (picture.density || picture.trail) {
+    scene.polyline(outline, style.outline_width * s, opaque(style.outline_colour), true);
+  } else {
+    scene.paint_polyline(outline, style.outline_width * s, opaque(style.outline_colour), true);
+  }
   for (const Vec2& p : diagram.sites()) scene.disc(frame.to_pixel(p), style.agent_radius * s, opaque(style.agent_colour));
   const bool edge_canvas = !(picture.density || picture.trail);
   return rasterize(scene, style, edge_canvas ? style.edge_colour : style.background);

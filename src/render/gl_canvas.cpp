@@ -14,8 +14,9 @@
 // thread's share of render + encode falls from 387M to 178M instructions, the two rasterisers
 // take 103M each).
 //
-// After OpenGL the rounds (discs, rings) are painted into the canvas and the canvas box-filtered
-// down, in parallel over blocks of rows (oneTBB), which gives the same bytes for any thread count.
+// After OpenGL the painted fills and the rounds (discs, rings) are painted into the canvas and the
+// canvas box-filtered down, in parallel over blocks of rows (oneTBB), which gives the same bytes
+// for any thread count.
 //
 // Antialiasing: OSMesa has no multisampled default framebuffer, and GL_LINE_SMOOTH coverage
 // differs between drivers; instead the scene is drawn at `supersample` times the size and
@@ -30,6 +31,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -55,6 +57,12 @@ void Scene::append(const Scene& other) {
   xy_.insert(xy_.end(), other.xy_.begin(), other.xy_.end());
   rgba_.insert(rgba_.end(), other.rgba_.begin(), other.rgba_.end());
   rounds_.insert(rounds_.end(), other.rounds_.begin(), other.rounds_.end());
+  const auto offset = static_cast<std::uint32_t>(fill_points_.size());
+  for (Fill f : other.fills_) {
+    f.first += offset;
+    fills_.push_back(f);
+  }
+  fill_points_.insert(fill_points_.end(), other.fill_points_.begin(), other.fill_points_.end());
   translucent_ = translucent_ || other.translucent_;
   shaded_ = shaded_ || other.shaded_;
 }
@@ -89,6 +97,35 @@ void Scene::polyline(const Points& points, double width, Rgba8 colour, bool clos
   if (closed && points.size() > 2) segment(points.back(), points.front(), width, colour);
 }
 
+void Scene::paint_convex(const Points& polygon, Rgba8 colour) {
+  if (polygon.size() < 3) return;
+  fills_.push_back({static_cast<std::uint32_t>(fill_points_.size()), static_cast<std::uint32_t>(polygon.size()), colour});
+  fill_points_.insert(fill_points_.end(), polygon.begin(), polygon.end());
+}
+
+void Scene::paint_segment(const Vec2& a, const Vec2& b, double width, Rgba8 colour) {
+  const Vec2 d = b - a;
+  const double len = d.norm();
+  const double h = width / 2;
+  if (!(len > 0.0)) {
+    paint_convex({a + Vec2(-h, -h), a + Vec2(h, -h), a + Vec2(h, h), a + Vec2(-h, h)}, colour);
+    return;
+  }
+  const Vec2 u = d / len * h;
+  const Vec2 n(-u.y(), u.x());
+  const Vec2 a0 = a - u, b0 = b + u;
+  paint_convex({a0 + n, a0 - n, b0 - n, b0 + n}, colour);
+}
+
+void Scene::paint_polyline(const Points& points, double width, Rgba8 colour, bool closed) {
+  if (points.size() == 1) {
+    paint_segment(points[0], points[0], width, colour);
+    return;
+  }
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) paint_segment(points[i], points[i + 1], width, colour);
+  if (closed && points.size() > 2) paint_segment(points.back(), points.front(), width, colour);
+}
+
 void Scene::disc(const Vec2& centre, double radius, Rgba8 colour) {
   if (radius > 0.0) rounds_.push_back({centre, radius, 0.0, colour});
 }
@@ -98,29 +135,75 @@ void Scene::ring(const Vec2& centre, double radius, double width, Rgba8 colour) 
   if (outer > 0.0) rounds_.push_back({centre, outer, std::max(0.0, radius - width / 2), colour});
 }
 
-void paint_round(const Scene::Round& round, int scale, std::uint8_t* canvas, int cw, int ch, int row0, int row1) {
+namespace {
+
+// Pixels [from, to) of a canvas row take colour c, alpha-blended if translucent:
+// (src a + dst (255 - a)) / 255, rounded.
+void blend_span(std::uint8_t* row, int from, int to, Rgba8 c) {
   static_assert(sizeof(Rgba8) == 4, "a canvas pixel is copied as one Rgba8");
+  if (from >= to) return;
+  if (c.a == 255) {
+    for (int i = from; i < to; ++i) std::memcpy(row + 4 * static_cast<std::size_t>(i), &c, 4);
+    return;
+  }
+  const std::uint32_t a = c.a, na = 255u - a;
+  for (int i = from; i < to; ++i) {
+    std::uint8_t* q = row + 4 * static_cast<std::size_t>(i);
+    q[0] = static_cast<std::uint8_t>((c.r * a + q[0] * na + 127) / 255);
+    q[1] = static_cast<std::uint8_t>((c.g * a + q[1] * na + 127) / 255);
+    q[2] = static_cast<std::uint8_t>((c.b * a + q[2] * na + 127) / 255);
+  }
+}
+
+}  // namespace
+
+void paint_fill(const Vec2* points, std::size_t count, Rgba8 colour, int scale, std::uint8_t* canvas, int cw,
+                int ch, int row0, int row1) {
+  if (count < 3) return;
+  const double s = scale;
+  double top = std::numeric_limits<double>::infinity(), bottom = -top;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!std::isfinite(points[i].x() * s) || !std::isfinite(points[i].y() * s)) return;
+    top = std::min(top, points[i].y() * s);
+    bottom = std::max(bottom, points[i].y() * s);
+  }
+  // Rows j with top <= j + 0.5 < bottom, within [row0, row1) and the canvas; bounds in double
+  // first, so that no cast overflows.
+  const int j0 = static_cast<int>(std::clamp(std::ceil(top - 0.5), std::max(0.0, 1.0 * row0), 1.0 * std::min(ch, row1)));
+  const int j1 = static_cast<int>(std::clamp(std::ceil(bottom - 0.5), 1.0 * j0, 1.0 * std::min(ch, row1)));
+  for (int j = j0; j < j1; ++j) {
+    const double y = j + 0.5;
+    double left = std::numeric_limits<double>::infinity(), right = -left;
+    for (std::size_t i = 0; i < count; ++i) {
+      // The edge from its lower-y end, whatever the polygon's orientation: a shared edge gives
+      // both polygons the same crossing, bit for bit.
+      const Vec2& p = points[i];
+      const Vec2& q = points[i + 1 == count ? 0 : i + 1];
+      const bool up = p.y() < q.y();
+      const Vec2& lo = up ? p : q;
+      const Vec2& hi = up ? q : p;
+      const double ly = lo.y() * s, hy = hi.y() * s;
+      if (!(ly <= y && y < hy)) continue;
+      const double x = lo.x() * s + (y - ly) * (hi.x() * s - lo.x() * s) / (hy - ly);
+      left = std::min(left, x);
+      right = std::max(right, x);
+    }
+    if (!(left < right)) continue;
+    // Columns i with left <= i + 0.5 < right.
+    const int i0 = static_cast<int>(std::clamp(std::ceil(left - 0.5), 0.0, 1.0 * cw));
+    const int i1 = static_cast<int>(std::clamp(std::ceil(right - 0.5), 0.0, 1.0 * cw));
+    blend_span(canvas + 4 * static_cast<std::size_t>(cw) * static_cast<std::size_t>(j), i0, i1, colour);
+  }
+}
+
+void paint_round(const Scene::Round& round, int scale, std::uint8_t* canvas, int cw, int ch, int row0, int row1) {
   // Canvas coordinates: pixel (i, j) has its centre at (i + 0.5, j + 0.5).
   const double cx = round.centre.x() * scale, cy = round.centre.y() * scale;
   const double R2 = round.outer * scale * round.outer * scale;
   const double r2 = round.inner * scale * round.inner * scale;
   if (!std::isfinite(cx) || !std::isfinite(cy) || !std::isfinite(R2) || !(round.outer > 0.0)) return;
   const double R = std::sqrt(R2);
-  const Rgba8 c = round.colour;
-  const std::uint32_t a = c.a, na = 255u - a;
-  auto blend = [&](std::uint8_t* p, int from, int to) {  // pixels [from, to) of a row
-    if (from >= to) return;
-    if (a == 255) {
-      for (int i = from; i < to; ++i) std::memcpy(p + 4 * static_cast<std::size_t>(i), &c, 4);
-      return;
-    }
-    for (int i = from; i < to; ++i) {
-      std::uint8_t* q = p + 4 * static_cast<std::size_t>(i);
-      q[0] = static_cast<std::uint8_t>((c.r * a + q[0] * na + 127) / 255);
-      q[1] = static_cast<std::uint8_t>((c.g * a + q[1] * na + 127) / 255);
-      q[2] = static_cast<std::uint8_t>((c.b * a + q[2] * na + 127) / 255);
-    }
-  };
+  auto blend = [c = round.colour](std::uint8_t* p, int from, int to) { blend_span(p, from, to, c); };
   // The columns of row offset dy whose centres satisfy dx^2 + dy^2 <= rr (strictly < if
   // `strict`), as [lo, hi) within [-1, cw + 1). The square root gives the ends to within
   // rounding; they are then moved by the exact test itself, so that the span is exactly the
@@ -211,26 +294,44 @@ void downsample_2x2(const std::uint8_t* r0, const std::uint8_t* r1, std::uint8_t
 // blocks of image rows are done in parallel, each painting every round's rows within the block
 // in scene order: the same bytes for any thread count. Isolated, so that a thread waiting here
 // (under the GL lock) never picks up an outer task that could want the lock too.
-void finish(const std::vector<Scene::Round>& rounds, std::uint8_t* canvas, int ss, Image& image) {
+void finish(const Scene& scene, std::uint8_t* canvas, int ss, Image& image) {
+  const std::vector<Scene::Round>& rounds = scene.rounds();
+  const std::vector<Scene::Fill>& fills = scene.fills();
+  const Vec2* fill_points = scene.fill_points().data();
   const int width = image.width(), height = image.height();
   std::uint8_t* out = image.pixels().data();
   const std::size_t canvas_row = 4 * static_cast<std::size_t>(width) * static_cast<std::size_t>(ss);
   const std::size_t image_row = 3 * static_cast<std::size_t>(width);
   constexpr int block = 64;  // image rows per task: 64 x 1024 pixels is ~1.6M instructions
   const int blocks = (height + block - 1) / block;
-  // Each block's rounds, in scene order: those whose rows [centre - outer, centre + outer] meet it.
-  std::vector<std::vector<std::uint32_t>> in_block(static_cast<std::size_t>(blocks));
+  // Each block's fills and rounds, in scene order: those whose rows [lo, hi] (image pixels)
+  // meet it.
   const double block_side = static_cast<double>(block);
+  auto bin = [&](double lo, double hi, std::uint32_t i, std::vector<std::vector<std::uint32_t>>& in_block) {
+    if (!std::isfinite(lo) || !std::isfinite(hi)) return;  // the painters would skip it too
+    const double b0 = std::clamp(std::floor(lo / block_side - 1e-9), 0.0, static_cast<double>(blocks));
+    const double b1 = std::clamp(std::floor(hi / block_side + 1e-9), -1.0, blocks - 1.0);
+    for (int b = static_cast<int>(b0); b <= static_cast<int>(b1); ++b) in_block[static_cast<std::size_t>(b)].push_back(i);
+  };
+  std::vector<std::vector<std::uint32_t>> rounds_in(static_cast<std::size_t>(blocks)),
+      fills_in(static_cast<std::size_t>(blocks));
   for (std::size_t i = 0; i < rounds.size(); ++i) {
     const double y = rounds[i].centre.y(), r = rounds[i].outer;
-    if (!std::isfinite(y) || !std::isfinite(r)) continue;  // paint_round would skip it too
-    const double b0 = std::clamp(std::floor((y - r) / block_side - 1e-9), 0.0, static_cast<double>(blocks));
-    const double b1 = std::clamp(std::floor((y + r) / block_side + 1e-9), -1.0, blocks - 1.0);
-    for (int b = static_cast<int>(b0); b <= static_cast<int>(b1); ++b) {
-      in_block[static_cast<std::size_t>(b)].push_back(static_cast<std::uint32_t>(i));
-    }
+    bin(y - r, y + r, static_cast<std::uint32_t>(i), rounds_in);
   }
-  auto rows = [&](int y0, int y1, const std::vector<std::uint32_t>& mine) {
+  for (std::size_t i = 0; i < fills.size(); ++i) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::uint32_t k = fills[i].first; k < fills[i].first + fills[i].count; ++k) {
+      lo = std::min(lo, fill_points[k].y());
+      hi = std::max(hi, fill_points[k].y());
+    }
+    bin(lo, hi, static_cast<std::uint32_t>(i), fills_in);
+  }
+  auto rows = [&](int y0, int y1, const std::vector<std::uint32_t>& my_fills, const std::vector<std::uint32_t>& mine) {
+    for (std::uint32_t i : my_fills) {
+      paint_fill(fill_points + fills[i].first, fills[i].count, fills[i].colour, ss, canvas, width * ss, height * ss,
+                 y0 * ss, y1 * ss);
+    }
     for (std::uint32_t i : mine) paint_round(rounds[i], ss, canvas, width * ss, height * ss, y0 * ss, y1 * ss);
     if (ss == 2) {
       std::vector<std::uint16_t> sum;
@@ -265,7 +366,8 @@ void finish(const std::vector<Scene::Round>& rounds, std::uint8_t* canvas, int s
   };
   tbb::this_task_arena::isolate([&] {
     tbb::parallel_for(0, blocks, [&](int b) {
-      rows(b * block, std::min(height, (b + 1) * block), in_block[static_cast<std::size_t>(b)]);
+      rows(b * block, std::min(height, (b + 1) * block), fills_in[static_cast<std::size_t>(b)],
+           rounds_in[static_cast<std::size_t>(b)]);
     });
   });
 }
@@ -332,7 +434,7 @@ Image rasterize(const Scene& scene, int width, int height, int supersample, Rgb 
   if (error != GL_NO_ERROR) {
     throw std::runtime_error("hovcov::render: OpenGL error " + std::to_string(error));
   }
-  finish(scene.rounds(), gl.canvas.data(), ss, image);
+  finish(scene, gl.canvas.data(), ss, image);
   return image;
 }
 

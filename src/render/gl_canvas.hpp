@@ -15,12 +15,15 @@ struct Rgba8 {
 inline Rgba8 opaque(Rgb c, std::uint8_t alpha = 255) { return {c.r, c.g, c.b, alpha}; }
 
 /// Triangles in the final image's pixel coordinates (x right, y down), drawn in insertion order
-/// (with alpha blending if some colour is translucent), then the rounds (discs and rings) on top
-/// of all triangles, in their insertion order. Lines are tessellated here, not drawn by OpenGL's
-/// line mode, so wide lines look the same on every driver. Rounds are not triangles: rasterize
-/// paints the canvas pixels whose centres lie in the annulus straight into the canvas after
-/// OpenGL, a few row spans per round (an exact circle; on llvmpipe a square cut by a discarding
-/// shader cost a quarter of a 10^4-cell picture, its fragments a third of the canvas again).
+/// (with alpha blending if some colour is translucent), then the painted fills (convex polygons
+/// of one colour) on top of all triangles, in their insertion order, then the rounds (discs and
+/// rings) on top of everything, in their insertion order. Lines are tessellated here, not drawn
+/// by OpenGL's line mode, so wide lines look the same on every driver. Fills and rounds are not
+/// triangles: rasterize paints the canvas pixels whose centres lie in the shape straight into the
+/// canvas after OpenGL, one row span per row (an exact circle; on llvmpipe a square cut by a
+/// discarding shader cost a quarter of a 10^4-cell picture, its fragments a third of the canvas
+/// again; a small polygon costs llvmpipe ~5000 instructions per fan triangle whatever its size,
+/// some 200M for the 4*10^4 triangles of a 10^4-cell partition, a painted one ~2000 in all).
 class Scene {
  public:
   void triangle(const Vec2& a, const Vec2& b, const Vec2& c, Rgba8 ca, Rgba8 cb, Rgba8 cc);
@@ -33,6 +36,11 @@ class Scene {
   /// the joints of polylines with turns of up to 90 degrees.
   void segment(const Vec2& a, const Vec2& b, double width, Rgba8 colour);
   void polyline(const Points& points, double width, Rgba8 colour, bool closed);
+  /// A convex polygon (either orientation, at least 3 points) painted after the triangles: the
+  /// canvas pixels whose centres lie in it (half-open, see paint_fill) take `colour`.
+  void paint_convex(const Points& polygon, Rgba8 colour);
+  /// As polyline, of painted fills (the same quads as segment's two triangles).
+  void paint_polyline(const Points& points, double width, Rgba8 colour, bool closed);
   /// The points within `radius` of `centre` (drawn after all triangles).
   void disc(const Vec2& centre, double radius, Rgba8 colour);
   /// The points within width/2 of the circle of `radius` about `centre` (drawn after all
@@ -45,7 +53,12 @@ class Scene {
     rgba_.reserve(rgba_.size() + 12 * triangles);
     rounds_.reserve(rounds_.size() + rounds);
   }
-  /// Appends `other`'s triangles after these and its rounds after these.
+  /// Room for `fills` more painted fills of `points` points in all.
+  void reserve_fills(std::size_t fills, std::size_t points) {
+    fills_.reserve(fills_.size() + fills);
+    fill_points_.reserve(fill_points_.size() + points);
+  }
+  /// Appends `other`'s triangles, fills and rounds after these.
   void append(const Scene& other);
   std::size_t vertex_count() const { return rgba_.size() / 4; }
   /// Whether some triangle vertex has alpha < 255; if none has, the triangles are drawn without
@@ -65,13 +78,23 @@ class Scene {
     Rgba8 colour;
   };
   const std::vector<Round>& rounds() const { return rounds_; }
+  /// A painted fill: fill_points()[first, first + count), in pixels.
+  struct Fill {
+    std::uint32_t first = 0, count = 0;
+    Rgba8 colour;
+  };
+  const std::vector<Fill>& fills() const { return fills_; }
+  const std::vector<Vec2>& fill_points() const { return fill_points_; }
 
  private:
   void vertex(const Vec2& p, Rgba8 c);
+  void paint_segment(const Vec2& a, const Vec2& b, double width, Rgba8 colour);
 
   std::vector<float> xy_;
   std::vector<std::uint8_t> rgba_;
   std::vector<Round> rounds_;
+  std::vector<Fill> fills_;
+  std::vector<Vec2> fill_points_;
   bool translucent_ = false;
   bool shaded_ = false;
 };
@@ -82,6 +105,14 @@ class Scene {
 /// (src a + dst (255 - a)) / 255, rounded). Exposed for the tests.
 void paint_round(const Scene::Round& round, int scale, std::uint8_t* canvas, int cw, int ch, int row0 = 0,
                  int row1 = 1 << 30);
+
+/// Paints the convex polygon `points[0, count)` (scene pixels; either orientation) into the
+/// canvas as paint_round does: in canvas coordinates (scene pixels times `scale`), the pixels
+/// whose centres (x, y) satisfy, for the row's crossings of the boundary, left <= x < right, on
+/// the rows whose centres satisfy top <= y < bottom (each edge counts its lower-y end, not its
+/// upper: polygons that share an edge paint each pixel once). Exposed for the tests.
+void paint_fill(const Vec2* points, std::size_t count, Rgba8 colour, int scale, std::uint8_t* canvas, int cw,
+                int ch, int row0 = 0, int row1 = 1 << 30);
 
 /// Draws the scene on a `supersample`-times larger canvas cleared to `clear` and box-filters it
 /// down to width x height. Serialised on one process-wide OSMesa context, created on first use.

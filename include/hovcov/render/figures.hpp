@@ -4,10 +4,12 @@
 ///
 /// Each picture is drawn off screen with OSMesa (no display, window system or GPU) at
 /// `supersample` times the requested size and box-filtered down, which antialiases fills, lines
-/// and dots alike; text is FreeType, composited on the final image. Drawing is single-threaded
-/// in a fixed order (cells in cell order, then edges, then agents), so the same input gives the
-/// same pixels and, through `encode_png`, the same bytes, whatever the machine's thread count
-/// (see src/render/gl_canvas.cpp for the OSMesa driver settings).
+/// and dots alike; the opaque partition's cells and outline and all dots and rings are painted
+/// into the same canvas after OpenGL, as exact row spans (src/render/gl_canvas.hpp says why);
+/// text is FreeType, composited on the final image. Everything is drawn in a fixed order (cells
+/// in cell order, then edges, then agents), so the same input gives the same pixels and, through
+/// `encode_png`, the same bytes, whatever the machine's thread count (see
+/// src/render/gl_canvas.cpp for the OSMesa driver settings).
 ///
 /// Lengths and positions in the pictures are in pixels (x to the right, y down); the plane's
 /// coordinates are those of the diagram (y up).
