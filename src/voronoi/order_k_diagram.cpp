@@ -111,10 +111,8 @@ void OrderKDiagram::build(bool parallel, const OrderKOptions& options) {
   struct Stamps {
     std::vector<int> agent, cell;
   };
-  tbb::enumerable_thread_specific<Stamps> stamps(
-      [n, num_cells] { return Stamps{std::vector<int>(n, -1), std::vector<int>(num_cells, -1)}; });
-  for_chunks(parallel, n, 512, [&](int begin, int end) {
-    Stamps& stamp = stamps.local();
+  auto make_stamps = [n, num_cells] { return Stamps{std::vector<int>(n, -1), std::vector<int>(num_cells, -1)}; };
+  auto neighbours_of = [&](Stamps& stamp, int begin, int end) {
     std::vector<int> nb;  // collected here, then copied once into N_i (one allocation)
     for (int i = begin; i < end; ++i) {
       nb.clear();
@@ -135,7 +133,15 @@ void OrderKDiagram::build(bool parallel, const OrderKOptions& options) {
       std::sort(nb.begin(), nb.end());
       neighbors_[i].assign(nb.begin(), nb.end());
     }
-  });
+  };
+  const int grain = detail::parallel_grain_override() > 0 ? detail::parallel_grain_override() : 512;
+  if (!parallel || n <= grain) {  // one chunk (for_chunks' rule): no per-thread storage to set up
+    Stamps stamp = make_stamps();
+    neighbours_of(stamp, 0, n);
+  } else {
+    tbb::enumerable_thread_specific<Stamps> stamps(make_stamps);
+    for_chunks(parallel, n, grain, [&](int begin, int end) { neighbours_of(stamps.local(), begin, end); });
+  }
 }
 
 const std::vector<int>& OrderKDiagram::cells_of(int agent) const {
