@@ -7,8 +7,9 @@
 /// encodes to the same bytes.
 ///
 /// Thread-safety: an Image is a plain value (const member functions may be called concurrently,
-/// a non-const one needs exclusive access); the free functions keep no state and may be called
-/// from any number of threads at once.
+/// a non-const one needs exclusive access); the free functions share no state (encode_png keeps
+/// a zlib stream and its buffers per thread, for reuse) and may be called from any number of
+/// threads at once.
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -73,8 +74,9 @@ class Image {
 
 /// The image as the bytes of a PNG file, non-interlaced, lossless: for at most 256 distinct
 /// colours 8-bit palette indices (palette in order of first appearance, rows unfiltered, zlib's
-/// RLE strategy), otherwise 8-bit RGB (SUB filter on every row, zlib level 1); deterministic
-/// (see the file comment).
+/// RLE strategy), otherwise 8-bit RGB (SUB filter on every row, zlib level 1); compressed in
+/// pieces of whole rows in parallel (oneTBB) into one zlib stream; deterministic, the same
+/// bytes for any thread count (see the file comment and src/render/image.cpp).
 /// @param image  at least 1 x 1.
 /// @return the PNG file's bytes.
 /// @throws InvalidInput  for an empty image or if libpng fails.  @throws std::bad_alloc  out of memory.

@@ -2,6 +2,7 @@
 #include "hovcov/render/image.hpp"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -139,6 +140,58 @@ TEST(Image, UpTo256ColoursAreAPaletteInOrderOfFirstAppearance) {
       EXPECT_EQ(encode_png(im), png);
     }
   }
+}
+
+// encode_png compresses pieces of about 64 Ki pixels (whole rows) in parallel and merges their
+// palettes: colours that first appear in later pieces, a union of pieces' palettes over 256
+// colours (each piece has at most 256) and RGB images of many pieces; the same bytes with one
+// thread as with all.
+TEST(Image, PiecesGiveOnePaletteInScanOrderAndTheSameBytesForAnyThreadCount) {
+  const int w = 512, h = 700;  // pieces of 128 rows: 6 of them
+  auto striped = [&](int colours_per_band) {
+    Image im(w, h);
+    for (int y = 0; y < h; ++y) {
+      const int band = y / 128;
+      for (int x = 0; x < w; ++x) {
+        // Each band brings colours_per_band new colours (band * 40 + k) and repeats colour 0.
+        const int k = ((x / 5) + y) % (colours_per_band + 1);
+        const int id = k == colours_per_band ? 0 : band * colours_per_band + k;
+        im.set(x, y, {static_cast<std::uint8_t>(id), static_cast<std::uint8_t>(255 - id / 2), static_cast<std::uint8_t>(id * 3)});
+      }
+    }
+    return im;
+  };
+  for (const int per_band : {40, 50}) {  // 6 * 40 = 240 colours: a palette; 6 * 50 = 300: RGB
+    SCOPED_TRACE(std::to_string(per_band) + " new colours per band");
+    const Image im = striped(per_band);
+    const std::string png = encode_png(im);
+    EXPECT_EQ(colour_type(png), per_band == 40 ? 3 : 2);
+    EXPECT_EQ(decode_png(png).pixels(), im.pixels());
+    if (per_band == 40) {
+      std::string expected;
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+          const Rgb c = im.at(x, y);
+          const std::string rgb{static_cast<char>(c.r), static_cast<char>(c.g), static_cast<char>(c.b)};
+          bool seen = false;
+          for (std::size_t k = 0; k < expected.size() && !seen; k += 3) seen = expected.compare(k, 3, rgb) == 0;
+          if (!seen) expected += rgb;
+        }
+      }
+      EXPECT_EQ(chunk(png, "PLTE"), expected);
+    }
+    std::string one_thread;
+    {
+      const tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+      one_thread = encode_png(im);
+    }
+    EXPECT_EQ(one_thread, png);
+  }
+  const Image rgb = test_pattern(1000, 300);  // RGB, 5 pieces
+  const std::string png = encode_png(rgb);
+  EXPECT_EQ(decode_png(png).pixels(), rgb.pixels());
+  const tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+  EXPECT_EQ(encode_png(rgb), png);
 }
 
 TEST(Image, MoreThan256ColoursAreRgb) {
