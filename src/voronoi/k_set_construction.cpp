@@ -141,13 +141,16 @@ Candidates next_candidates(const Candidates& cand, const LevelCells& level, cons
   return next;
 }
 
-LevelCells run_level(LevelInput in, bool force_exact) {
+// `warm`: set when the level certified the warm start's triangulation (LevelInput::hint_faces).
+LevelCells run_level(LevelInput in, bool force_exact, bool& warm) {
+  warm = false;
   if (!force_exact && in.hint_faces != nullptr) {
     const char* rejected = "";  // a warm start that does not certify is no fallback: build afresh
-    if (auto warm = certified_level(in, rejected)) {
+    if (auto certified = certified_level(in, rejected)) {
       ++stats.certified_levels;
       ++stats.warm_levels;
-      return std::move(*warm);
+      warm = true;
+      return std::move(*certified);
     }
   }
   in.hint_faces = nullptr;
@@ -184,6 +187,7 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
   }
 
   Lists delaunay;
+  bool all_warm = warm_start != nullptr;  // every level so far certified the warm start's triangulation
   for (int j = 1;; ++j) {
     LevelInput input{loc, cand, region_ccw, j == k, parallel};
     input.record = record != nullptr;
@@ -191,11 +195,34 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
       const LevelStructure& hint = warm_start->levels[j - 1];
       if (!hint.faces.empty() && hint.candidates == cand.flat) input.hint_faces = &hint.faces;
     }
-    LevelCells level = run_level(input, force_exact);
-    if (record != nullptr) record->levels.push_back({cand.flat, std::move(level.faces)});
+    bool warm = false;
+    LevelCells level = run_level(input, force_exact, warm);
+    all_warm &= warm;
+    // The next level's candidates depend only on the locations, this level's candidates,
+    // triangulation (through its neighbour lists) and flags, and level 1's triangulation: when
+    // all of them are the warm start's, so are the candidates it derived from them.
+    const std::vector<int>* same_next = nullptr;
+    if (j < k && all_warm && j < static_cast<int>(warm_start->levels.size())) {
+      const LevelStructure& kept = warm_start->levels[j - 1];
+      if (kept.has_cell == level.has_cell && kept.interior == level.interior)
+        same_next = &warm_start->levels[j].candidates;
+    }
+    if (record != nullptr) {
+      const bool recorded = !level.faces.empty() && j < k;
+      record->levels.push_back({cand.flat, std::move(level.faces), recorded ? level.has_cell : std::vector<char>{},
+                                recorded ? level.interior : std::vector<char>{}});
+    }
     stats.candidates.push_back(cand.size());
     stats.cells.push_back(static_cast<int>(std::count(level.has_cell.begin(), level.has_cell.end(), 1)));
     if (j < k) {
+      if (same_next != nullptr) {
+        ++stats.kept_candidates;
+        cand.j = j + 1;
+        cand.flat = *same_next;
+        if (j == 1) delaunay = std::move(level.empty_circle_neighbors);
+        continue;
+      }
+      if (all_warm) ++stats.rederived_candidates;
       // Level 1's neighbour lists are the Delaunay neighbours (kept for the later levels).
       cand = next_candidates(cand, level, loc, j == 1 ? level.empty_circle_neighbors : delaunay);
       if (j == 1) delaunay = std::move(level.empty_circle_neighbors);

@@ -34,6 +34,8 @@ struct BuildStats {
   int certified_levels = 0;  // fast path, certified
   int exact_levels = 0;      // exact fallback
   int warm_levels = 0;       // certified from the warm start's triangulation (also counted certified)
+  int kept_candidates = 0;   // levels whose candidates were the warm start's (all levels below warm, same flags)
+  int rederived_candidates = 0;  // levels whose candidates were derived again although all levels below were warm
   const char* fallback_reason = "";  // the first uncertain certificate of the last fallback
   std::vector<int> candidates, cells;  // per level: candidate j-sets inserted, cells kept
 };

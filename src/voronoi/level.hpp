@@ -53,9 +53,14 @@ struct Candidates {
 // triangulates (Candidates::flat) and its finite faces, three candidate indices each,
 // counter-clockwise from the smallest. Only levels without hidden or degenerate points are kept
 // (their triangulation is then unique, so a later build that certifies it gets the same one).
+// Between levels also what, with the triangulation, decides the next level's candidates
+// (LevelCells::has_cell and interior; empty when the faces are), so that a later build whose
+// levels so far all certified the kept triangulations, with the same flags, takes the next
+// level's candidates from here instead of deriving them again.
 struct LevelStructure {
   std::vector<int> candidates;
   std::vector<int> faces;
+  std::vector<char> has_cell, interior;
 };
 
 struct LevelInput {

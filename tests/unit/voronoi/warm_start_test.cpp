@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <random>
 
@@ -45,7 +46,7 @@ TEST(WarmStart, SameBitsAsFreshBuildsAlongDriftingPaths) {
     SCOPED_TRACE("k = " + std::to_string(k));
     const auto path = drifting_path(50, 60, 11 + k);
     std::optional<OrderKDiagram> previous;
-    int warm = 0, rejected = 0;
+    int warm = 0, rejected = 0, kept = 0, rederived = 0;
     for (std::size_t s = 0; s < path.size(); ++s) {
       const OrderKDiagram fresh(path[s], square, k, {1});
       OrderKOptions o;
@@ -60,6 +61,8 @@ TEST(WarmStart, SameBitsAsFreshBuildsAlongDriftingPaths) {
       if (s > 0) {
         warm += stats.warm_levels;
         rejected += k - stats.warm_levels;
+        kept += stats.kept_candidates;
+        rederived += stats.rederived_candidates;
       }
       previous.emplace(std::move(next));
     }
@@ -67,6 +70,42 @@ TEST(WarmStart, SameBitsAsFreshBuildsAlongDriftingPaths) {
     // level 2 between levels when it has hidden candidates: such a level is not kept).
     EXPECT_GT(rejected, 0);
     EXPECT_GT(warm, rejected);
+    // After warm levels the next level's candidates are the warm start's (the flags stayed).
+    if (k > 1) {
+      EXPECT_GT(kept, 0);
+    }
+    std::printf("[drift k=%d] warm levels %d, rejected %d, candidates kept %d, derived again %d\n", k, warm, rejected,
+                kept, rederived);
+  }
+}
+
+// A warm start from the same sites in another region: the same triangulations, but other cells
+// have their power cell inside Q, so the next level's candidates must be derived again (kept
+// ones would be wrong: an interior cell takes fewer candidates). The same region keeps them.
+TEST(WarmStart, NextCandidatesKeptOnlyWithTheSameFlags) {
+  const ConvexPolygon square(region_outline(RegionKind::square));
+  const ConvexPolygon large(Points{{-1, -1}, {2, -1}, {2, 2}, {-1, 2}});
+  const Points sites = random_sites_in(region_outline(RegionKind::square), 40, 5);
+  for (int k : {2, 3}) {
+    SCOPED_TRACE("k = " + std::to_string(k));
+    OrderKOptions keep;
+    keep.threads = 1;
+    keep.keep_structure = true;
+    const OrderKDiagram in_square(sites, square, k, keep), in_large(sites, large, k, keep);
+    const OrderKDiagram fresh_square(sites, square, k, {1}), fresh_large(sites, large, k, {1});
+    OrderKOptions o = keep;
+    o.warm_start = &in_large;
+    EXPECT_TRUE(bit_identical(OrderKDiagram(sites, square, k, o), fresh_square));
+    EXPECT_GE(detail::last_build_stats().warm_levels, 1);
+    EXPECT_EQ(detail::last_build_stats().kept_candidates, 0);
+    EXPECT_GE(detail::last_build_stats().rederived_candidates, 1);
+    o.warm_start = &in_square;
+    EXPECT_TRUE(bit_identical(OrderKDiagram(sites, large, k, o), fresh_large));
+    EXPECT_EQ(detail::last_build_stats().kept_candidates, 0);
+    EXPECT_GE(detail::last_build_stats().rederived_candidates, 1);
+    EXPECT_TRUE(bit_identical(OrderKDiagram(sites, square, k, o), fresh_square));
+    EXPECT_GE(detail::last_build_stats().kept_candidates, 1);  // (k = 3: level 2 has hidden candidates, not kept)
+    EXPECT_EQ(detail::last_build_stats().rederived_candidates, 0);
   }
 }
 
