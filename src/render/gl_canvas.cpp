@@ -26,6 +26,9 @@
 #include <GL/osmesa.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -246,6 +249,45 @@ void paint_round(const Scene::Round& round, int scale, std::uint8_t* canvas, int
   }
 }
 
+// The 2x2 box filter, the default supersampling's: two canvas rows (RGBA) to one image row (RGB),
+// each channel the mean of four bytes rounded half up, (sum + 2) >> 2. With SSE2 (every x86-64),
+// four image pixels at a time: the two rows' bytes widened to 16 bits and added, neighbouring
+// pixels' sums added, rounded, narrowed back and written as RGB by overlapping 4-byte stores
+// (the fourth byte is the next pixel's, written after; the row's last pixel is done alone).
+// Callgrind, 1024x1024 image: 7M instructions against 27M for the compiler's vectorisation of
+// the plain loops (which is what other machines get).
+void downsample_2x2(const std::uint8_t* r0, const std::uint8_t* r1, std::uint8_t* dst, int width,
+                    std::vector<std::uint16_t>& sum) {
+  int x = 0;
+#ifdef __SSE2__
+  const __m128i zero = _mm_setzero_si128(), two = _mm_set1_epi16(2);
+  // Two canvas pixels' sums per 16-bit half register (RGBA RGBA) to one image pixel's, low half.
+  auto pair = [](__m128i v) { return _mm_add_epi16(v, _mm_srli_si128(v, 8)); };
+  auto four = [&](const std::uint8_t* a, const std::uint8_t* b) {  // 4 canvas pixels wide, 2 high
+    const __m128i va = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a));
+    const __m128i vb = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b));
+    const __m128i lo = pair(_mm_add_epi16(_mm_unpacklo_epi8(va, zero), _mm_unpacklo_epi8(vb, zero)));
+    const __m128i hi = pair(_mm_add_epi16(_mm_unpackhi_epi8(va, zero), _mm_unpackhi_epi8(vb, zero)));
+    return _mm_srli_epi16(_mm_add_epi16(_mm_unpacklo_epi64(lo, hi), two), 2);  // 2 image pixels
+  };
+  for (; x + 4 < width; x += 4, r0 += 32, r1 += 32, dst += 12) {
+    const __m128i rgba = _mm_packus_epi16(four(r0, r1), four(r0 + 16, r1 + 16));
+    std::uint32_t p[4];
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p), rgba);
+    for (int i = 0; i < 4; ++i) std::memcpy(dst + 3 * i, &p[i], 4);
+  }
+#endif
+  const std::size_t n = 8 * static_cast<std::size_t>(width - x);
+  sum.resize(n);
+  std::uint16_t* s = sum.data();
+  for (std::size_t i = 0; i < n; ++i) s[i] = static_cast<std::uint16_t>(r0[i] + r1[i]);
+  for (; x < width; ++x, s += 8, dst += 3) {
+    dst[0] = static_cast<std::uint8_t>((s[0] + s[4] + 2) >> 2);
+    dst[1] = static_cast<std::uint8_t>((s[1] + s[5] + 2) >> 2);
+    dst[2] = static_cast<std::uint8_t>((s[2] + s[6] + 2) >> 2);
+  }
+}
+
 namespace {
 
 // The process-wide context and the canvas. Never destroyed: tearing Mesa down
@@ -270,23 +312,6 @@ OSMesaContext create_context() {
   OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!context) throw std::runtime_error("hovcov::render: OSMesa cannot create an OpenGL context");
   return context;
-}
-
-// The 2x2 box filter, the default supersampling's: two canvas rows (RGBA) to one image row (RGB),
-// each channel the mean of four bytes rounded half up. First the two rows are added into 16-bit
-// sums, a loop the compiler vectorises; then neighbouring sums are added and packed to RGB.
-// (Callgrind: 26M instructions for a 1024x1024 image, against 37M for one pass.)
-void downsample_2x2(const std::uint8_t* r0, const std::uint8_t* r1, std::uint8_t* dst, int width,
-                    std::vector<std::uint16_t>& sum) {
-  const std::size_t n = 8 * static_cast<std::size_t>(width);
-  sum.resize(n);
-  std::uint16_t* s = sum.data();
-  for (std::size_t i = 0; i < n; ++i) s[i] = static_cast<std::uint16_t>(r0[i] + r1[i]);
-  for (int x = 0; x < width; ++x, s += 8, dst += 3) {
-    dst[0] = static_cast<std::uint8_t>((s[0] + s[4] + 2) >> 2);
-    dst[1] = static_cast<std::uint8_t>((s[1] + s[5] + 2) >> 2);
-    dst[2] = static_cast<std::uint8_t>((s[2] + s[6] + 2) >> 2);
-  }
 }
 
 // The work after OpenGL: the rounds painted into the canvas (RGBA, ss times the image's size),

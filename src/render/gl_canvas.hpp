@@ -114,6 +114,12 @@ void paint_round(const Scene::Round& round, int scale, std::uint8_t* canvas, int
 void paint_fill(const Vec2* points, std::size_t count, Rgba8 colour, int scale, std::uint8_t* canvas, int cw,
                 int ch, int row0 = 0, int row1 = 1 << 30);
 
+/// The box filter of the default supersampling 2: canvas rows r0 and r1 (RGBA, 2 * width pixels
+/// each) to `width` RGB image pixels at dst, each channel (sum of its four bytes + 2) >> 2;
+/// `sum` is working space. Exposed for the tests.
+void downsample_2x2(const std::uint8_t* r0, const std::uint8_t* r1, std::uint8_t* dst, int width,
+                    std::vector<std::uint16_t>& sum);
+
 /// Draws the scene on a `supersample`-times larger canvas cleared to `clear` and box-filters it
 /// down to width x height. Serialised on one process-wide OSMesa context, created on first use.
 /// @throws std::runtime_error  if OSMesa cannot create a context or bind the canvas.

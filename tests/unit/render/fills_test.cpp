@@ -2,7 +2,7 @@
 // partition's cells and outline are), pixel by pixel against their definition: a canvas pixel
 // whose centre is strictly inside the polygon takes its colour, one strictly outside keeps its
 // own; and at the boundary, the half-open rule: polygons that share an edge paint each pixel
-// of their union exactly once.
+// of their union exactly once. Also the default 2x2 box filter against its definition.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -167,6 +167,28 @@ TEST(Fills, OffCanvasHugeAndNotFinitePolygons) {
       const std::uint8_t* p = c.at(x, y);
       ASSERT_TRUE(p[0] == 1 && p[1] == 2 && p[2] == 3 && p[3] == 255) << "pixel (" << x << ", " << y << ")";
     }
+  }
+}
+
+// The 2x2 box filter (vectorised four image pixels at a time, the rest one by one) against its
+// definition on random bytes, for widths around multiples of four.
+TEST(BoxFilter, EachChannelIsTheMeanOfFourBytesRoundedHalfUp) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::vector<std::uint16_t> sum;
+  for (int width : {1, 2, 3, 4, 5, 6, 7, 8, 9, 12, 13, 31, 1023, 1024}) {
+    std::vector<std::uint8_t> r0(8 * static_cast<std::size_t>(width)), r1(r0.size()), dst(3 * static_cast<std::size_t>(width) + 1, 7);
+    for (auto& b : r0) b = static_cast<std::uint8_t>(byte(rng));
+    for (auto& b : r1) b = static_cast<std::uint8_t>(byte(rng));
+    if (width == 13) std::fill(r0.begin(), r0.end(), 255), std::fill(r1.begin(), r1.end(), 255);
+    detail::downsample_2x2(r0.data(), r1.data(), dst.data(), width, sum);
+    for (int x = 0; x < width; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        const int s = r0[8 * x + c] + r0[8 * x + 4 + c] + r1[8 * x + c] + r1[8 * x + 4 + c];
+        ASSERT_EQ(dst[3 * static_cast<std::size_t>(x) + c], (s + 2) / 4) << "width " << width << " pixel " << x << " channel " << c;
+      }
+    }
+    EXPECT_EQ(dst.back(), 7) << "width " << width << ": a byte written past the row";
   }
 }
 
