@@ -65,6 +65,21 @@ int certain_sign(const I& v) {
 
 using IWeighted = WeightedEnclosure;
 
+// For sign tests against Q's edges, most often axis-parallel: a product with an exactly zero
+// factor is exactly zero when the other factor is finite, and adding or subtracting it changes
+// no bound but perhaps the sign of a zero one, which certain_sign does not see. So such terms
+// are left out (`small` guards the finiteness of the factor they would multiply).
+bool is_zero(const I& v) { return v.inf() == 0 && v.sup() == 0; }
+bool small(const I& v) { return v.inf() > -1e300 && v.sup() < 1e300; }
+
+// qdx (y - qy) - qdy (x - qx): positive when (x, y) is left of Q's edge from (qx, qy) along
+// (qdx, qdy); for certain_sign only.
+I edge_side(const I& qdx, const I& qdy, const I& qx, const I& qy, const I& x, const I& y) {
+  if (is_zero(qdy) && small(x)) return qdx * (y - qy);
+  if (is_zero(qdx) && small(y)) return -(qdy * (x - qx));
+  return qdx * (y - qy) - qdy * (x - qx);
+}
+
 // A face's vertex infos (candidates) counter-clockwise from the smallest. Everything computed
 // from a face or a vertex's ring starts from here, so the results depend only on the
 // triangulation, not on how CGAL happens to store it (a warm-started level stores it otherwise).
@@ -105,7 +120,7 @@ I power_side(const IWeighted& p, const IWeighted& q, const IWeighted& r, const I
 }
 
 // s_u - s_c from the tuples, so that their common members cancel exactly.
-void tuple_difference(const Candidates& cand, const Points& pos, int u, int c, I& ex, I& ey) {
+[[gnu::always_inline]] inline void tuple_difference(const Candidates& cand, const Points& pos, int u, int c, I& ex, I& ey) {
   const int j = cand.j;
   const int *a = cand.tuple(u), *b = cand.tuple(c);
   ex = I(0), ey = I(0);
@@ -123,7 +138,7 @@ void tuple_difference(const Candidates& cand, const Points& pos, int u, int c, I
 
 // Power centre of candidates a, b, c relative to s_a (CGAL's weighted_circumcenterC2 translated
 // to a), with s_b - s_a and s_c - s_a taken from the tuples; also their orientation.
-void local_power_center(const Candidates& cand, const Points& pos, const std::vector<IWeighted>& w, int a,
+[[gnu::always_inline]] inline void local_power_center(const Candidates& cand, const Points& pos, const std::vector<IWeighted>& w, int a,
                         int b, int c, I& orientation, I& x, I& y) {
   I qx, qy, rx, ry;
   tuple_difference(cand, pos, b, a, qx, qy);
@@ -335,7 +350,12 @@ bool clip_cell_to_q(const LevelInput& in, const std::vector<IWeighted>& exact, c
   };
   for (int e = 0; e < nq; ++e) {
     const ILine& edge = q_edge[e];
-    const Split split = split_by(poly, [&](const IVertex& v) { return edge.nx * v.x + edge.ny * v.y - edge.h; }, side);
+    // (The terms with a zero normal component left out, as in edge_side: for certain_sign only.)
+    const Split split = split_by(poly, [&](const IVertex& v) {
+      if (is_zero(edge.nx) && small(v.x)) return edge.ny * v.y - edge.h;
+      if (is_zero(edge.ny) && small(v.y)) return edge.nx * v.x - edge.h;
+      return edge.nx * v.x + edge.ny * v.y - edge.h;
+    }, side);
     if (split == Split::uncertain) return false;
     if (split == Split::none_in) {
       empty = true;
@@ -579,16 +599,16 @@ std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>
       y += exact[a].y;
       bool in_q = certain_sign(orientation) == 1;
       for (std::size_t i = 0; i < qx.size() && in_q; ++i)
-        in_q = certain_sign(qdx[i] * (y - qy[i]) - qdy[i] * (x - qx[i])) == 1;
+        in_q = certain_sign(edge_side(qdx[i], qdy[i], qx[i], qy[i], x, y)) == 1;
       inside[fi] = in_q;
     }
   });
   LevelCells out;
   if (in.record) {
-    out.faces.reserve(3 * faces.size());
-    for (const auto& f : faces) {
-      const auto t = canonical_face(f);
-      out.faces.insert(out.faces.end(), t.begin(), t.end());
+    out.faces.resize(3 * faces.size());
+    for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+      const auto t = canonical_face(faces[fi]);
+      std::copy(t.begin(), t.end(), out.faces.begin() + 3 * fi);
     }
   }
   out.has_cell.assign(m, 1);
@@ -626,14 +646,15 @@ std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>
 struct CertifiedScratch {
   std::vector<I> qx, qy, qdx, qdy;
   std::vector<IWeighted> exact;
-  std::vector<char> finite, seen, inside, outside, oriented, edge_status, hidden_status, degenerate, kind;
-  std::vector<RT::Vertex_handle> hidden;
+  std::vector<char> finite, inside, outside, oriented, edge_status, hidden_status, degenerate, kind;
   std::vector<RT::Face_handle> faces;
   std::vector<I> cx, cy;
   std::vector<std::uint64_t> outside_edges;
   std::vector<int> degenerate_faces, hull, nbr_start, nbr, fill;
   std::vector<RT::Edge> edges;
   std::vector<std::vector<int>> clip_tags;  // inner capacities kept too
+  Points center_of;  // final level: face centres rounded, and whether tight enough
+  std::vector<char> tight_of;
 };
 
 // Pass 1's per-chunk buffers, leased likewise.
@@ -726,14 +747,12 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   if (rt.dimension() != 2) HOVCOV_UNCERTAIN("not two-dimensional");
 
   // Every candidate must be a vertex or a hidden vertex exactly once.
-  auto& seen = work.seen;
-  seen.assign(m, 0);
+  std::vector<char> seen(m, 0);
   for (auto v : rt.finite_vertex_handles()) {
     vertex_of[v->info()] = v;
     ++seen[v->info()];
   }
-  auto& hidden = work.hidden;
-  hidden.clear();
+  std::vector<RT::Vertex_handle> hidden;
   for (auto it = rt.hidden_vertices_begin(); it != rt.hidden_vertices_end(); ++it) {
     hidden.push_back(RT::Vertex_handle(it));
     ++seen[it->info()];
@@ -793,7 +812,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       bool in_q = true, out_q = false;
       std::uint64_t mask = 0;
       for (std::size_t i = 0; i < qx.size(); ++i) {
-        const int side = certain_sign(qdx[i] * (y - qy[i]) - qdy[i] * (x - qx[i]));
+        const int side = certain_sign(edge_side(qdx[i], qdy[i], qx[i], qy[i], x, y));
         in_q &= side == 1;
         if (side == -1) {
           out_q = true;
@@ -920,10 +939,10 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   if (warm && !degenerate_faces.empty()) HOVCOV_UNCERTAIN("warm start");
   LevelCells out;
   if (in.record && hidden.empty() && degenerate_faces.empty()) {
-    out.faces.reserve(3 * faces.size());
-    for (const auto& f : faces) {
-      const auto t = canonical_face(f);
-      out.faces.insert(out.faces.end(), t.begin(), t.end());
+    out.faces.resize(3 * faces.size());
+    for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+      const auto t = canonical_face(faces[fi]);
+      std::copy(t.begin(), t.end(), out.faces.begin() + 3 * fi);
     }
   }
   // A degenerate power vertex inside or near Q would need the exact path's cluster handling.
@@ -943,11 +962,22 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   const double scale = region_scale(in.region);
   const double tol = config::vertex_rounding_rel_precision;
   // A centre rounded to double, when its enclosure is tight enough.
+  // (Once per face at the final level, not once per cell around it.)
+  auto& center_of = work.center_of;
+  auto& tight_of = work.tight_of;
+  if (in.final_level) {
+    reset(center_of, face_count), reset(tight_of, face_count);
+    for (int fi = 0; fi < face_count; ++fi) {
+      const I &x = cx[fi], &y = cy[fi];
+      const double mx = CGAL::median(x), my = CGAL::median(y);
+      center_of[fi] = Vec2(mx / j, my / j);
+      tight_of[fi] = x.sup() - x.inf() <= tol * (std::abs(mx) + j * scale) &&
+                     y.sup() - y.inf() <= tol * (std::abs(my) + j * scale);
+    }
+  }
   auto tight_center = [&](RT::Face_handle f, Vec2& center) {
-    const I &x = cx[f->info()], &y = cy[f->info()];
-    const double mx = CGAL::median(x), my = CGAL::median(y);
-    center = Vec2(mx / j, my / j);
-    return x.sup() - x.inf() <= tol * (std::abs(mx) + j * scale) && y.sup() - y.inf() <= tol * (std::abs(my) + j * scale);
+    center = center_of[f->info()];
+    return tight_of[f->info()] != 0;
   };
   auto tiny = [&](const Points& poly) {
     const AreaCentroid ac = polygon_area_centroid(poly);
