@@ -145,8 +145,13 @@ namespace {
 void blend_span(std::uint8_t* row, int from, int to, Rgba8 c) {
   static_assert(sizeof(Rgba8) == 4, "a canvas pixel is copied as one Rgba8");
   if (from >= to) return;
-  if (c.a == 255) {
-    for (int i = from; i < to; ++i) std::memcpy(row + 4 * static_cast<std::size_t>(i), &c, 4);
+  if (c.a == 255) {  // 16 pixels a copy from a pattern (the compiler's vector stores), then the rest
+    std::uint8_t pattern[64];
+    for (int k = 0; k < 16; ++k) std::memcpy(pattern + 4 * k, &c, 4);
+    std::uint8_t* p = row + 4 * static_cast<std::size_t>(from);
+    int n = to - from;
+    for (; n >= 16; n -= 16, p += 64) std::memcpy(p, pattern, 64);
+    std::memcpy(p, pattern, 4 * static_cast<std::size_t>(n));
     return;
   }
   const std::uint32_t a = c.a, na = 255u - a;
@@ -164,11 +169,30 @@ void paint_fill(const Vec2* points, std::size_t count, Rgba8 colour, int scale, 
                 int ch, int row0, int row1) {
   if (count < 3) return;
   const double s = scale;
+  // The non-horizontal edges from their lower-y ends, whatever the polygon's orientation (a
+  // shared edge gives both polygons the same crossings, bit for bit), in canvas coordinates.
+  struct Edge {
+    double y0, y1, x0, slope;  // x = x0 + (y - y0) * slope for y0 <= y < y1
+  };
+  constexpr std::size_t on_stack = 32;
+  Edge stack_edges[on_stack];
+  std::vector<Edge> heap_edges;
+  Edge* edges = stack_edges;
+  if (count > on_stack) {
+    heap_edges.resize(count);
+    edges = heap_edges.data();
+  }
+  std::size_t m = 0;
   double top = std::numeric_limits<double>::infinity(), bottom = -top;
   for (std::size_t i = 0; i < count; ++i) {
-    if (!std::isfinite(points[i].x() * s) || !std::isfinite(points[i].y() * s)) return;
-    top = std::min(top, points[i].y() * s);
-    bottom = std::max(bottom, points[i].y() * s);
+    const Vec2& p = points[i];
+    const Vec2& q = points[i + 1 == count ? 0 : i + 1];
+    const double px = p.x() * s, py = p.y() * s, qx = q.x() * s, qy = q.y() * s;
+    if (!std::isfinite(px) || !std::isfinite(py)) return;
+    top = std::min(top, py);
+    bottom = std::max(bottom, py);
+    if (py == qy) continue;
+    edges[m++] = py < qy ? Edge{py, qy, px, (qx - px) / (qy - py)} : Edge{qy, py, qx, (px - qx) / (py - qy)};
   }
   // Rows j with top <= j + 0.5 < bottom, within [row0, row1) and the canvas; bounds in double
   // first, so that no cast overflows.
@@ -177,17 +201,9 @@ void paint_fill(const Vec2* points, std::size_t count, Rgba8 colour, int scale, 
   for (int j = j0; j < j1; ++j) {
     const double y = j + 0.5;
     double left = std::numeric_limits<double>::infinity(), right = -left;
-    for (std::size_t i = 0; i < count; ++i) {
-      // The edge from its lower-y end, whatever the polygon's orientation: a shared edge gives
-      // both polygons the same crossing, bit for bit.
-      const Vec2& p = points[i];
-      const Vec2& q = points[i + 1 == count ? 0 : i + 1];
-      const bool up = p.y() < q.y();
-      const Vec2& lo = up ? p : q;
-      const Vec2& hi = up ? q : p;
-      const double ly = lo.y() * s, hy = hi.y() * s;
-      if (!(ly <= y && y < hy)) continue;
-      const double x = lo.x() * s + (y - ly) * (hi.x() * s - lo.x() * s) / (hy - ly);
+    for (std::size_t e = 0; e < m; ++e) {
+      if (!(edges[e].y0 <= y && y < edges[e].y1)) continue;
+      const double x = edges[e].x0 + (y - edges[e].y0) * edges[e].slope;
       left = std::min(left, x);
       right = std::max(right, x);
     }
