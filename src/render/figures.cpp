@@ -109,7 +109,7 @@ void inset(const Points& poly, double d, Points& out, Points& scratch) {
 // (one pixel larger all round) beyond the edge's line. A point outside a convex polygon is
 // beyond one of its edge lines, so the pieces (which overlap at the corners) leave no gap.
 void outside_region(Scene& scene, const ConvexPolygon& region, const WorldFrame& frame,
-                    const FigureStyle& style, Rgba8 colour) {
+                    const FigureStyle& style, Rgba8 colour, bool painted) {
   const Points canvas{{-1.0, -1.0}, {style.width + 1.0, -1.0},
                       {style.width + 1.0, style.height + 1.0}, {-1.0, style.height + 1.0}};
   const Points r = to_pixels(region.vertices(), frame);  // clockwise: pixel y points down
@@ -120,7 +120,12 @@ void outside_region(Scene& scene, const ConvexPolygon& region, const WorldFrame&
     // > 0 beyond the edge: the world's ccw order is clockwise in y-down pixel coordinates.
     clip_half_plane(canvas, [&](const Vec2& p) { return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()); },
                     piece);
-    if (piece.size() >= 3) scene.convex_fill(piece, colour);
+    if (piece.size() < 3) continue;
+    if (painted) {
+      scene.paint_convex(piece, colour);
+    } else {
+      scene.convex_fill(piece, colour);
+    }
   }
 }
 
@@ -411,10 +416,11 @@ Image render_partition(const OrderKDiagram& diagram, const FigureStyle& style,
     // cell inset by half the edge width. What stays uncovered is a band of the edge width
     // centred on every cell boundary, with mitred corners and no cracks, at a third of the
     // triangles of drawing edges as segments; and the canvas is covered about once, not twice.
-    // The cells are painted fills (straight into the canvas after OpenGL: see gl_canvas.hpp),
-    // built in fixed chunks, each into a scene of its own, in parallel, appended in order: the
+    // The outside and the cells are painted fills (straight into the canvas: see gl_canvas.hpp;
+    // with the outline and the dots painted too, OpenGL has nothing to draw), the cells built in
+    // fixed chunks, each into a scene of its own, in parallel, appended in order: the
     // same scene for any thread count.
-    outside_region(scene, diagram.region(), frame, style, opaque(style.background));
+    outside_region(scene, diagram.region(), frame, style, opaque(style.background), true);
     const double half = style.edge_width * s / 2 / frame.scale;
     constexpr std::size_t chunk = 1024;
     std::vector<Scene> parts((cells.size() + chunk - 1) / chunk);

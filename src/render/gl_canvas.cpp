@@ -330,12 +330,13 @@ OSMesaContext create_context() {
   return context;
 }
 
-// The work after OpenGL: the rounds painted into the canvas (RGBA, ss times the image's size),
-// then each image pixel the rounded mean of its ss x ss canvas pixels. Both are row by row, so
-// blocks of image rows are done in parallel, each painting every round's rows within the block
-// in scene order: the same bytes for any thread count. Isolated, so that a thread waiting here
-// (under the GL lock) never picks up an outer task that could want the lock too.
-void finish(const Scene& scene, std::uint8_t* canvas, int ss, Image& image) {
+// The work after OpenGL: the canvas (RGBA, ss times the image's size) cleared to `*clear` if
+// given (when OpenGL had nothing to draw), the fills and the rounds painted into it, then each
+// image pixel the rounded mean of its ss x ss canvas pixels. All is row by row, so blocks of
+// image rows are done in parallel, each painting every shape's rows within the block in scene
+// order: the same bytes for any thread count. Isolated, so that a thread waiting here (under the
+// GL lock) never picks up an outer task that could want the lock too.
+void finish(const Scene& scene, std::uint8_t* canvas, int ss, Image& image, const Rgba8* clear) {
   const std::vector<Scene::Round>& rounds = scene.rounds();
   const std::vector<Scene::Fill>& fills = scene.fills();
   const Vec2* fill_points = scene.fill_points().data();
@@ -369,6 +370,9 @@ void finish(const Scene& scene, std::uint8_t* canvas, int ss, Image& image) {
     bin(lo, hi, static_cast<std::uint32_t>(i), fills_in);
   }
   auto rows = [&](int y0, int y1, const std::vector<std::uint32_t>& my_fills, const std::vector<std::uint32_t>& mine) {
+    if (clear) {
+      for (int y = y0 * ss; y < y1 * ss; ++y) blend_span(canvas + static_cast<std::size_t>(y) * canvas_row, 0, width * ss, *clear);
+    }
     for (std::uint32_t i : my_fills) {
       paint_fill(fill_points + fills[i].first, fills[i].count, fills[i].colour, ss, canvas, width * ss, height * ss,
                  y0 * ss, y1 * ss);
@@ -422,8 +426,17 @@ Image rasterize(const Scene& scene, int width, int height, int supersample, Rgb 
 
   GlState& gl = gl_state();
   const std::lock_guard<std::mutex> lock(gl.mutex);
-  if (!gl.context) gl.context = create_context();
   gl.canvas.resize(4 * static_cast<std::size_t>(cw) * static_cast<std::size_t>(ch));
+  if (scene.vertex_count() == 0) {
+    // Nothing for OpenGL (e.g. an opaque partition: fills and rounds only): its clear, its
+    // 16 MB copy of the canvas out of llvmpipe and its tile work, some 34M instructions for a
+    // 1024x1024 picture at supersampling 2, are spared; the canvas is cleared here instead,
+    // block by block in parallel. The same pixels as OpenGL's clear.
+    const Rgba8 c{clear.r, clear.g, clear.b, 255};
+    finish(scene, gl.canvas.data(), ss, image, &c);
+    return image;
+  }
+  if (!gl.context) gl.context = create_context();
   if (!OSMesaMakeCurrent(gl.context, gl.canvas.data(), GL_UNSIGNED_BYTE, cw, ch)) {
     throw std::runtime_error("hovcov::render: OSMesa cannot bind a " + std::to_string(cw) + "x" +
                              std::to_string(ch) + " canvas");
@@ -475,7 +488,7 @@ Image rasterize(const Scene& scene, int width, int height, int supersample, Rgb 
   if (error != GL_NO_ERROR) {
     throw std::runtime_error("hovcov::render: OpenGL error " + std::to_string(error));
   }
-  finish(scene, gl.canvas.data(), ss, image);
+  finish(scene, gl.canvas.data(), ss, image, nullptr);
   return image;
 }
 

@@ -121,7 +121,8 @@ void downsample_2x2(const std::uint8_t* r0, const std::uint8_t* r1, std::uint8_t
                     std::vector<std::uint16_t>& sum);
 
 /// Draws the scene on a `supersample`-times larger canvas cleared to `clear` and box-filters it
-/// down to width x height. Serialised on one process-wide OSMesa context, created on first use.
+/// down to width x height. Serialised on one process-wide OSMesa context, created on first use;
+/// a scene without triangles (only fills and rounds) is painted without OpenGL (the same pixels).
 /// @throws std::runtime_error  if OSMesa cannot create a context or bind the canvas.
 Image rasterize(const Scene& scene, int width, int height, int supersample, Rgb clear);
 

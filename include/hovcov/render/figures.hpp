@@ -4,9 +4,10 @@
 ///
 /// Each picture is drawn off screen with OSMesa (no display, window system or GPU) at
 /// `supersample` times the requested size and box-filtered down, which antialiases fills, lines
-/// and dots alike; the opaque partition's cells and outline and all dots and rings are painted
-/// into the same canvas after OpenGL, as exact row spans (src/render/gl_canvas.hpp says why);
-/// text is FreeType, composited on the final image. Everything is drawn in a fixed order (cells
+/// and dots alike; the opaque partition (cells, outline, the outside of the region) and all
+/// dots and rings are painted into the same canvas after OpenGL, as exact row spans
+/// (src/render/gl_canvas.hpp says why), so that an opaque partition picture, which then has
+/// nothing for OpenGL, does not use it at all; text is FreeType, composited on the final image. Everything is drawn in a fixed order (cells
 /// in cell order, then edges, then agents), so the same input gives the same pixels and, through
 /// `encode_png`, the same bytes, whatever the machine's thread count (see
 /// src/render/gl_canvas.cpp for the OSMesa driver settings).

@@ -170,6 +170,26 @@ TEST(Fills, OffCanvasHugeAndNotFinitePolygons) {
   }
 }
 
+// A scene of fills and rounds only is painted without OpenGL; the same scene with one triangle
+// of zero area (drawn by OpenGL, covering nothing) gives the same pixels: the canvas cleared
+// here is OpenGL's clear.
+TEST(Fills, ASceneWithoutTrianglesGivesOpenGLsPixels) {
+  for (int ss : {1, 2, 3}) {
+    detail::Scene scene;
+    scene.paint_convex({{10.3, 12.1}, {90.7, 20.2}, {60.2, 70.9}}, Rgba8{200, 30, 60, 255});
+    scene.paint_convex({{40.0, 5.0}, {120.5, 5.0}, {120.5, 40.25}, {40.0, 40.25}}, Rgba8{20, 130, 250, 100});
+    scene.paint_polyline({{5.0, 90.0}, {70.0, 60.0}, {125.0, 95.0}}, 3.5, Rgba8{0, 0, 0, 255}, false);
+    scene.disc(Vec2(64.2, 48.7), 9.0, Rgba8{0, 0, 0, 255});
+    const Image painted = detail::rasterize(scene, 128, 100, ss, Rgb{240, 235, 220});
+    scene.triangle(Vec2(3, 3), Vec2(3, 3), Vec2(3, 3), Rgba8{255, 0, 0, 255});
+    ASSERT_GT(scene.vertex_count(), 0u);
+    const Image drawn = detail::rasterize(scene, 128, 100, ss, Rgb{240, 235, 220});
+    EXPECT_EQ(painted.pixels(), drawn.pixels()) << "supersample " << ss;
+    EXPECT_EQ(painted.at(1, 1), (Rgb{240, 235, 220}));
+    EXPECT_EQ(painted.at(30, 25), (Rgb{200, 30, 60}));
+  }
+}
+
 // The 2x2 box filter (vectorised four image pixels at a time, the rest one by one) against its
 // definition on random bytes, for widths around multiples of four.
 TEST(BoxFilter, EachChannelIsTheMeanOfFourBytesRoundedHalfUp) {
