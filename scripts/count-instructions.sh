@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Instructions per build, by callgrind, for figures that do not move with the machine's load:
-#   bash scripts/count-instructions.sh MODE N K [REPS] [THREADS]   (MODE: dt | ok | warm | brute)
+#   bash scripts/count-instructions.sh MODE N K [REPS] [THREADS]   (MODE: dt | ok | warm | sim | brute)
 # e.g. ratio per order-2 cell to Delaunay per site at n = 10^4:
 #   bash scripts/count-instructions.sh ok 10000 2  and  bash scripts/count-instructions.sh dt 10000 1
 #   bash scripts/count-instructions.sh warm 50 2   (a simulation step whose triangulations all certify)
+#   bash scripts/count-instructions.sh sim 50 2    (the same in the previous step's storage, as simulate builds)
 # Needs valgrind and build/release/tests/hovcov-icount (or HOVCOV_ICOUNT=path). Prints instructions per repetition
 # (a REPS = 0 run, which builds the sites and loads the libraries, is subtracted).
 set -euo pipefail

@@ -81,10 +81,11 @@ void validate(const Problem& problem, const Points& initial, const IntegratorOpt
 }
 
 // evaluate_dynamics with the diagram warm-started from `previous` (may be null) and, when
-// `keep`, keeping its triangulations for the next one (OrderKOptions).
+// `keep`, keeping its triangulations for the next one, built in the storage of `recycle` (may
+// be null; OrderKOptions).
 Dynamics evaluate_dynamics_from(const Problem& problem, const Points& positions,
                                 const coverage::EvaluateOptions& options, const OrderKDiagram* previous,
-                                bool keep) {
+                                bool keep, OrderKDiagram* recycle = nullptr) {
   if (options.threads < 0) throw InvalidInput("evaluate_dynamics: threads must be >= 0");
   std::optional<Dynamics> d;
   // One arena for the build, the evaluation and the controller (the build runs in the arena it
@@ -93,6 +94,7 @@ Dynamics evaluate_dynamics_from(const Problem& problem, const Points& positions,
     OrderKOptions build;
     build.warm_start = previous;
     build.keep_structure = keep;
+    build.recycle = recycle;
     OrderKDiagram diagram(positions, problem.region, problem.order, build);
     coverage::Evaluation e = coverage::evaluate(diagram, *problem.density, *problem.cost, options);
     Points v = velocities(problem.controller, positions, e);
@@ -133,14 +135,14 @@ class ClosedLoop {
     ++evaluations_;
     Record r = compute(x);
     dxdt = to_state(r.velocities);
-    last_ = std::move(r);
+    replace_last(std::move(r));
   }
 
   // The record at x: the latest evaluation if it was at x with the current sets, else a new one.
   const Record& at(const State& x) {
     if (!last_ || last_->x.size() != x.size() || last_->x != x) {
       ++evaluations_;
-      last_ = compute(x);
+      replace_last(compute(x));
     }
     return *last_;
   }
@@ -158,6 +160,12 @@ class ClosedLoop {
   long evaluations() const { return evaluations_; }
 
  private:
+  // The latest record replaced; its diagram is kept as the next build's storage (spare_).
+  void replace_last(Record r) {
+    if (last_ && last_->dynamics) spare_.emplace(std::move(last_->dynamics->diagram));
+    last_ = std::move(r);
+  }
+
   Record compute(const State& x) const {
     Record r;
     r.x = x;
@@ -167,7 +175,8 @@ class ClosedLoop {
       // Warm start from the latest diagram: consecutive states differ little, so its
       // triangulations mostly certify for this one; the diagram is the same bits either way.
       const OrderKDiagram* previous = last_ && last_->dynamics ? &last_->dynamics->diagram : nullptr;
-      Dynamics d = evaluate_dynamics_from(problem_, r.positions, eval_options_, previous, true);
+      Dynamics d = evaluate_dynamics_from(problem_, r.positions, eval_options_, previous, true,
+                                          spare_ ? &*spare_ : nullptr);
       r.H = d.evaluation.H;
       double g2 = 0.0;
       for (const auto& g : d.evaluation.gradient) g2 += g.squaredNorm();
@@ -201,6 +210,8 @@ class ClosedLoop {
   coverage::EvaluateOptions eval_options_;
   std::vector<std::vector<int>> sets_;
   std::optional<Record> last_;
+  // A diagram no longer needed (the one before last_'s), whose storage the next build reuses.
+  mutable std::optional<OrderKDiagram> spare_;
   Record keep_;
   long evaluations_ = 0;
 };

@@ -173,7 +173,7 @@ int& parallel_grain_override() {
 }
 
 KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, bool force_exact, bool parallel,
-                         const BuildStructure* warm_start, BuildStructure* record) {
+                         const BuildStructure* warm_start, BuildStructure* record, KSetResult* reuse) {
   stats = {};
   const Locations loc = group_locations(sites);
   Candidates cand;
@@ -266,6 +266,7 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
     std::vector<int> cell_of(cand.size(), -1);
     for (int r = 0; r < num_cells; ++r) cell_of[with_cell[by_t[r]]] = r;
     KSetResult result;
+    if (reuse != nullptr) result = std::move(*reuse);  // assign() below keeps the inner capacities
     result.cells.resize(num_cells);
     for_chunks(parallel, num_cells, 1024, [&](int begin, int end) {
       for (int r = begin; r < end; ++r) {
@@ -277,7 +278,8 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
       }
     });
     // Per-cell lists (short) rather than one global sort of all pairs, each allocated once.
-    result.adjacency.assign(result.cells.size(), {});
+    result.adjacency.resize(num_cells);
+    for (auto& adj : result.adjacency) adj.clear();
     {
       std::vector<int> degree(num_cells, 0);
       for (auto [a, b] : level.touching)

@@ -53,8 +53,10 @@ int& parallel_grain_override();
 // `warm_start` (may be null): the structure of an earlier build, whose triangulations are tried
 // first where the candidates are the same; the result is bitwise the same as without it.
 // `record` (may be null): receives this build's structure.
+// `reuse` (may be null): an earlier result whose vectors' capacity the result takes (its
+// contents do not matter; it is left empty).
 KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, bool force_exact = false,
                          bool parallel = false, const BuildStructure* warm_start = nullptr,
-                         BuildStructure* record = nullptr);
+                         BuildStructure* record = nullptr, KSetResult* reuse = nullptr);
 
 }  // namespace hovcov::detail

@@ -59,8 +59,26 @@ void OrderKDiagram::build(bool parallel, const OrderKOptions& options) {
       options.warm_start != nullptr ? options.warm_start->structure_.get() : nullptr;
   std::shared_ptr<detail::BuildStructure> kept;
   if (options.keep_structure) kept = std::make_shared<detail::BuildStructure>();
-  detail::KSetResult raw =
-      detail::build_order_k(sites_, region_.vertices(), order_, false, parallel, warm, kept.get());
+  // A recycled diagram's lists go to the construction (cells' T and polygons, adjacency) and
+  // back here (cells_of, N_i), so that their capacity is reused.
+  detail::KSetResult reuse;
+  OrderKDiagram* recycle = options.recycle != options.warm_start && options.recycle != this ? options.recycle : nullptr;
+  if (recycle != nullptr) {
+    reuse.cells.resize(recycle->cells_.size());
+    for (std::size_t c = 0; c < reuse.cells.size(); ++c) {
+      reuse.cells[c].sites = std::move(recycle->cells_[c].sites);
+      reuse.cells[c].polygon = std::move(recycle->cells_[c].polygon);
+    }
+    reuse.adjacency = std::move(recycle->adjacency_);
+    cells_ = std::move(recycle->cells_);
+    cells_of_ = std::move(recycle->cells_of_);
+    neighbors_ = std::move(recycle->neighbors_);
+    for (auto* v : {&recycle->adjacency_, &recycle->cells_of_, &recycle->neighbors_}) v->clear();
+    recycle->cells_.clear();
+    recycle->structure_.reset();
+  }
+  detail::KSetResult raw = detail::build_order_k(sites_, region_.vertices(), order_, false, parallel, warm, kept.get(),
+                                                 recycle != nullptr ? &reuse : nullptr);
   structure_ = std::move(kept);
   using detail::for_chunks;
   const int num_cells = static_cast<int>(raw.cells.size());
@@ -94,7 +112,8 @@ void OrderKDiagram::build(bool parallel, const OrderKOptions& options) {
   adjacency_ = std::move(raw.adjacency);
 
   const int n = num_sites();
-  cells_of_.assign(n, {});
+  cells_of_.resize(n);
+  for (auto& list : cells_of_) list.clear();
   {
     std::vector<int> count(n, 0);
     for (const OrderKCell& cell : cells_)
@@ -105,7 +124,7 @@ void OrderKDiagram::build(bool parallel, const OrderKOptions& options) {
     for (int i : cells_[c].sites) cells_of_[i].push_back(c);
 
   // N_i: agents sharing a cell with i, and members of cells adjacent to a cell of P_i.
-  neighbors_.assign(n, {});
+  neighbors_.resize(n);  // each assigned below
   // Stamp arrays per thread: they only remove repeats of agents, and of cells (a cell adjacent
   // to several cells of P_i is read once).
   struct Stamps {

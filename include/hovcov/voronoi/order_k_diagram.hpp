@@ -93,6 +93,11 @@ struct OrderKOptions {
   /// Keep this diagram's triangulations, for use as a later warm start (a few ints per
   /// candidate k-set of every level).
   bool keep_structure = false;
+  /// A diagram that is no longer needed (e.g. the one before the warm start in a simulation),
+  /// or nullptr: this construction takes its lists' storage instead of allocating its own, and
+  /// leaves it empty (to be destroyed or assigned to only). Ignored when it is the warm start.
+  /// The result does not depend on it.
+  OrderKDiagram* recycle = nullptr;
 };
 
 /// Result of `OrderKDiagram::check()`: empty `problems` means valid.

@@ -6,6 +6,8 @@
 //        warm   OrderKDiagram warm-started from a diagram of the same sites built before the
 //               repetitions (every level certifies the kept triangulation: the best case of a
 //               simulation step), keeping its own structure as a simulation does
+//        sim    warm, and built in the storage of the previous repetition's diagram
+//               (OrderKOptions::recycle), as a simulation step is
 //        brute  all k-subsets in one regular triangulation (BM_BruteForceOrderK)
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -21,7 +23,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 5) {
-    std::fprintf(stderr, "usage: hovcov-icount dt|ok|warm|brute N K REPS [THREADS]\n");
+    std::fprintf(stderr, "usage: hovcov-icount dt|ok|warm|sim|brute N K REPS [THREADS]\n");
     return 2;
   }
   const char* mode = argv[1];
@@ -36,8 +38,9 @@ int main(int argc, char** argv) {
   hovcov::OrderKOptions keep;
   keep.threads = threads;
   keep.keep_structure = true;
-  const auto start = std::strcmp(mode, "warm") == 0 ? std::optional<hovcov::OrderKDiagram>(std::in_place, sites, square, k, keep)
-                                                   : std::nullopt;
+  const bool warm = std::strcmp(mode, "warm") == 0 || std::strcmp(mode, "sim") == 0;
+  const auto start = warm ? std::optional<hovcov::OrderKDiagram>(std::in_place, sites, square, k, keep) : std::nullopt;
+  std::optional<hovcov::OrderKDiagram> spare;  // sim: the previous repetition's diagram
   std::size_t out = 0;
   for (int r = 0; r < reps; ++r) {
     if (std::strcmp(mode, "dt") == 0) {
@@ -49,6 +52,12 @@ int main(int argc, char** argv) {
       hovcov::OrderKOptions o = keep;
       o.warm_start = &*start;
       out = hovcov::OrderKDiagram(sites, square, k, o).cells().size();
+    } else if (std::strcmp(mode, "sim") == 0) {
+      hovcov::OrderKOptions o = keep;
+      o.warm_start = &*start;
+      o.recycle = spare ? &*spare : nullptr;
+      spare.emplace(sites, square, k, o);
+      out = spare->cells().size();
     } else if (std::strcmp(mode, "brute") == 0) {
       out = hovcov::bench::brute_force_cells(brute, square);
     } else {

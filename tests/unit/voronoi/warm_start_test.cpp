@@ -109,6 +109,37 @@ TEST(WarmStart, NextCandidatesKeptOnlyWithTheSameFlags) {
   }
 }
 
+// OrderKOptions::recycle: a diagram's storage reused by a later construction, from diagrams with
+// more and fewer cells, sites and orders (stale entries in a reused list would show), never
+// the warm start's; the recycled diagram is left without cells.
+TEST(WarmStart, RecycledStorageGivesTheSameBits) {
+  const ConvexPolygon square(region_outline(RegionKind::square));
+  const Points sites = random_sites_in(region_outline(RegionKind::square), 30, 21);
+  for (int k : {1, 2, 3}) {
+    SCOPED_TRACE("k = " + std::to_string(k));
+    const OrderKDiagram fresh(sites, square, k, {1});
+    for (int other_n : {12, 30, 80})
+      for (int other_k : {1, 2, 4}) {
+        OrderKDiagram old(random_sites_in(region_outline(RegionKind::square), other_n, 7 + other_n), square, other_k, {1});
+        OrderKOptions o;
+        o.threads = 1;
+        o.recycle = &old;
+        EXPECT_TRUE(bit_identical(OrderKDiagram(sites, square, k, o), fresh)) << other_n << " " << other_k;
+        EXPECT_TRUE(old.cells().empty());
+      }
+    // The warm start is never recycled.
+    OrderKOptions keep;
+    keep.threads = 1;
+    keep.keep_structure = true;
+    OrderKDiagram start(sites, square, k, keep);
+    OrderKOptions o = keep;
+    o.warm_start = &start;
+    o.recycle = &start;
+    EXPECT_TRUE(bit_identical(OrderKDiagram(sites, square, k, o), fresh));
+    EXPECT_TRUE(bit_identical(start, fresh));
+  }
+}
+
 TEST(WarmStart, SameBitsForDegenerateAndUnrelatedWarmStarts) {
   const Points square_outline = region_outline(RegionKind::square);
   const ConvexPolygon square(square_outline);
