@@ -1,18 +1,23 @@
 // BM_RenderPartition/cells: the partition picture of an order-2 diagram of about `cells` cells
 // as a 1024x1024 PNG in memory (render_partition, then encode_png; the default style: 2x
-// supersampled OSMesa canvas, box filter), beside BM_OrderKBuild/cells, the OrderKDiagram
+// supersampled canvas, box filter), beside BM_OrderKBuild/cells, the OrderKDiagram
 // construction of the very same diagram (the target: rendering takes at most the time of
 // building). Writing the file would add only the operating system's copy. Both use every core:
-// the build oneTBB's default threads, the render llvmpipe's default rasterisers (one per core,
-// LP_NUM_THREADS unset) and oneTBB for the cells' triangles and the canvas's row blocks; for
-// one-thread instruction counts run with LP_NUM_THREADS=0 and one oneTBB thread.
+// the build oneTBB's default threads, the render oneTBB for the cells' fills, the canvas's row
+// blocks (clearing, painting, box filter) and the PNG's pieces (an opaque partition has no
+// triangles and does not use OpenGL: see src/render/gl_canvas.hpp); pictures with lines use
+// llvmpipe's default rasterisers too (one per core, LP_NUM_THREADS unset). Callgrind counts
+// every thread's instructions; LP_NUM_THREADS=0 keeps llvmpipe's work in the calling thread.
 //
 // The phases, so that the reason for what stays is visible:
-//   BM_RenderPixels/cells  render_partition alone (scene, OpenGL, box filter);
+//   BM_RenderPixels/cells  render_partition alone (scene, painting, box filter);
 //   BM_EncodePng/cells     encode_png of that picture;
-//   BM_RenderCanvas        a picture of next to nothing (one agent, one step of
-//                          render_trajectories): binding, clearing and reading back the
-//                          2048x2048 canvas and the box filter, the floor of every picture.
+//   BM_RenderCanvas        a picture of next to nothing drawn with OpenGL (one agent, one step
+//                          of render_trajectories: the outline's triangles): binding, clearing
+//                          and reading back the 2048x2048 canvas and the box filter, the floor
+//                          of every picture with lines;
+//   BM_EncodeBlank         a blank 1024x1024 picture made and encoded: the floor of any PNG
+//                          picture at these settings.
 // The first render of a process (context creation, shader JIT) is done before timing.
 #include <benchmark/benchmark.h>
 
@@ -97,6 +102,17 @@ void BM_RenderCanvas(benchmark::State& state) {
   }
 }
 
+void BM_EncodeBlank(benchmark::State& state) {
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const hovcov::render::Image blank(1024, 1024, {255, 255, 255});
+    const std::string png = hovcov::render::encode_png(blank);
+    bytes = png.size();
+    benchmark::DoNotOptimize(png.data());
+  }
+  state.counters["bytes"] = static_cast<double>(bytes);
+}
+
 }  // namespace
 
 BENCHMARK(BM_RenderPartition)->ArgName("cells")->Arg(100)->Arg(10000)->Unit(benchmark::kMillisecond);
@@ -104,3 +120,4 @@ BENCHMARK(BM_OrderKBuild)->ArgName("cells")->Arg(100)->Arg(10000)->Unit(benchmar
 BENCHMARK(BM_RenderPixels)->ArgName("cells")->Arg(100)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EncodePng)->ArgName("cells")->Arg(100)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderCanvas)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EncodeBlank)->Unit(benchmark::kMillisecond);
