@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <optional>
+#include <utility>
 
 #include "../bench_sites.hpp"
 #include "../brute_force_build.hpp"
@@ -56,8 +57,9 @@ int main(int argc, char** argv) {
       hovcov::OrderKOptions o = keep;
       o.warm_start = &*start;
       o.recycle = spare ? &*spare : nullptr;
-      spare.emplace(sites, square, k, o);
-      out = spare->cells().size();
+      hovcov::OrderKDiagram d(sites, square, k, o);
+      out = d.cells().size();
+      spare.emplace(std::move(d));  // (only after the build: emplace destroys the recycled one first)
     } else if (std::strcmp(mode, "brute") == 0) {
       out = hovcov::bench::brute_force_cells(brute, square);
     } else {
