@@ -91,13 +91,23 @@ void Scene::segment(const Vec2& a, const Vec2& b, double width, Rgba8 colour) {
   triangle(a0 + n, b0 - n, b0 + n, colour);
 }
 
-void Scene::polyline(const Points& points, double width, Rgba8 colour, bool closed) {
+namespace {
+
+// seg(a, b) for each segment of the polyline (a lone point is a segment of length 0).
+template <class Segment>
+void for_each_segment(const Points& points, bool closed, const Segment& seg) {
   if (points.size() == 1) {
-    segment(points[0], points[0], width, colour);
+    seg(points[0], points[0]);
     return;
   }
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) segment(points[i], points[i + 1], width, colour);
-  if (closed && points.size() > 2) segment(points.back(), points.front(), width, colour);
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) seg(points[i], points[i + 1]);
+  if (closed && points.size() > 2) seg(points.back(), points.front());
+}
+
+}  // namespace
+
+void Scene::polyline(const Points& points, double width, Rgba8 colour, bool closed) {
+  for_each_segment(points, closed, [&](const Vec2& a, const Vec2& b) { segment(a, b, width, colour); });
 }
 
 void Scene::paint_convex(const Points& polygon, Rgba8 colour) {
@@ -121,12 +131,7 @@ void Scene::paint_segment(const Vec2& a, const Vec2& b, double width, Rgba8 colo
 }
 
 void Scene::paint_polyline(const Points& points, double width, Rgba8 colour, bool closed) {
-  if (points.size() == 1) {
-    paint_segment(points[0], points[0], width, colour);
-    return;
-  }
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) paint_segment(points[i], points[i + 1], width, colour);
-  if (closed && points.size() > 2) paint_segment(points.back(), points.front(), width, colour);
+  for_each_segment(points, closed, [&](const Vec2& a, const Vec2& b) { paint_segment(a, b, width, colour); });
 }
 
 void Scene::disc(const Vec2& centre, double radius, Rgba8 colour) {

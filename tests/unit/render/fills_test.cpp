@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../../../src/render/gl_canvas.hpp"
+#include "test_canvas.hpp"
 #include "hovcov/render/figures.hpp"
 
 namespace hovcov::render {
@@ -21,14 +22,6 @@ namespace {
 using detail::paint_fill;
 using detail::Rgba8;
 
-struct Canvas {
-  int w, h;
-  std::vector<std::uint8_t> px;
-  Canvas(int w_, int h_, Rgba8 c) : w(w_), h(h_), px(4 * static_cast<std::size_t>(w_) * h_) {
-    for (std::size_t i = 0; i < px.size(); i += 4) px[i] = c.r, px[i + 1] = c.g, px[i + 2] = c.b, px[i + 3] = c.a;
-  }
-  const std::uint8_t* at(int x, int y) const { return px.data() + 4 * (static_cast<std::size_t>(y) * w + x); }
-};
 
 // The smallest signed distance of p inside the edge lines of the polygon, ccw or cw (> 0:
 // strictly inside, < 0: strictly outside), in the units of p.

@@ -95,6 +95,21 @@ std::string chunk(const std::string& png, const std::string& type) {
 // IHDR's colour type: 2 RGB, 3 palette.
 int colour_type(const std::string& png) { return static_cast<unsigned char>(chunk(png, "IHDR").at(9)); }
 
+// The palette a PNG of `im` should carry: each colour once (RGB bytes), in the order a
+// row-by-row scan meets them.
+std::string palette_in_scan_order(const Image& im) {
+  std::string palette;
+  for (int y = 0; y < im.height(); ++y)
+    for (int x = 0; x < im.width(); ++x) {
+      const Rgb c = im.at(x, y);
+      const std::string rgb{static_cast<char>(c.r), static_cast<char>(c.g), static_cast<char>(c.b)};
+      bool seen = false;
+      for (std::size_t k = 0; k < palette.size() && !seen; k += 3) seen = palette.compare(k, 3, rgb) == 0;
+      if (!seen) palette += rgb;
+    }
+  return palette;
+}
+
 // Runs of random length (1..40, so that both the short-run and the four-pixel paths and every
 // alignment of a run's end are met, across row ends too) of `colours` distinct colours; every
 // colour appears at least once.
@@ -125,16 +140,7 @@ TEST(Image, UpTo256ColoursAreAPaletteInOrderOfFirstAppearance) {
       EXPECT_EQ(colour_type(png), 3);
       EXPECT_EQ(decode_png(png).pixels(), im.pixels());
       // PLTE: each colour once, in the order a row-by-row scan meets them.
-      std::string expected;
-      for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
-          const Rgb c = im.at(x, y);
-          const std::string rgb{static_cast<char>(c.r), static_cast<char>(c.g), static_cast<char>(c.b)};
-          bool seen = false;
-          for (std::size_t k = 0; k < expected.size() && !seen; k += 3) seen = expected.compare(k, 3, rgb) == 0;
-          if (!seen) expected += rgb;
-        }
-      }
+      const std::string expected = palette_in_scan_order(im);
       EXPECT_EQ(expected.size(), 3u * static_cast<unsigned>(colours));
       EXPECT_EQ(chunk(png, "PLTE"), expected);
       EXPECT_EQ(encode_png(im), png);
@@ -168,16 +174,7 @@ TEST(Image, PiecesGiveOnePaletteInScanOrderAndTheSameBytesForAnyThreadCount) {
     EXPECT_EQ(colour_type(png), per_band == 40 ? 3 : 2);
     EXPECT_EQ(decode_png(png).pixels(), im.pixels());
     if (per_band == 40) {
-      std::string expected;
-      for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
-          const Rgb c = im.at(x, y);
-          const std::string rgb{static_cast<char>(c.r), static_cast<char>(c.g), static_cast<char>(c.b)};
-          bool seen = false;
-          for (std::size_t k = 0; k < expected.size() && !seen; k += 3) seen = expected.compare(k, 3, rgb) == 0;
-          if (!seen) expected += rgb;
-        }
-      }
+      const std::string expected = palette_in_scan_order(im);
       EXPECT_EQ(chunk(png, "PLTE"), expected);
     }
     std::string one_thread;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "../../../src/render/gl_canvas.hpp"
+#include "test_canvas.hpp"
 #include "hovcov/render/figures.hpp"
 
 namespace hovcov::render {
@@ -82,15 +83,6 @@ TEST(Rounds, PicturePixelsAreTheMeanOfCanvasPixelsInTheAnnulus) {
 
 // paint_round alone on a small canvas: translucent blending, a ring, and rounds partly or wholly
 // off the canvas, huge or not finite.
-struct Canvas {
-  int w, h;
-  std::vector<std::uint8_t> px;
-  Canvas(int w_, int h_, Rgba8 fill) : w(w_), h(h_), px(4 * static_cast<std::size_t>(w_) * h_) {
-    for (std::size_t i = 0; i < px.size(); i += 4) px[i] = fill.r, px[i + 1] = fill.g, px[i + 2] = fill.b, px[i + 3] = fill.a;
-  }
-  const std::uint8_t* at(int x, int y) const { return px.data() + 4 * (static_cast<std::size_t>(y) * w + x); }
-};
-
 TEST(Rounds, PaintRoundCoversExactlyTheCentresInTheAnnulusAndBlends) {
   const Rgba8 under{10, 200, 40, 255};
   const Rgba8 colour{250, 20, 100, 64};
