@@ -4,14 +4,16 @@
 // The flow is the paper's gradient controller for the sum of squared distances under a uniform
 // density: H = sum_cells sum_{t in T} int_cell |q - p_t|^2, dH/dp_i = 2 M_Wi (p_i - C_Wi), with
 // M_Wi, C_Wi the area and centroid of W_i (the union of the cells containing i), integrated with
-// the scenario's RK4 step to its t_end. The pictures go to $HOVCOV_FIGURE_DIR, or to
-// paper_order2_50_figures/ in the working directory.
+// the scenario's RK4 step to its t_end. The pictures go to $HOVCOV_FIGURE_DIR (kept there for
+// people to look at), or to a temporary folder that the test removes.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "hovcov/io/scenario_loader.hpp"
 #include "hovcov/render/figures.hpp"
@@ -97,7 +99,9 @@ TEST(PaperFigure4, WritesTheFourPictures) {
   run.trajectories = trajectories;
   run.cost = series;
   const char* env = std::getenv("HOVCOV_FIGURE_DIR");
-  const fs::path dir = env && *env ? fs::path(env) : fs::path("paper_order2_50_figures");
+  const bool keep = env && *env;
+  const fs::path dir = keep ? fs::path(env)
+                            : fs::temp_directory_path() / ("hovcov-paper-figures-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   write_run_figures(dir.string(), run);
   for (const char* name : {"partition_initial.png", "trajectories.png", "partition_final.png", "cost.png"}) {
@@ -110,6 +114,8 @@ TEST(PaperFigure4, WritesTheFourPictures) {
   // The log-scale option on H - 0.999 H(t_end), which shows the rate of convergence.
   for (double& h : series.H) h -= series.H.back() * 0.999;
   write_png((dir / "cost_log.png").string(), render_cost(series, {true, "t", "H \u2212 H(50)"}));
+  EXPECT_TRUE(fs::exists(dir / "cost_log.png"));
+  if (!keep) fs::remove_all(dir);
 }
 
 }  // namespace
