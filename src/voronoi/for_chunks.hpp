@@ -9,10 +9,17 @@
 
 namespace hovcov::detail {
 
+// True when for_chunks(parallel, n, grain, ...) runs its body once, on the calling thread (so
+// a caller can skip per-thread set-up).
+inline bool one_chunk(bool parallel, int n, int grain) {
+  if (parallel_grain_override() > 0) grain = parallel_grain_override();
+  return !parallel || n <= grain;
+}
+
 template <class Body>
 void for_chunks(bool parallel, int n, int grain, const Body& body) {
   if (parallel_grain_override() > 0) grain = parallel_grain_override();
-  if (!parallel || n <= grain) {
+  if (one_chunk(parallel, n, grain)) {
     if (n > 0) body(0, n);
     return;
   }

@@ -27,8 +27,9 @@ Locations group_locations(const Points& sites) {
   loc.members.start.reserve(sites.size() + 1);
   for (std::size_t i = 0; i < order.size(); ++i) {
     const Vec2& p = sites[order[i]];
-    if (i > 0 && p != sites[order[i - 1]]) loc.members.start.push_back(static_cast<int>(i));
-    if (i == 0 || p != sites[order[i - 1]]) loc.position.push_back(p);
+    if (i > 0 && p == sites[order[i - 1]]) continue;  // one more member of the last location
+    if (i > 0) loc.members.start.push_back(static_cast<int>(i));
+    loc.position.push_back(p);
   }
   loc.members.start.push_back(static_cast<int>(order.size()));
   loc.members.list = std::move(order);  // stable sort: ascending within a location

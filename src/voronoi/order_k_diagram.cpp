@@ -153,8 +153,8 @@ void OrderKDiagram::build(bool parallel, const OrderKOptions& options) {
       neighbors_[i].assign(nb.begin(), nb.end());
     }
   };
-  const int grain = detail::parallel_grain_override() > 0 ? detail::parallel_grain_override() : 512;
-  if (!parallel || n <= grain) {  // one chunk (for_chunks' rule): no per-thread storage to set up
+  constexpr int grain = 512;
+  if (detail::one_chunk(parallel, n, grain)) {  // no per-thread storage to set up
     Stamps stamp = make_stamps();
     neighbours_of(stamp, 0, n);
   } else {
