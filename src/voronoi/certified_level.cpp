@@ -589,6 +589,9 @@ std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>
   }
   const int face_count = static_cast<int>(faces.size());
   std::vector<char> inside(face_count, 0);
+  // Bit e (e < 64): the circumcentre is certainly strictly outside Q's edge e (as in
+  // certified_level: a bounded cell whose centres share a bit lies outside Q).
+  std::vector<std::uint64_t> outside_edges(face_count, 0);
   for_chunks(in.parallel, face_count, 1024, [&](int begin, int end) {
     CGAL::Protect_FPU_rounding<true> upward;
     for (int fi = begin; fi < end; ++fi) {
@@ -597,10 +600,16 @@ std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>
       local_power_center(in.candidates, pos, exact, a, b, c, orientation, x, y);
       x += exact[a].x;
       y += exact[a].y;
-      bool in_q = certain_sign(orientation) == 1;
-      for (std::size_t i = 0; i < qx.size() && in_q; ++i)
-        in_q = certain_sign(edge_side(qdx[i], qdy[i], qx[i], qy[i], x, y)) == 1;
+      const bool oriented = certain_sign(orientation) == 1;
+      bool in_q = oriented;
+      std::uint64_t mask = 0;
+      for (std::size_t i = 0; i < qx.size() && oriented; ++i) {
+        const int side = certain_sign(edge_side(qdx[i], qdy[i], qx[i], qy[i], x, y));
+        in_q &= side == 1;
+        if (side == -1 && i < 64) mask |= std::uint64_t{1} << i;
+      }
       inside[fi] = in_q;
+      outside_edges[fi] = mask;
     }
   });
   LevelCells out;
@@ -623,11 +632,21 @@ std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>
   for_chunks(in.parallel, m, 1024, [&](int begin, int end) {
     for (int c = begin; c < end; ++c) {
       const auto v = vertex_of[c];
-      bool interior = true;
+      // A superset of the cells in Q: all but the bounded cells certainly outside it (which a
+      // region holding only some of the sites, such as one part of a split build, has many of).
+      bool interior = true, bounded = true;
+      std::uint64_t outside_all = ~std::uint64_t{0};
       auto fc = dt.incident_faces(v), done = fc;
-      do interior = fc->info() >= 0 && inside[fc->info()];
-      while (interior && ++fc != done);
+      do {
+        if (fc->info() < 0) {
+          interior = bounded = false;
+          break;
+        }
+        interior &= inside[fc->info()] != 0;
+        outside_all &= outside_edges[fc->info()];
+      } while (++fc != done);
       out.interior[c] = interior;
+      if (bounded && outside_all != 0) out.has_cell[c] = 0;
       int* out_nb = nb.list.data() + nb.start[c];
       auto vc = dt.incident_vertices(v), vdone = vc;
       do
@@ -1025,8 +1044,8 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       }
       if (!in.final_level) {
         // Between levels a superset of the cells in Q suffices: every vertex of the certified
-        // triangulation (its power cell has interior, though perhaps outside Q).
-        out.has_cell[c] = 1;
+        // triangulation (its power cell has interior) but the bounded cells certainly outside Q.
+        out.has_cell[c] = !(bounded && outside_all != 0);
         out.interior[c] = interior;
         continue;
       }
