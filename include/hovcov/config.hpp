@@ -20,4 +20,9 @@ inline constexpr double validity_area_rel_tol = 1e-9;
 /// one (about 45 ulp of the region's scale); wider enclosures are computed exactly first.
 inline constexpr double vertex_rounding_rel_precision = 1e-14;
 
+/// An order-k diagram of at least this many sites is built as two overlapping halves of the
+/// region, merged (two threads then build one each; see src/voronoi/region_split.hpp). The
+/// halves' shared work (each triangulates all sites at order 1) costs one thread about 10%.
+inline constexpr int split_build_min_sites = 4096;
+
 }  // namespace hovcov::config

@@ -8,13 +8,16 @@
 #include <cstdint>
 #include <numeric>
 
+#include <tbb/parallel_invoke.h>
+
 #include "for_chunks.hpp"
 #include "level.hpp"
+#include "region_split.hpp"
 
 namespace hovcov::detail {
 namespace {
 
-thread_local BuildStats stats;
+thread_local BuildStats last_stats;  // of the last build_order_k on this thread
 
 Locations group_locations(const Points& sites) {
   std::vector<int> order(sites.size());
@@ -143,7 +146,7 @@ Candidates next_candidates(const Candidates& cand, const LevelCells& level, cons
 }
 
 // `warm`: set when the level certified the warm start's triangulation (LevelInput::hint_faces).
-LevelCells run_level(LevelInput in, bool force_exact, bool& warm) {
+LevelCells run_level(LevelInput in, bool force_exact, bool& warm, BuildStats& stats) {
   warm = false;
   if (!force_exact && in.hint_faces != nullptr) {
     const char* rejected = "";  // a warm start that does not certify is no fallback: build afresh
@@ -166,15 +169,20 @@ LevelCells run_level(LevelInput in, bool force_exact, bool& warm) {
 
 }  // namespace
 
-const BuildStats& last_build_stats() { return stats; }
+const BuildStats& last_build_stats() { return last_stats; }
 
 int& parallel_grain_override() {
   static int grain = 0;
   return grain;
 }
 
-KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, bool force_exact, bool parallel,
-                         const BuildStructure* warm_start, BuildStructure* record, KSetResult* reuse) {
+namespace {
+
+// The build of Q as one region (the stats are the caller's: a split build's parts may run
+// nested on one thread).
+KSetResult build_whole(const Points& sites, const Points& region_ccw, int k, bool force_exact, bool parallel,
+                       const BuildStructure* warm_start, BuildStructure* record, KSetResult* reuse,
+                       BuildStats& stats) {
   stats = {};
   const Locations loc = group_locations(sites);
   Candidates cand;
@@ -197,7 +205,7 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
       if (!hint.faces.empty() && hint.candidates == cand.flat) input.hint_faces = &hint.faces;
     }
     bool warm = false;
-    LevelCells level = run_level(input, force_exact, warm);
+    LevelCells level = run_level(input, force_exact, warm, stats);
     all_warm &= warm;
     // The next level's candidates depend only on the locations, this level's candidates,
     // triangulation (through its neighbour lists) and flags, and level 1's triangulation: when
@@ -301,6 +309,52 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
     });
     return result;
   }
+}
+
+}  // namespace
+
+KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, bool force_exact, bool parallel,
+                         const BuildStructure* warm_start, BuildStructure* record, KSetResult* reuse) {
+  if (auto split = plan_split(sites, region_ccw)) {
+    const bool warm_parts = warm_start != nullptr && warm_start->parts.size() == 2;
+    BuildStructure part_record[2];
+    KSetResult part[2];
+    BuildStats part_stats[2];
+    auto run = [&](int h) {
+      part[h] = build_whole(sites, h == 0 ? split->lower : split->upper, k, force_exact, parallel,
+                            warm_parts ? &warm_start->parts[h] : nullptr, record != nullptr ? &part_record[h] : nullptr,
+                            h == 0 ? reuse : nullptr, part_stats[h]);
+    };
+    if (parallel) {
+      tbb::parallel_invoke([&] { run(0); }, [&] { run(1); });
+    } else {
+      run(0), run(1);
+    }
+    if (auto merged = merge_parts(part[0], part[1], *split, parallel)) {
+      BuildStats& stats = last_stats;
+      stats = part_stats[0];
+      const BuildStats& u = part_stats[1];
+      stats.certified_levels += u.certified_levels;
+      stats.exact_levels += u.exact_levels;
+      stats.warm_levels += u.warm_levels;
+      stats.kept_candidates += u.kept_candidates;
+      stats.rederived_candidates += u.rederived_candidates;
+      if (*stats.fallback_reason == '\0') stats.fallback_reason = u.fallback_reason;
+      for (std::size_t j = 0; j < stats.candidates.size(); ++j) {
+        stats.candidates[j] += u.candidates[j];
+        stats.cells[j] += u.cells[j];
+      }
+      stats.split_parts = 2;
+      if (record != nullptr) {
+        record->locations.clear();
+        record->levels.clear();
+        record->parts.assign(std::make_move_iterator(part_record), std::make_move_iterator(part_record + 2));
+      }
+      return std::move(*merged);
+    }
+  }
+  if (record != nullptr) record->parts.clear();
+  return build_whole(sites, region_ccw, k, force_exact, parallel, warm_start, record, reuse, last_stats);
 }
 
 }  // namespace hovcov::detail

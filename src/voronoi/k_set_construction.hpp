@@ -24,9 +24,11 @@ struct KSetResult {
 // The triangulations of a build, kept as a warm start for a later one: the sites' grouping into
 // locations (Locations::members) and the recordable levels (LevelStructure, empty faces where
 // not recordable).
+// A split build (region_split.hpp) keeps its parts' structures instead.
 struct BuildStructure {
   Lists locations;
   std::vector<LevelStructure> levels;
+  std::vector<BuildStructure> parts;  // lower, upper; empty for a whole build
 };
 
 // How the levels of the last build on this thread were decided (for tests and benchmarks).
@@ -38,6 +40,7 @@ struct BuildStats {
   int rederived_candidates = 0;  // levels whose candidates were derived again although all levels below were warm
   const char* fallback_reason = "";  // the first uncertain certificate of the last fallback
   std::vector<int> candidates, cells;  // per level: candidate j-sets inserted, cells kept
+  int split_parts = 0;  // 2 when the build was split (the counts above are the parts' sums)
 };
 const BuildStats& last_build_stats();
 

@@ -14,7 +14,17 @@
 /// each power cell to Q. A level-(j-1) cell whose whole power cell lies strictly inside Q takes
 /// fewer candidates: T + b for the new member b of each neighbour cell T - a + b (the region of
 /// the j-th nearest site crosses the boundary of V(T), since that site is not in V(T)).
-/// Between levels a superset of the cells is enough, so every triangulation vertex is kept.
+/// Between levels a superset of the cells is enough, so every triangulation vertex is kept but
+/// those whose bounded power cell lies certainly outside one edge of Q.
+///
+/// Large inputs (config::split_build_min_sites sites or more) are built as two such builds, one
+/// for each of two overlapping parts of Q (across its longer extent, at the sites' median),
+/// merged: two threads then build one part each, where the triangulation inside a build is
+/// serial. The parts' chords end exactly on Q's edges, which makes the merged combinatorics
+/// exact (src/voronoi/region_split.hpp gives the argument); a cell crossing the overlap is
+/// joined from its two pieces. When no chord with exact ends is found (Q without an edge that
+/// a nearby axis-parallel line meets in a double point: squares and rectangles always have
+/// one), or a joined cell would be too thin for its rounded pieces, Q is built whole.
 ///
 /// Exactness. Everything that decides combinatorics is exact for the given doubles: sums,
 /// weights, power centres and clipping are CGAL Epeck (lazy exact rationals behind interval
@@ -29,10 +39,11 @@
 /// level rebuilt in Epeck. Limits: |coordinates| must be finite; squares of coordinates must not
 /// overflow (|x| < 1e150) since exact values are formed from them.
 ///
-/// Threads (OrderKOptions::threads): the certification, clipping and output of a level, and the
-/// final sorting, run in oneTBB chunks that write only their own slots; the double-precision
-/// triangulation, the exact fallback and all exact (Epeck) work stay serial, in a fixed order.
-/// So the diagram is bitwise the same for every thread count.
+/// Threads (OrderKOptions::threads): the parts of a split build, and within a build the
+/// certification, clipping and output of a level and the final sorting, run as oneTBB tasks
+/// that write only their own slots; the double-precision triangulation, the exact fallback and
+/// all exact (Epeck) work of a build stay serial, in a fixed order. Whether and where a build is
+/// split depends on the input only. So the diagram is bitwise the same for every thread count.
 ///
 /// Ties (coincident sites) follow docs/mathematics.md: the lower index is closer, so a cell's T contains the
 /// lowest-indexed copies of a coincident group. Sites on Q's boundary or outside Q are legal.

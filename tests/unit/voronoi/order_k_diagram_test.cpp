@@ -6,10 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <set>
 
+#include "../../../src/voronoi/k_set_construction.hpp"
 #include "diagram_vs_oracle.hpp"
+#include "split_scope.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
 #include "support/brute_force_oracle.hpp"
 #include "support/configurations.hpp"
@@ -27,21 +30,35 @@ std::string describe(const std::string& what, const Points& sites, const Points&
          "\n  region = " + points_string(region);
 }
 
+// Configurations checked as a split build too (every region whose chords have exact ends).
+int split_builds_checked = 0;
+
 /// Returns true if everything matched (failures are recorded with a full reproduction).
+/// Each configuration is built twice: whole, and split into two overlapping parts of Q
+/// (detail::plan_split, forced for any number of sites) where Q allows it.
 bool check_against_oracle(const Points& sites, const Points& region, int k, const std::string& what) {
   SCOPED_TRACE(describe(what, sites, region, k));
   const OracleDiagram want = brute_force_order_k(sites, region, k);
   EXPECT_TRUE(want.exact_areas_tile_region);
-  const OrderKDiagram got(sites, ConvexPolygon(region), k);
-  const ValidityReport report = got.check();
-  bool ok = report.ok();
-  EXPECT_TRUE(report.ok()) << (report.ok() ? "" : report.problems.front());
-  ok = ok && got.order() == k && got.num_sites() == static_cast<int>(sites.size());
-  EXPECT_EQ(got.order(), k);
-  EXPECT_EQ(got.num_sites(), static_cast<int>(sites.size()));
-  const ::testing::AssertionResult same = matches_oracle(got, want, region);
-  EXPECT_TRUE(same);
-  return ok && same && want.exact_areas_tile_region;
+  bool ok = want.exact_areas_tile_region;
+  for (const bool split : {false, true}) {
+    SCOPED_TRACE(split ? "split build" : "whole build");
+    const SplitScope scope(split ? 2 : std::numeric_limits<int>::max());
+    const OrderKDiagram got(sites, ConvexPolygon(region), k);
+    if (split) {
+      if (detail::last_build_stats().split_parts != 2) break;
+      ++split_builds_checked;
+    }
+    const ValidityReport report = got.check();
+    EXPECT_TRUE(report.ok()) << (report.ok() ? "" : report.problems.front());
+    ok = ok && report.ok() && got.order() == k && got.num_sites() == static_cast<int>(sites.size());
+    EXPECT_EQ(got.order(), k);
+    EXPECT_EQ(got.num_sites(), static_cast<int>(sites.size()));
+    const ::testing::AssertionResult same = matches_oracle(got, want, region);
+    EXPECT_TRUE(same);
+    ok = ok && same;
+  }
+  return ok;
 }
 
 // Stop a sweep after a few failing configurations: their reproductions are enough.
@@ -55,6 +72,7 @@ TEST(OrderKDiagramVsOracle, HandComputedTwoSites) {
 // C(n,k) <= kRandomSubsetCap.
 TEST(OrderKDiagramVsOracle, RandomConfigurations) {
   std::mt19937_64 rng(0x5eed0001);
+  const int split_before = split_builds_checked;
   int tested = 0, failures = 0;
   for (RegionKind kind : all_region_kinds()) {
     const Points region = region_outline(kind);
@@ -73,6 +91,8 @@ TEST(OrderKDiagramVsOracle, RandomConfigurations) {
     }
   }
   EXPECT_EQ(tested, 520);
+  // The square's and the sliver's chords always have exact ends.
+  EXPECT_GE(split_builds_checked - split_before, 260);
 }
 
 // Random sites in a tiny and in a large, offset copy of Q (scale invariance of the exactness).

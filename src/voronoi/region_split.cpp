@@ -1,0 +1,236 @@
+#include "region_split.hpp"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <utility>
+
+#include "hovcov/config.hpp"
+#include "for_chunks.hpp"
+
+namespace hovcov::detail {
+
+int& split_min_sites_override() {
+  static int n = 0;
+  return n;
+}
+bool& split_at_override_set() {
+  static bool set = false;
+  return set;
+}
+double& split_at_override() {
+  static double at = 0.0;
+  return at;
+}
+
+namespace {
+
+double coord(const Vec2& v, int axis) { return axis == 0 ? v.x() : v.y(); }
+Vec2 make(int axis, double along, double across) { return axis == 0 ? Vec2(along, across) : Vec2(across, along); }
+
+// The point of edge a-b (crossing coordinate c strictly) at coordinate c, exactly on the edge,
+// or nullopt when no double near the rounded crossing is.
+std::optional<Vec2> exact_crossing(const Vec2& a, const Vec2& b, double c, int axis) {
+  const int other = 1 - axis;
+  const double t = (c - coord(a, axis)) / (coord(b, axis) - coord(a, axis));
+  double y = coord(a, other) + t * (coord(b, other) - coord(a, other));
+  using P = CGAL::Epick::Point_2;
+  const P pa(a.x(), a.y()), pb(b.x(), b.y());
+  auto on_edge = [&](double w) {
+    const Vec2 p = make(axis, c, w);
+    return CGAL::orientation(pa, pb, P(p.x(), p.y())) == CGAL::COLLINEAR;
+  };
+  if (on_edge(y)) return make(axis, c, y);
+  double up = y, down = y;
+  for (int step = 0; step < 4; ++step) {
+    up = std::nextafter(up, HUGE_VAL);
+    down = std::nextafter(down, -HUGE_VAL);
+    if (on_edge(up)) return make(axis, c, up);
+    if (on_edge(down)) return make(axis, c, down);
+  }
+  return std::nullopt;
+}
+
+// Q's part with coordinate <= c (keep_below) or >= c, counter-clockwise like Q.
+std::optional<Points> part_of(const Points& q, double c, int axis, bool keep_below) {
+  Points out;
+  const std::size_t m = q.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const Vec2 &a = q[i], &b = q[(i + 1) % m];
+    const double ca = coord(a, axis), cb = coord(b, axis);
+    if (keep_below ? ca <= c : ca >= c) out.push_back(a);
+    if ((ca < c && c < cb) || (cb < c && c < ca)) {
+      const auto p = exact_crossing(a, b, c, axis);
+      if (!p) return std::nullopt;
+      out.push_back(*p);
+    }
+  }
+  if (out.size() < 3) return std::nullopt;
+  return out;
+}
+
+}  // namespace
+
+std::optional<RegionSplit> plan_split(const Points& sites, const Points& region_ccw) {
+  const int threshold = split_min_sites_override() > 0 ? split_min_sites_override() : config::split_build_min_sites;
+  if (static_cast<int>(sites.size()) < threshold) return std::nullopt;
+  double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL}, scale = 0.0;
+  for (const Vec2& q : region_ccw)
+    for (int a = 0; a < 2; ++a) {
+      lo[a] = std::min(lo[a], coord(q, a));
+      hi[a] = std::max(hi[a], coord(q, a));
+      scale = std::max(scale, std::abs(coord(q, a)));
+    }
+  RegionSplit split;
+  split.axis = hi[1] - lo[1] > hi[0] - lo[0] ? 1 : 0;  // across Q's longer extent
+  const int axis = split.axis;
+  const double extent = hi[axis] - lo[axis];
+  // Two reports of one vertex: each within vertex_rounding_rel_precision * (|coordinate| +
+  // scale) of the exact vertex, and |coordinate| <= scale inside Q.
+  split.tolerance = 8 * config::vertex_rounding_rel_precision * scale;
+  split.zone = std::ldexp(extent, -24);
+  const double delta = std::ldexp(extent, -12);
+  if (!(split.zone > 1e3 * split.tolerance)) return std::nullopt;  // Q too small for its offset
+
+  double at;
+  if (split_at_override_set()) {
+    at = split_at_override();
+  } else {
+    // The sites' median (the parts' work grows with their sites), kept in Q's middle half.
+    std::vector<double> c(sites.size());
+    for (std::size_t i = 0; i < sites.size(); ++i) c[i] = coord(sites[i], axis);
+    std::nth_element(c.begin(), c.begin() + c.size() / 2, c.end());
+    at = std::clamp(c[c.size() / 2], lo[axis] + 0.25 * extent, hi[axis] - 0.25 * extent);
+  }
+  // A few nearby places where the chords' ends may be exact on Q's edges.
+  for (int attempt = 0; attempt < 9; ++attempt) {
+    const double shift = (attempt % 2 == 1 ? 1 : -1) * ((attempt + 1) / 2) * std::ldexp(extent, -8);
+    const double middle = at + shift;
+    if (!(lo[axis] < middle - delta && middle + delta < hi[axis])) continue;
+    auto lower = part_of(region_ccw, middle + delta, axis, true);
+    auto upper = part_of(region_ccw, middle - delta, axis, false);
+    if (!lower || !upper) continue;
+    split.at = middle;
+    split.lower = std::move(*lower);
+    split.upper = std::move(*upper);
+    return split;
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// The run of `poly`'s vertices that are not `beyond`, in order, starting after the beyond run;
+// nullopt unless both runs are contiguous and non-empty.
+template <class Beyond>
+std::optional<Points> kept_run(const Points& poly, const Beyond& beyond) {
+  const std::size_t m = poly.size();
+  std::size_t start = m;
+  for (std::size_t i = 0; i < m; ++i)
+    if (beyond(poly[(i + m - 1) % m]) && !beyond(poly[i])) {
+      if (start != m) return std::nullopt;  // two kept runs
+      start = i;
+    }
+  if (start == m) return std::nullopt;
+  Points run;
+  for (std::size_t i = 0; i < m && !beyond(poly[(start + i) % m]); ++i) run.push_back(poly[(start + i) % m]);
+  return run;
+}
+
+}  // namespace
+
+std::optional<KSetResult> merge_parts(KSetResult& lower, KSetResult& upper, const RegionSplit& split, bool parallel) {
+  const int axis = split.axis;
+  const double at = split.at, zone = split.zone;
+  auto c = [axis](const Vec2& v) { return coord(v, axis); };
+  // Which piece(s) each cell of Q comes from (both lists sorted by T, so is the merge).
+  const int nl = static_cast<int>(lower.cells.size()), nu = static_cast<int>(upper.cells.size());
+  std::vector<int> index_lower(nl), index_upper(nu);
+  struct Source {
+    int lower, upper;  // -1: not in that part
+  };
+  std::vector<Source> source;
+  source.reserve(std::max(nl, nu));
+  for (int a = 0, b = 0; a < nl || b < nu;) {
+    const int r = static_cast<int>(source.size());
+    if (b == nu || (a < nl && lower.cells[a].sites < upper.cells[b].sites)) {
+      index_lower[a] = r;
+      source.push_back({a++, -1});
+    } else if (a == nl || upper.cells[b].sites < lower.cells[a].sites) {
+      index_upper[b] = r;
+      source.push_back({-1, b++});
+    } else {
+      index_lower[a] = r, index_upper[b] = r;
+      source.push_back({a++, b++});
+    }
+  }
+  const int cells = static_cast<int>(source.size());
+  KSetResult out;
+  out.cells.resize(cells);
+  out.adjacency.resize(cells);
+  std::vector<char> failed(cells, 0);
+  auto remap = [](std::vector<int>& list, const std::vector<int>& index) {
+    for (int& d : list) d = index[d];  // increasing: stays ascending
+  };
+  for_chunks(parallel, cells, 1024, [&](int begin, int end) {
+    for (int r = begin; r < end; ++r) {
+      const auto [a, b] = source[r];
+      KSetCell& cell = out.cells[r];
+      std::vector<int>& adj = out.adjacency[r];
+      if (b < 0 || a < 0) {
+        KSetResult& part = b < 0 ? lower : upper;
+        const int i = b < 0 ? a : b;
+        cell = std::move(part.cells[i]);
+        adj = std::move(part.adjacency[i]);
+        remap(adj, b < 0 ? index_lower : index_upper);
+        continue;
+      }
+      std::vector<int>& lo_adj = lower.adjacency[a];
+      std::vector<int>& up_adj = upper.adjacency[b];
+      remap(lo_adj, index_lower);
+      remap(up_adj, index_upper);
+      adj.reserve(lo_adj.size() + up_adj.size());
+      std::set_union(lo_adj.begin(), lo_adj.end(), up_adj.begin(), up_adj.end(), std::back_inserter(adj));
+      KSetCell& lo = lower.cells[a];
+      KSetCell& up = upper.cells[b];
+      auto lo_beyond = [&](const Vec2& v) { return c(v) > at + zone; };
+      auto up_beyond = [&](const Vec2& v) { return c(v) < at - zone; };
+      // A piece that stays clear of its chord is the whole cell.
+      if (std::none_of(lo.polygon.begin(), lo.polygon.end(), lo_beyond)) {
+        cell = std::move(lo);
+        continue;
+      }
+      if (std::none_of(up.polygon.begin(), up.polygon.end(), up_beyond)) {
+        cell = std::move(up);
+        continue;
+      }
+      auto left = kept_run(lo.polygon, lo_beyond);
+      auto right = kept_run(up.polygon, up_beyond);
+      if (lo.moments || up.moments || !left || !right) {
+        failed[r] = 1;
+        continue;
+      }
+      // Counter-clockwise the lower run, then the upper one, whose ends near the middle repeat
+      // the lower run's ends.
+      cell.sites = std::move(lo.sites);
+      cell.polygon = std::move(*left);
+      const std::size_t lower_count = cell.polygon.size();
+      for (const Vec2& v : *right) {
+        bool repeat = false;
+        if (std::abs(c(v) - at) <= 2 * zone)
+          for (std::size_t i = 0; i < lower_count && !repeat; ++i) {
+            const Vec2& u = cell.polygon[i];
+            repeat = std::abs(c(u) - at) <= 2 * zone && std::abs(u.x() - v.x()) <= split.tolerance &&
+                     std::abs(u.y() - v.y()) <= split.tolerance;
+          }
+        if (!repeat) cell.polygon.push_back(v);
+      }
+    }
+  });
+  if (std::find(failed.begin(), failed.end(), 1) != failed.end()) return std::nullopt;
+  return out;
+}
+
+}  // namespace hovcov::detail

@@ -1,0 +1,54 @@
+#pragma once
+// Internal: a large build as two builds over two overlapping parts of Q, merged (so that two
+// threads each build one part: CGAL's insertion, the largest share of a build, is serial).
+//
+// The parts are Q on either side of two parallel chords, coordinate <= at + delta ("lower")
+// and >= at - delta ("upper"), whose ends lie exactly on Q's boundary (checked with exact
+// predicates), so that the parts cover Q exactly and each is a convex polygon with double
+// vertices. Then, exactly:
+//  - T has a cell in Q iff it has one in a part (a convex set of positive area in Q has positive
+//    area in one of two closed parts that cover Q);
+//  - two cells touch iff they touch in a part: every point of Q has a neighbourhood in Q that
+//    lies in one part (this is why the parts overlap), and two cells of positive area through a
+//    point have positive area in each neighbourhood of it.
+// A cell found in one part only lies in that part, so its polygon is that part's. A cell found
+// in both (it crosses the overlap) is joined from its two pieces: the lower piece's vertices up
+// to the middle of the overlap, then the upper piece's beyond it, with a vertex that both report
+// (near the middle) taken once. The pieces' corners on the chords are not vertices of the cell
+// and are left out by this rule. Where a joined cell would need exact moments (a piece too
+// thin for its rounded polygon), merge_parts gives up and the caller builds Q whole.
+//
+// The split depends only on the sites and Q, never on the number of threads, so the result is
+// the same for any thread count; it differs from the whole build's only in the rounding of
+// the joined cells' vertices.
+#include <optional>
+
+#include "hovcov/geometry/vec2.hpp"
+#include "k_set_construction.hpp"
+
+namespace hovcov::detail {
+
+struct RegionSplit {
+  int axis = 0;             // 0: the chords are vertical (x = const), 1: horizontal
+  double at = 0.0;          // the overlap's middle
+  double zone = 0.0;        // vertices within this of `at` may be reported by both pieces
+  double tolerance = 0.0;   // two reports of one vertex differ by at most this (max norm)
+  Points lower, upper;      // the parts, counter-clockwise
+};
+
+// Tests only: when > 0, builds of at least this many sites are split (instead of
+// config::split_build_min_sites); when `split_at_override_set`, `at` is split_at_override().
+int& split_min_sites_override();
+bool& split_at_override_set();
+double& split_at_override();
+
+// The split of Q for these sites, or nullopt when the build is to be whole: fewer sites than
+// the threshold, or no chords with exact ends found near the sites' median.
+std::optional<RegionSplit> plan_split(const Points& sites, const Points& region_ccw);
+
+// The diagram of Q from the parts' diagrams (both sorted by T); nullopt where a joined cell
+// would need exact moments (see above). The parts are left moved from. `parallel`: as in
+// build_order_k (the result is the same).
+std::optional<KSetResult> merge_parts(KSetResult& lower, KSetResult& upper, const RegionSplit& split, bool parallel);
+
+}  // namespace hovcov::detail
