@@ -321,9 +321,16 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
     KSetResult part[2];
     BuildStats part_stats[2];
     auto run = [&](int h) {
-      part[h] = build_whole(sites, h == 0 ? split->lower : split->upper, k, force_exact, parallel,
+      // The part's sites, renumbered in order: T and the cells' order by T map back unchanged.
+      const std::vector<int> keep = part_sites(sites, *split, h == 0, k);
+      Points kept(keep.size());
+      for (std::size_t i = 0; i < keep.size(); ++i) kept[i] = sites[keep[i]];
+      part[h] = build_whole(kept, h == 0 ? split->lower : split->upper, k, force_exact, parallel,
                             warm_parts ? &warm_start->parts[h] : nullptr, record != nullptr ? &part_record[h] : nullptr,
                             h == 0 ? reuse : nullptr, part_stats[h]);
+      for (KSetCell& cell : part[h].cells)
+        for (int& t : cell.sites) t = keep[t];
+      part_stats[h].part_sites = static_cast<int>(keep.size());
     };
     if (parallel) {
       tbb::parallel_invoke([&] { run(0); }, [&] { run(1); });
@@ -345,6 +352,7 @@ KSetResult build_order_k(const Points& sites, const Points& region_ccw, int k, b
         stats.cells[j] += u.cells[j];
       }
       stats.split_parts = 2;
+      stats.part_sites = std::max(part_stats[0].part_sites, part_stats[1].part_sites);
       if (record != nullptr) {
         record->locations.clear();
         record->levels.clear();

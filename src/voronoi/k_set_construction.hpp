@@ -41,6 +41,7 @@ struct BuildStats {
   const char* fallback_reason = "";  // the first uncertain certificate of the last fallback
   std::vector<int> candidates, cells;  // per level: candidate j-sets inserted, cells kept
   int split_parts = 0;  // 2 when the build was split (the counts above are the parts' sums)
+  int part_sites = 0;   // a split build: the larger part's number of sites
 };
 const BuildStats& last_build_stats();
 

@@ -113,11 +113,85 @@ std::optional<RegionSplit> plan_split(const Points& sites, const Points& region_
     auto upper = part_of(region_ccw, middle - delta, axis, false);
     if (!lower || !upper) continue;
     split.at = middle;
+    split.delta = delta;
+    split.box_min = Vec2(lo[0], lo[1]);
+    split.box_max = Vec2(hi[0], hi[1]);
     split.lower = std::move(*lower);
     split.upper = std::move(*upper);
     return split;
   }
   return std::nullopt;
+}
+
+constexpr int kMaxRestrictedOrder = 32;
+
+std::vector<int> part_sites(const Points& sites, const RegionSplit& split, bool lower, int k) {
+  const int n = static_cast<int>(sites.size()), axis = split.axis, other = 1 - axis;
+  // Mirror the upper part onto the lower one's orientation: "along" grows away from the part.
+  const double sign = lower ? 1.0 : -1.0;
+  const double chord = sign * (lower ? split.at + split.delta : split.at - split.delta);
+  auto along = [&](const Vec2& p) { return sign * coord(p, axis); };
+  const double a0 = lower ? split.box_min[axis] : -split.box_max[axis];  // the part's far end
+  const double b0 = split.box_min[other], b1 = split.box_max[other];
+  // Boxes over the part's bounding box, about two sites each (sites outside it go to the
+  // nearest box: any k sites give an upper bound, near ones a tight one).
+  std::vector<int> all(n);
+  for (int i = 0; i < n; ++i) all[i] = i;
+  // Beyond a few rings of boxes the search costs more than the sites it would leave out.
+  if (k > kMaxRestrictedOrder) return all;
+  const double len_a = chord - a0, len_b = b1 - b0;
+  const double g = std::sqrt(n / 2.0), aspect = std::sqrt(len_a / len_b);
+  const int na = static_cast<int>(std::clamp(std::round(g * aspect), 1.0, 4096.0));
+  const int nb = static_cast<int>(std::clamp(std::round(g / aspect), 1.0, 4096.0));
+  const double ha = len_a / na, hb = len_b / nb;
+  auto box_of = [&](const Vec2& p) {
+    const int ia = std::clamp(static_cast<int>(std::floor((along(p) - a0) / ha)), 0, na - 1);
+    const int ib = std::clamp(static_cast<int>(std::floor((coord(p, other) - b0) / hb)), 0, nb - 1);
+    return ia * nb + ib;
+  };
+  std::vector<int> start(static_cast<std::size_t>(na) * nb + 1, 0), in_box(n);
+  for (const Vec2& p : sites) ++start[box_of(p) + 1];
+  for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int i = 0; i < n; ++i) in_box[fill[box_of(sites[i])]++] = i;
+  }
+  // reach: the largest "along" any point of the part has its k nearest within.
+  double reach = -HUGE_VAL;
+  std::vector<double> far;
+  for (int ia = 0; ia < na; ++ia)
+    for (int ib = 0; ib < nb; ++ib) {
+      const double lo_a = a0 + ia * ha, hi_a = ia + 1 == na ? chord : a0 + (ia + 1) * ha;
+      const double lo_b = b0 + ib * hb, hi_b = ib + 1 == nb ? b1 : b0 + (ib + 1) * hb;
+      // Rings of boxes around this one until k sites are in, then one more ring.
+      far.clear();
+      int rings = -1;
+      for (int r = 0; rings < 0 || r <= rings; ++r) {
+        if (r > na + nb) break;
+        for (int ja = ia - r; ja <= ia + r; ++ja)
+          for (int jb = ib - r; jb <= ib + r; ++jb) {
+            if (std::max(std::abs(ja - ia), std::abs(jb - ib)) != r || ja < 0 || jb < 0 || ja >= na || jb >= nb) continue;
+            const int box = ja * nb + jb;
+            for (int t = start[box]; t < start[box + 1]; ++t) {
+              const Vec2& p = sites[in_box[t]];
+              const double da = std::max(std::abs(along(p) - lo_a), std::abs(along(p) - hi_a));
+              const double db = std::max(std::abs(coord(p, other) - lo_b), std::abs(coord(p, other) - hi_b));
+              far.push_back(std::sqrt(da * da + db * db));
+            }
+          }
+        if (rings < 0 && static_cast<int>(far.size()) >= k) rings = r + 1;
+      }
+      if (static_cast<int>(far.size()) < k) return all;  // (not for k < n)
+      std::nth_element(far.begin(), far.begin() + (k - 1), far.end());
+      reach = std::max(reach, hi_a + far[k - 1]);
+    }
+  // Rounded up well beyond the rounding of the distances.
+  reach += 1e-9 * (std::abs(reach) + len_a + len_b);
+  std::vector<int> keep;
+  keep.reserve(n);
+  for (int i = 0; i < n; ++i)
+    if (along(sites[i]) <= reach) keep.push_back(i);
+  return keep;
 }
 
 namespace {

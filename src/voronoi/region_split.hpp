@@ -31,9 +31,11 @@ namespace hovcov::detail {
 struct RegionSplit {
   int axis = 0;             // 0: the chords are vertical (x = const), 1: horizontal
   double at = 0.0;          // the overlap's middle
+  double delta = 0.0;       // the chords are at at + delta (lower part's) and at - delta
   double zone = 0.0;        // vertices within this of `at` may be reported by both pieces
   double tolerance = 0.0;   // two reports of one vertex differ by at most this (max norm)
   Points lower, upper;      // the parts, counter-clockwise
+  Vec2 box_min, box_max;    // Q's bounding box
 };
 
 // Tests only: when > 0, builds of at least this many sites are split (instead of
@@ -45,6 +47,13 @@ double& split_at_override();
 // The split of Q for these sites, or nullopt when the build is to be whole: fewer sites than
 // the threshold, or no chords with exact ends found near the sites' median.
 std::optional<RegionSplit> plan_split(const Points& sites, const Points& region_ccw);
+
+// The sites a part's build needs (ascending indices): all on the part's side of its chord, and
+// those beyond it that can be among the k nearest of a point of the part. A site farther beyond
+// the chord than an upper bound of the k-th nearest distance over the part is never (the bound
+// comes from a grid of boxes over Q: per box, the k-th smallest distance from the box's farthest
+// corner to sites near it, rounded up), so the part's order-k cells are the same without it.
+std::vector<int> part_sites(const Points& sites, const RegionSplit& split, bool lower, int k);
 
 // The diagram of Q from the parts' diagrams (both sorted by T); nullopt where a joined cell
 // would need exact moments (see above). The parts are left moved from. `parallel`: as in

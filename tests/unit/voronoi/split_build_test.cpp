@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "../../../src/voronoi/k_set_construction.hpp"
 #include "diagram_vs_oracle.hpp"
@@ -18,6 +19,7 @@
 #include "support/brute_force_oracle.hpp"
 #include "support/configurations.hpp"
 #include "support/test_budget.hpp"
+#include "voronoi_test_helpers.hpp"
 
 namespace hovcov::test {
 namespace {
@@ -108,6 +110,41 @@ TEST(PlanSplit, PartsOverlapAndTheirCornersLieExactlyOnQ) {
   // Below the threshold: whole.
   const Points square = region_outline(RegionKind::square);
   EXPECT_FALSE(detail::plan_split(random_sites_in(square, 50, 3), square));
+}
+
+// A part's build keeps every site that is among the k nearest of a point of the part (checked
+// at random points by brute force), and leaves out most of the others.
+TEST(PartSites, KeepTheKNearestOfEveryPointOfThePart) {
+  std::mt19937_64 rng(77);
+  const SplitScope scope(2);
+  for (const Points& q : {region_outline(RegionKind::square), Points{{0, 0}, {0.4, 0}, {0.4, 1.6}, {0, 1.6}}}) {
+    for (const bool clustered : {false, true}) {
+      Points sites = random_sites_in(q, 4000, rng());
+      if (clustered)  // a quarter of the sites in a small clump near a corner, some outside Q
+        for (int i = 0; i < 1000; ++i) sites[i] = 0.05 * sites[i] + Vec2(-0.01, -0.01);
+      const auto split = detail::plan_split(sites, q);
+      ASSERT_TRUE(split);
+      for (const int k : {1, 2, 5, 12}) {
+        for (const bool lower : {true, false}) {
+          SCOPED_TRACE("k = " + std::to_string(k) + (lower ? ", lower" : ", upper") + (clustered ? ", clustered" : ""));
+          const std::vector<int> keep = detail::part_sites(sites, *split, lower, k);
+          ASSERT_TRUE(std::is_sorted(keep.begin(), keep.end()));
+          std::vector<char> kept(sites.size(), 0);
+          for (int i : keep) kept[i] = 1;
+          const Points& part = lower ? split->lower : split->upper;
+          for (int trial = 0; trial < 300; ++trial) {
+            const Vec2 p = random_sites_in(part, 1, rng())[0];
+            const auto nearest = k_nearest(sites, p, k, 0.0);
+            ASSERT_TRUE(nearest);
+            for (int i : *nearest) ASSERT_TRUE(kept[i]) << "site " << i << " is among the " << k << " nearest of " << p.transpose();
+          }
+          if (!clustered) {
+            EXPECT_LT(keep.size(), (0.55 + 0.015 * k) * sites.size());  // the overlap grows with k
+          }
+        }
+      }
+    }
+  }
 }
 
 struct Case {
