@@ -2,7 +2,12 @@
 // BM_Step/n/threads: one closed-loop step (an explicit Euler step: one diagram build, one
 // evaluation, the controller, the projection) at n uniform agents, order 2, sum_sq, phi = 1.
 // BM_StepDiagram/n: the diagram build alone, the reference the step is compared with.
+// BM_StepThreadsPaired/n: 1 and 2 threads alternately, with the median speed-up.
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
 
 #include "hovcov/control/simulation.hpp"
 #include "hovcov/cost/sum_sq.hpp"
@@ -62,6 +67,41 @@ void BM_Step(benchmark::State& state) {
 }
 BENCHMARK(BM_Step)->Args({1000, 1})->Args({1000, 2})->Args({10000, 1})->Args({10000, 2})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// BM_StepThreadsPaired/n: the step of BM_Step on 1 and on 2 threads, one after the other in
+// each iteration (which goes first alternates), so that both see the same machine (a shared machine's speed drifts within
+// seconds). Counters: each one's median time and the median of the per-pair ratios.
+void BM_StepThreadsPaired(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const auto agents = hovcov::io::random_points_in(square(), n, 20261214);
+  const auto p = problem();
+  auto step_ms = [&](int threads) {
+    hovcov::coverage::EvaluateOptions eo;
+    eo.threads = threads;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto d = hovcov::control::evaluate_dynamics(p, agents, eo);
+    hovcov::Points next(agents.size());
+    for (std::size_t i = 0; i < agents.size(); ++i)
+      next[i] = hovcov::control::project_onto(square(), agents[i] + 0.05 * d.velocities[i]);
+    benchmark::DoNotOptimize(next.data());
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  };
+  std::vector<double> one, two, ratio;
+  for (auto _ : state) {
+    const bool one_first = one.size() % 2 == 0;  // alternating which goes first
+    const double first = step_ms(one_first ? 1 : 2), second = step_ms(one_first ? 2 : 1);
+    const double a = one_first ? first : second, b = one_first ? second : first;
+    one.push_back(a), two.push_back(b), ratio.push_back(a / b);
+  }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  state.counters["one_ms"] = median(one);
+  state.counters["two_ms"] = median(two);
+  state.counters["speedup"] = median(ratio);
+}
+BENCHMARK(BM_StepThreadsPaired)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_StepDiagram(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
