@@ -33,3 +33,16 @@ endif()
 if(HOVCOV_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
+
+# The programs (hovcov-sim, hovcov-bench) allocate through jemalloc: a large diagram is built as
+# two parts on two threads (src/voronoi/region_split.hpp), which allocate at the same time, and
+# glibc's malloc made the two-thread build of 10^4 sites ~25% slower than with jemalloc (README,
+# "Performance"). The library itself leaves the allocator to the program that links it, and the
+# sanitizer builds keep their own (they replace malloc).
+add_library(hovcov_allocator INTERFACE)
+if((HOVCOV_BUILD_APPS OR HOVCOV_BUILD_BENCH) AND NOT HOVCOV_SANITIZE)
+  find_library(HOVCOV_JEMALLOC_LIBRARY NAMES jemalloc REQUIRED)  # Debian's libjemalloc-dev
+  # Linked even though no symbol is taken from it by name (it replaces malloc and free).
+  target_link_libraries(hovcov_allocator INTERFACE
+    -Wl,--push-state,--no-as-needed ${HOVCOV_JEMALLOC_LIBRARY} -Wl,--pop-state)
+endif()

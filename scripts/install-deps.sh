@@ -8,6 +8,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
+  libjemalloc-dev  # hovcov-sim's and hovcov-bench's allocator (cmake/HovcovDependencies.cmake)
   doxygen
   # the sanitizer and fuzz stages (scripts/ci-stages.sh): clang with its ASan/UBSan/TSan and
   # libFuzzer runtimes

@@ -57,7 +57,7 @@ if(HOVCOV_BUILD_BENCH)
   if(hovcov_bench_sources)
     add_executable(hovcov-bench ${hovcov_bench_sources})
     target_link_libraries(hovcov-bench PRIVATE hovcov_core hovcov_test_support
-      benchmark::benchmark CGAL::CGAL TBB::tbb hovcov_warnings)
+      benchmark::benchmark CGAL::CGAL TBB::tbb hovcov_allocator hovcov_warnings)
     if(TARGET hovcov_io)
       target_link_libraries(hovcov-bench PRIVATE hovcov_io)  # bench_control: io::random_points_in
     endif()

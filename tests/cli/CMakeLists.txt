@@ -21,6 +21,10 @@ foreach(case help version usage same_agents explicit_agents missing_scenario unw
   hovcov_cli_test(${case} ${case})
 endforeach()
 
+if(NOT HOVCOV_SANITIZE)  # the sanitizer builds keep their own malloc
+  hovcov_cli_test(allocator allocator)
+endif()
+
 file(GLOB hovcov_cli_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/scenarios/*.yaml)
 foreach(scenario ${hovcov_cli_scenarios})
   get_filename_component(file ${scenario} NAME)

@@ -246,6 +246,15 @@ def case_version(cli, a):
     check(err == "", f"--version wrote to stderr: {err!r}")
 
 
+def case_allocator(cli, a):
+    # hovcov-sim allocates through jemalloc (cmake/HovcovDependencies.cmake): asked to, jemalloc
+    # prints its statistics at exit. glibc's malloc would ignore MALLOC_CONF.
+    proc = subprocess.run([cli.exe, "--version"], capture_output=True, timeout=60,
+                          env=dict(os.environ, MALLOC_CONF="stats_print:true"))
+    check(proc.returncode == 0, f"--version: exit status {proc.returncode}")
+    check(b"Begin jemalloc statistics" in proc.stderr, "hovcov-sim does not allocate through jemalloc")
+
+
 def case_usage(cli, a):
     cli.expect(2)  # no command
     cli.expect(2, "frobnicate", stderr="frobnicate")
