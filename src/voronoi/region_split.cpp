@@ -124,6 +124,7 @@ std::optional<RegionSplit> plan_split(const Points& sites, const Points& region_
 }
 
 constexpr int kMaxRestrictedOrder = 32;
+constexpr int kMaxRings = 12;
 
 std::vector<int> part_sites(const Points& sites, const RegionSplit& split, bool lower, int k) {
   const int n = static_cast<int>(sites.size()), axis = split.axis, other = 1 - axis;
@@ -140,9 +141,10 @@ std::vector<int> part_sites(const Points& sites, const RegionSplit& split, bool 
   // Beyond a few rings of boxes the search costs more than the sites it would leave out.
   if (k > kMaxRestrictedOrder) return all;
   const double len_a = chord - a0, len_b = b1 - b0;
-  const double g = std::sqrt(n / 2.0), aspect = std::sqrt(len_a / len_b);
-  const int na = static_cast<int>(std::clamp(std::round(g * aspect), 1.0, 4096.0));
-  const int nb = static_cast<int>(std::clamp(std::round(g / aspect), 1.0, 4096.0));
+  // At most n / 2 boxes, shaped like the part.
+  const double boxes = std::max(1.0, n / 2.0), aspect = std::sqrt(len_a / len_b);
+  const int na = static_cast<int>(std::clamp(std::round(std::sqrt(boxes) * aspect), 1.0, boxes));
+  const int nb = static_cast<int>(std::clamp(std::floor(boxes / na), 1.0, boxes));
   const double ha = len_a / na, hb = len_b / nb;
   auto box_of = [&](const Vec2& p) {
     const int ia = std::clamp(static_cast<int>(std::floor((along(p) - a0) / ha)), 0, na - 1);
@@ -167,21 +169,29 @@ std::vector<int> part_sites(const Points& sites, const RegionSplit& split, bool 
       far.clear();
       int rings = -1;
       for (int r = 0; rings < 0 || r <= rings; ++r) {
-        if (r > na + nb) break;
-        for (int ja = ia - r; ja <= ia + r; ++ja)
-          for (int jb = ib - r; jb <= ib + r; ++jb) {
-            if (std::max(std::abs(ja - ia), std::abs(jb - ib)) != r || ja < 0 || jb < 0 || ja >= na || jb >= nb) continue;
-            const int box = ja * nb + jb;
-            for (int t = start[box]; t < start[box + 1]; ++t) {
-              const Vec2& p = sites[in_box[t]];
-              const double da = std::max(std::abs(along(p) - lo_a), std::abs(along(p) - hi_a));
-              const double db = std::max(std::abs(coord(p, other) - lo_b), std::abs(coord(p, other) - hi_b));
-              far.push_back(std::sqrt(da * da + db * db));
-            }
+        if (r > kMaxRings) return all;  // sparse sites near this box: no restriction
+        const int ja0 = std::max(0, ia - r), ja1 = std::min(na - 1, ia + r);
+        const int jb0 = std::max(0, ib - r), jb1 = std::min(nb - 1, ib + r);
+        auto take = [&](int box) {
+          for (int t = start[box]; t < start[box + 1]; ++t) {
+            const Vec2& p = sites[in_box[t]];
+            const double da = std::max(std::abs(along(p) - lo_a), std::abs(along(p) - hi_a));
+            const double db = std::max(std::abs(coord(p, other) - lo_b), std::abs(coord(p, other) - hi_b));
+            far.push_back(std::sqrt(da * da + db * db));
           }
+        };
+        // The ring's boxes: whole rows at distance r, the two ends of the rows between.
+        for (int ja = ja0; ja <= ja1; ++ja) {
+          if (std::abs(ja - ia) == r) {
+            for (int jb = jb0; jb <= jb1; ++jb) take(ja * nb + jb);
+          } else {
+            if (ib - r >= 0) take(ja * nb + ib - r);
+            if (r > 0 && ib + r < nb) take(ja * nb + ib + r);
+          }
+        }
         if (rings < 0 && static_cast<int>(far.size()) >= k) rings = r + 1;
       }
-      if (static_cast<int>(far.size()) < k) return all;  // (not for k < n)
+      if (static_cast<int>(far.size()) < k) return all;  // (only when the grid has fewer sites)
       std::nth_element(far.begin(), far.begin() + (k - 1), far.end());
       reach = std::max(reach, hi_a + far[k - 1]);
     }

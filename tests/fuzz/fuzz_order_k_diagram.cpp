@@ -4,8 +4,8 @@
 // layouts that break geometry code favoured: co-circular grids and circles, collinear rows,
 // coincident sites, sites on and outside Q's boundary, ulp-sized nudges, and scales from 2^-20
 // to 2^20 (exact powers of two, so the degeneracies stay exact). Out: nothing; the target aborts
-// when the diagram fails its own check (is_valid()), when the cell areas do not sum to |Q|, or,
-// for small inputs, when the set of k-subsets with cells or an area differs from the independent
+// when the diagram fails its own check (is_valid()), when the cell areas do not sum to |Q|, when
+// the split build (region_split.hpp) differs from the whole one, or, for small inputs, when the set of k-subsets with cells or an area differs from the independent
 // brute-force oracle (tests/support).
 #include <algorithm>
 #include <cmath>
@@ -21,6 +21,7 @@
 #include "hovcov/error.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
+#include "../../src/voronoi/region_split.hpp"
 #include "support/brute_force_oracle.hpp"
 
 namespace {
@@ -160,6 +161,30 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (std::abs(sum - q->area()) > 1e-9 * q->area())
     fail("cell areas sum to " + std::to_string(sum) + ", |Q| = " + std::to_string(q->area()),
          region, sites, k);
+
+  // The same input built split into two parts of Q (src/voronoi/region_split.hpp; forced for
+  // any number of sites): at the sites' median (also past the input's end), at a place from the
+  // bytes, or not. Where Q allows the split, the same cells, adjacency and areas as whole.
+  const int split_mode = in.byte() % 3;
+  if (split_mode != 1) {
+    const double at = region.front().x() + (q->vertices().back().x() - region.front().x()) * in.unit();
+    hovcov::detail::split_min_sites_override() = 2;
+    hovcov::detail::split_at_override_set() = split_mode == 2;
+    hovcov::detail::split_at_override() = at;
+    const hovcov::OrderKDiagram split(sites, *q, k);
+    hovcov::detail::split_min_sites_override() = 0;
+    hovcov::detail::split_at_override_set() = false;
+    const hovcov::ValidityReport split_report = split.check();
+    if (!split_report.ok()) fail("split build: check() failed: " + split_report.problems.front(), region, sites, k);
+    if (split.cells().size() != diagram.cells().size()) fail("split build: other number of cells", region, sites, k);
+    for (std::size_t c = 0; c < split.cells().size(); ++c) {
+      const hovcov::OrderKCell &a = split.cells()[c], &b = diagram.cells()[c];
+      if (a.sites != b.sites) fail("split build: cell " + std::to_string(c) + ": other k-subset", region, sites, k);
+      if (std::abs(a.area - b.area) > 1e-9 * q->area())
+        fail("split build: cell " + std::to_string(c) + ": other area", region, sites, k);
+    }
+    if (split.adjacency() != diagram.adjacency()) fail("split build: other adjacency", region, sites, k);
+  }
 
   // Small inputs: the same cells as the brute-force oracle.
   if (hovcov::test::binomial(n, k) <= 120) {
