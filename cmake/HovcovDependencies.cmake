@@ -45,4 +45,5 @@ if((HOVCOV_BUILD_APPS OR HOVCOV_BUILD_BENCH) AND NOT HOVCOV_SANITIZE)
   # Linked even though no symbol is taken from it by name (it replaces malloc and free).
   target_link_libraries(hovcov_allocator INTERFACE
     -Wl,--push-state,--no-as-needed ${HOVCOV_JEMALLOC_LIBRARY} -Wl,--pop-state)
+  target_sources(hovcov_allocator INTERFACE ${PROJECT_SOURCE_DIR}/apps/allocator/malloc_conf.cpp)
 endif()

@@ -253,6 +253,8 @@ def case_allocator(cli, a):
                           env=dict(os.environ, MALLOC_CONF="stats_print:true"))
     check(proc.returncode == 0, f"--version: exit status {proc.returncode}")
     check(b"Begin jemalloc statistics" in proc.stderr, "hovcov-sim does not allocate through jemalloc")
+    # with apps/allocator/malloc_conf.cpp's options
+    check(re.search(rb"opt\.dirty_decay_ms: -1\b", proc.stderr), "jemalloc runs without hovcov's malloc_conf")
 
 
 def case_usage(cli, a):
