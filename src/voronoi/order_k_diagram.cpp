@@ -85,11 +85,14 @@ void OrderKDiagram::build(bool parallel, const OrderKOptions& options) {
 
   // The cells come sorted by T, with their adjacency lists.
   cells_.resize(num_cells);
+  const int k = order_;
+  std::vector<int> flat_t(static_cast<std::size_t>(num_cells) * k);  // T of cell c at c * k (N_i below)
   for_chunks(parallel, num_cells, 1024, [&](int begin, int end) {
     for (int r = begin; r < end; ++r) {
       auto& src = raw.cells[r];
       OrderKCell& cell = cells_[r];
       cell.sites = std::move(src.sites);
+      std::copy(cell.sites.begin(), cell.sites.end(), flat_t.begin() + static_cast<std::ptrdiff_t>(r) * k);
       cell.polygon = std::move(src.polygon);
       // Canonical start (the lowest-leftmost corner), so that outputs do not depend on where the
       // construction happened to start an outline.
@@ -139,10 +142,11 @@ void OrderKDiagram::build(bool parallel, const OrderKOptions& options) {
       auto add_members = [&](int c) {
         if (stamp.cell[c] == i) return;
         stamp.cell[c] = i;
-        for (int t : cells_[c].sites)
-          if (stamp.agent[t] != i) {
-            stamp.agent[t] = i;
-            nb.push_back(t);
+        // (From one array: each cell's own T is a separate allocation, a cache miss each.)
+        for (const int* t = flat_t.data() + static_cast<std::ptrdiff_t>(c) * k, *e = t + k; t != e; ++t)
+          if (stamp.agent[*t] != i) {
+            stamp.agent[*t] = i;
+            nb.push_back(*t);
           }
       };
       for (int c : cells_of_[i]) {
