@@ -23,8 +23,10 @@
 /// serial. The parts' chords end exactly on Q's edges, which makes the merged combinatorics
 /// exact (src/voronoi/region_split.hpp gives the argument); a cell crossing the overlap is
 /// joined from its two pieces. When no chord with exact ends is found (Q without an edge that
-/// a nearby axis-parallel line meets in a double point: squares and rectangles always have
-/// one), or a joined cell would be too thin for its rounded pieces, Q is built whole.
+/// a nearby axis-parallel line meets in a double point: axis-aligned rectangles always have
+/// one), or Q is narrower than about 1/1000 of its largest coordinate (its offset from the
+/// origin would make the rounding of two reports of one corner too coarse to match them), or a
+/// joined cell would be too thin for its rounded pieces, Q is built whole.
 ///
 /// Exactness. Everything that decides combinatorics is exact for the given doubles: sums,
 /// weights, power centres and clipping are CGAL Epeck (lazy exact rationals behind interval
