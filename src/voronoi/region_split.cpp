@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <numeric>
 #include <utility>
 
 #include "hovcov/config.hpp"
@@ -136,10 +137,13 @@ std::vector<int> part_sites(const Points& sites, const RegionSplit& split, bool 
   const double b0 = split.box_min[other], b1 = split.box_max[other];
   // Boxes over the part's bounding box, about two sites each (sites outside it go to the
   // nearest box: any k sites give an upper bound, near ones a tight one).
-  std::vector<int> all(n);
-  for (int i = 0; i < n; ++i) all[i] = i;
+  auto all = [n] {  // no restriction
+    std::vector<int> every(n);
+    std::iota(every.begin(), every.end(), 0);
+    return every;
+  };
   // Beyond a few rings of boxes the search costs more than the sites it would leave out.
-  if (k > kMaxRestrictedOrder) return all;
+  if (k > kMaxRestrictedOrder) return all();
   const double len_a = chord - a0, len_b = b1 - b0;
   // At most n / 2 boxes, shaped like the part.
   const double boxes = std::max(1.0, n / 2.0), aspect = std::sqrt(len_a / len_b);
@@ -169,7 +173,7 @@ std::vector<int> part_sites(const Points& sites, const RegionSplit& split, bool 
       far.clear();
       int rings = -1;
       for (int r = 0; rings < 0 || r <= rings; ++r) {
-        if (r > kMaxRings) return all;  // sparse sites near this box: no restriction
+        if (r > kMaxRings) return all();  // sparse sites near this box: no restriction
         const int ja0 = std::max(0, ia - r), ja1 = std::min(na - 1, ia + r);
         const int jb0 = std::max(0, ib - r), jb1 = std::min(nb - 1, ib + r);
         auto take = [&](int box) {
@@ -191,7 +195,7 @@ std::vector<int> part_sites(const Points& sites, const RegionSplit& split, bool 
         }
         if (rings < 0 && static_cast<int>(far.size()) >= k) rings = r + 1;
       }
-      if (static_cast<int>(far.size()) < k) return all;  // (only when the grid has fewer sites)
+      if (static_cast<int>(far.size()) < k) return all();  // (only when the grid has fewer sites)
       std::nth_element(far.begin(), far.begin() + (k - 1), far.end());
       reach = std::max(reach, hi_a + far[k - 1]);
     }

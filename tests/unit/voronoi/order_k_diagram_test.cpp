@@ -12,7 +12,7 @@
 
 #include "../../../src/voronoi/k_set_construction.hpp"
 #include "diagram_vs_oracle.hpp"
-#include "split_scope.hpp"
+#include "support/split_scope.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
 #include "support/brute_force_oracle.hpp"
 #include "support/configurations.hpp"

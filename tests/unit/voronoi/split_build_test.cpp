@@ -14,7 +14,7 @@
 #include "diagram_vs_oracle.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
-#include "split_scope.hpp"
+#include "support/split_scope.hpp"
 #include "support/bit_identical_diagrams.hpp"
 #include "support/brute_force_oracle.hpp"
 #include "support/configurations.hpp"

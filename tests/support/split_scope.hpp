@@ -3,7 +3,7 @@
 // (src/voronoi/region_split.hpp), optionally at a given coordinate.
 #include <optional>
 
-#include "../../../src/voronoi/region_split.hpp"
+#include "../../src/voronoi/region_split.hpp"
 
 namespace hovcov::test {
 
