@@ -127,7 +127,7 @@ std::optional<RegionSplit> plan_split(const Points& sites, const Points& region_
 constexpr int kMaxRestrictedOrder = 32;
 constexpr int kMaxRings = 12;
 
-std::vector<int> part_sites(const Points& sites, const RegionSplit& split, bool lower, int k) {
+std::vector<int> part_sites(const Points& sites, const RegionSplit& split, bool lower, int k, bool pass_over) {
   const int n = static_cast<int>(sites.size()), axis = split.axis, other = 1 - axis;
   // Mirror the upper part onto the lower one's orientation: "along" grows away from the part.
   const double sign = lower ? 1.0 : -1.0;
@@ -155,47 +155,74 @@ std::vector<int> part_sites(const Points& sites, const RegionSplit& split, bool 
     const int ib = std::clamp(static_cast<int>(std::floor((coord(p, other) - b0) / hb)), 0, nb - 1);
     return ia * nb + ib;
   };
-  std::vector<int> start(static_cast<std::size_t>(na) * nb + 1, 0), in_box(n);
-  for (const Vec2& p : sites) ++start[box_of(p) + 1];
+  std::vector<int> start(static_cast<std::size_t>(na) * nb + 1, 0), in_box(n), box_of_site(n);
+  for (int i = 0; i < n; ++i) ++start[(box_of_site[i] = box_of(sites[i])) + 1];
   for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
   {
     std::vector<int> fill(start.begin(), start.end() - 1);
-    for (int i = 0; i < n; ++i) in_box[fill[box_of(sites[i])]++] = i;
+    for (int i = 0; i < n; ++i) in_box[fill[box_of_site[i]]++] = i;
   }
-  // reach: the largest "along" any point of the part has its k nearest within.
+  // Per box, the extremes of its sites' coordinates: a bound of the farthest distance from a
+  // box of the grid to its sites without visiting them (empty boxes keep +inf/-inf).
+  const std::size_t num_boxes = static_cast<std::size_t>(na) * nb;
+  std::vector<double> min_a(num_boxes, HUGE_VAL), max_a(num_boxes, -HUGE_VAL), min_b(num_boxes, HUGE_VAL),
+      max_b(num_boxes, -HUGE_VAL);
+  for (std::size_t box = 0; box < num_boxes; ++box)
+    for (int t = start[box]; t < start[box + 1]; ++t) {
+      const Vec2& p = sites[in_box[t]];
+      min_a[box] = std::min(min_a[box], along(p)), max_a[box] = std::max(max_a[box], along(p));
+      min_b[box] = std::min(min_b[box], coord(p, other)), max_b[box] = std::max(max_b[box], coord(p, other));
+    }
+  // Calls visit(box) for the boxes of ring r around (ia, ib): whole rows at distance r, the two
+  // ends of the rows between.
+  auto for_ring = [&](int ia, int ib, int r, auto&& visit) {
+    const int ja0 = std::max(0, ia - r), ja1 = std::min(na - 1, ia + r);
+    const int jb0 = std::max(0, ib - r), jb1 = std::min(nb - 1, ib + r);
+    for (int ja = ja0; ja <= ja1; ++ja) {
+      if (std::abs(ja - ia) == r) {
+        for (int jb = jb0; jb <= jb1; ++jb) visit(ja * nb + jb);
+      } else {
+        if (ib - r >= 0) visit(ja * nb + ib - r);
+        if (r > 0 && ib + r < nb) visit(ja * nb + ib + r);
+      }
+    }
+  };
+  // reach: the largest "along" any point of the part has its k nearest within. Per box: rings
+  // of boxes around it until k sites are in, then one more ring, and the k-th smallest of the
+  // distances from the box's farthest point to those sites.
   double reach = -HUGE_VAL;
   std::vector<double> far;
-  for (int ia = 0; ia < na; ++ia)
+  // Rows nearest the chord first: they set the reach, and a box whose cheap bound (the rings'
+  // coordinate extremes, no site visited) cannot raise it is passed over. Every operation of the
+  // bound is monotone in rounding, so it is never below the box's own figure, and the reach is
+  // the same as with every box visited.
+  for (int ia = na - 1; ia >= 0; --ia)
     for (int ib = 0; ib < nb; ++ib) {
       const double lo_a = a0 + ia * ha, hi_a = ia + 1 == na ? chord : a0 + (ia + 1) * ha;
       const double lo_b = b0 + ib * hb, hi_b = ib + 1 == nb ? b1 : b0 + (ib + 1) * hb;
-      // Rings of boxes around this one until k sites are in, then one more ring.
+      int count = 0, r = 0;
+      double bound_a = 0.0, bound_b = 0.0;
+      for (;; ++r) {
+        if (r + 1 > kMaxRings) return all();  // sparse sites near this box: no restriction
+        for_ring(ia, ib, r, [&](int box) {
+          if (start[box] == start[box + 1]) return;
+          count += start[box + 1] - start[box];
+          bound_a = std::max({bound_a, max_a[box] - lo_a, hi_a - min_a[box]});
+          bound_b = std::max({bound_b, max_b[box] - lo_b, hi_b - min_b[box]});
+        });
+        if (count >= k) break;
+      }
+      if (pass_over && hi_a + std::sqrt(bound_a * bound_a + bound_b * bound_b) <= reach) continue;
       far.clear();
-      int rings = -1;
-      for (int r = 0; rings < 0 || r <= rings; ++r) {
-        if (r > kMaxRings) return all();  // sparse sites near this box: no restriction
-        const int ja0 = std::max(0, ia - r), ja1 = std::min(na - 1, ia + r);
-        const int jb0 = std::max(0, ib - r), jb1 = std::min(nb - 1, ib + r);
-        auto take = [&](int box) {
+      for (int ring = 0; ring <= r + 1; ++ring)
+        for_ring(ia, ib, ring, [&](int box) {
           for (int t = start[box]; t < start[box + 1]; ++t) {
             const Vec2& p = sites[in_box[t]];
             const double da = std::max(std::abs(along(p) - lo_a), std::abs(along(p) - hi_a));
             const double db = std::max(std::abs(coord(p, other) - lo_b), std::abs(coord(p, other) - hi_b));
             far.push_back(std::sqrt(da * da + db * db));
           }
-        };
-        // The ring's boxes: whole rows at distance r, the two ends of the rows between.
-        for (int ja = ja0; ja <= ja1; ++ja) {
-          if (std::abs(ja - ia) == r) {
-            for (int jb = jb0; jb <= jb1; ++jb) take(ja * nb + jb);
-          } else {
-            if (ib - r >= 0) take(ja * nb + ib - r);
-            if (r > 0 && ib + r < nb) take(ja * nb + ib + r);
-          }
-        }
-        if (rings < 0 && static_cast<int>(far.size()) >= k) rings = r + 1;
-      }
-      if (static_cast<int>(far.size()) < k) return all();  // (only when the grid has fewer sites)
+        });
       std::nth_element(far.begin(), far.begin() + (k - 1), far.end());
       reach = std::max(reach, hi_a + far[k - 1]);
     }

@@ -53,7 +53,9 @@ std::optional<RegionSplit> plan_split(const Points& sites, const Points& region_
 // the chord than an upper bound of the k-th nearest distance over the part is never (the bound
 // comes from a grid of boxes over Q: per box, the k-th smallest distance from the box's farthest
 // corner to sites near it, rounded up), so the part's order-k cells are the same without it.
-std::vector<int> part_sites(const Points& sites, const RegionSplit& split, bool lower, int k);
+// `pass_over` (tests set it false): skip the boxes whose cheap bound cannot raise the reach; the
+// result is the same either way.
+std::vector<int> part_sites(const Points& sites, const RegionSplit& split, bool lower, int k, bool pass_over = true);
 
 // The diagram of Q from the parts' diagrams (both sorted by T); nullopt where a joined cell
 // would need exact moments (see above). The parts are left moved from. `parallel`: as in

@@ -129,6 +129,8 @@ TEST(PartSites, KeepTheKNearestOfEveryPointOfThePart) {
           SCOPED_TRACE("k = " + std::to_string(k) + (lower ? ", lower" : ", upper") + (clustered ? ", clustered" : ""));
           const std::vector<int> keep = detail::part_sites(sites, *split, lower, k);
           ASSERT_TRUE(std::is_sorted(keep.begin(), keep.end()));
+          // Passing over boxes that cannot raise the reach changes nothing.
+          ASSERT_EQ(keep, detail::part_sites(sites, *split, lower, k, false));
           std::vector<char> kept(sites.size(), 0);
           for (int i : keep) kept[i] = 1;
           const Points& part = lower ? split->lower : split->upper;
