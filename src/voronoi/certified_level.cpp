@@ -80,6 +80,18 @@ I edge_side(const I& qdx, const I& qdy, const I& qx, const I& qy, const I& x, co
   return qdx * (y - qy) - qdy * (x - qx);
 }
 
+// The certain sign of edge_side. Along an axis (an exactly zero component: both ends' other
+// coordinate is then one point c) it is the edge's direction times the side of c the interval
+// lies on: two comparisons, where the products could also round a tiny difference to zero.
+int edge_sign(const I& qdx, const I& qdy, const I& qx, const I& qy, const I& x, const I& y) {
+  auto side_of_point = [](const I& v, double c) { return v.inf() > c ? 1 : v.sup() < c ? -1 : 0; };
+  if (is_zero(qdy))
+    if (const int d = certain_sign(qdx)) return d * side_of_point(y, qy.inf());
+  if (is_zero(qdx))
+    if (const int d = certain_sign(qdy)) return -d * side_of_point(x, qx.inf());
+  return certain_sign(edge_side(qdx, qdy, qx, qy, x, y));
+}
+
 // A face's vertex infos (candidates) counter-clockwise from the smallest. Everything computed
 // from a face or a vertex's ring starts from here, so the results depend only on the
 // triangulation, not on how CGAL happens to store it (a warm-started level stores it otherwise).
@@ -604,7 +616,7 @@ std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>
       bool in_q = oriented;
       std::uint64_t mask = 0;
       for (std::size_t i = 0; i < qx.size() && oriented; ++i) {
-        const int side = certain_sign(edge_side(qdx[i], qdy[i], qx[i], qy[i], x, y));
+        const int side = edge_sign(qdx[i], qdy[i], qx[i], qy[i], x, y);
         in_q &= side == 1;
         if (side == -1 && i < 64) mask |= std::uint64_t{1} << i;
       }
@@ -831,7 +843,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
       bool in_q = true, out_q = false;
       std::uint64_t mask = 0;
       for (std::size_t i = 0; i < qx.size(); ++i) {
-        const int side = certain_sign(edge_side(qdx[i], qdy[i], qx[i], qy[i], x, y));
+        const int side = edge_sign(qdx[i], qdy[i], qx[i], qy[i], x, y);
         in_q &= side == 1;
         if (side == -1) {
           out_q = true;
