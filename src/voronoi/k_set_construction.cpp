@@ -59,8 +59,11 @@ Candidates next_candidates(const Candidates& cand, const LevelCells& level, cons
   std::size_t expected = 0;
   for (int c = 0; c < cand.size(); ++c)
     if (level.has_cell[c]) expected += level.empty_circle_neighbors[c].size() + 1;
+  // `expected` counts emissions, about 2 (order 2) to 5 (order 5) per distinct candidate, so a
+  // table of that many slots is at most half full; twice that size only costs memory traffic
+  // (tens of MB at 10^5 cells). More candidates than half the slots grow it.
   std::size_t capacity = 16;
-  while (capacity < 2 * expected) capacity *= 2;
+  while (capacity < expected) capacity *= 2;
   struct Slot {
     std::uint64_t hash;
     int candidate;  // -1: empty
