@@ -554,7 +554,8 @@ std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>
     order.reserve(m);
     for (int c = 0; c < m; ++c) order.emplace_back(K::Point_2(pos[c].x(), pos[c].y()), c);
     using Map = CGAL::First_of_pair_property_map<std::pair<K::Point_2, int>>;
-    CGAL::hilbert_sort(order.begin(), order.end(), CGAL::Spatial_sort_traits_adapter_2<K, Map>(Map(), K()));
+    CGAL::hilbert_sort(order.begin(), order.end(), CGAL::Spatial_sort_traits_adapter_2<K, Map>(Map(), K()),
+                       CGAL::Hilbert_sort_middle_policy());  // (as in insert_in_hilbert_order.hpp)
     DT::Face_handle hint;
     for (const auto& [p, c] : order) {
       const auto v = dt.insert(p, hint);
