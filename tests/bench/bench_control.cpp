@@ -5,14 +5,13 @@
 // BM_StepThreadsPaired/n: 1 and 2 threads alternately, with the median speed-up.
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
-#include <chrono>
 #include <vector>
 
 #include "hovcov/control/simulation.hpp"
 #include "hovcov/cost/sum_sq.hpp"
 #include "hovcov/density/uniform_density.hpp"
 #include "hovcov/io/random_agents.hpp"
+#include "paired_timing.hpp"
 
 namespace {
 
@@ -78,13 +77,13 @@ void BM_StepThreadsPaired(benchmark::State& state) {
   auto step_ms = [&](int threads) {
     hovcov::coverage::EvaluateOptions eo;
     eo.threads = threads;
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto d = hovcov::control::evaluate_dynamics(p, agents, eo);
-    hovcov::Points next(agents.size());
-    for (std::size_t i = 0; i < agents.size(); ++i)
-      next[i] = hovcov::control::project_onto(square(), agents[i] + 0.05 * d.velocities[i]);
-    benchmark::DoNotOptimize(next.data());
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return hovcov::bench::wall_ms([&] {
+      const auto d = hovcov::control::evaluate_dynamics(p, agents, eo);
+      hovcov::Points next(agents.size());
+      for (std::size_t i = 0; i < agents.size(); ++i)
+        next[i] = hovcov::control::project_onto(square(), agents[i] + 0.05 * d.velocities[i]);
+      benchmark::DoNotOptimize(next.data());
+    });
   };
   std::vector<double> one, two, ratio;
   for (auto _ : state) {
@@ -93,10 +92,7 @@ void BM_StepThreadsPaired(benchmark::State& state) {
     const double a = one_first ? first : second, b = one_first ? second : first;
     one.push_back(a), two.push_back(b), ratio.push_back(a / b);
   }
-  auto median = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
-  };
+  using hovcov::bench::median;
   state.counters["one_ms"] = median(one);
   state.counters["two_ms"] = median(two);
   state.counters["speedup"] = median(ratio);

@@ -1,7 +1,8 @@
 // BM_OrderK/n/k against its peers in the same run: BM_Delaunay/n (CGAL's plain Delaunay
 // triangulation of the same sites, the cost floor) and BM_BruteForceOrderK/n/k (every k-subset
 // inserted into one regular triangulation). `per_cell` / `per_site` are seconds per output cell
-// / per site, the figures the targets compare.
+// / per site, the figures the targets compare; BM_OrderKPaired and BM_BruteForcePaired give
+// their ratios from pairs of builds run back to back.
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
@@ -12,6 +13,7 @@
 #include "hovcov/voronoi/order_k_diagram.hpp"
 #include "bench_sites.hpp"
 #include "brute_force_build.hpp"
+#include "paired_timing.hpp"
 
 namespace {
 
@@ -92,8 +94,73 @@ void BM_BruteForceOrderK(benchmark::State& state) {
   state.counters["candidates"] = static_cast<double>(input.candidates.size());
 }
 
+// BM_OrderKPaired/n/k: BM_OrderK's build and BM_Delaunay's, one after the other in each
+// iteration (which goes first alternates), in wall time. Counters: each one's median time, and
+// `ratio`, the median per pair of (order-k time per cell) / (Delaunay time per site): the
+// figure of the diagram's targets, robust to the machine's drift.
+void BM_OrderKPaired(benchmark::State& state) {
+  using K = CGAL::Epick;
+  const int n = static_cast<int>(state.range(0)), k = static_cast<int>(state.range(1));
+  const auto sites = uniform_sites(n);
+  std::vector<K::Point_2> pts;
+  for (const auto& p : sites) pts.emplace_back(p.x(), p.y());
+  std::size_t cells = 0;
+  auto order_k = [&] {
+    return hovcov::bench::wall_ms([&] {
+      hovcov::OrderKDiagram d(sites, unit_square(), k);
+      cells = d.cells().size();
+      benchmark::DoNotOptimize(cells);
+    });
+  };
+  auto delaunay = [&] {
+    return hovcov::bench::wall_ms([&] {
+      CGAL::Delaunay_triangulation_2<K> dt(pts.begin(), pts.end());
+      benchmark::DoNotOptimize(dt.number_of_faces());
+    });
+  };
+  std::vector<double> ok_ms, dt_ms, ratio;
+  for (auto _ : state) {
+    const bool first = ok_ms.size() % 2 == 0;
+    const double a = first ? order_k() : delaunay(), b = first ? delaunay() : order_k();
+    ok_ms.push_back(first ? a : b), dt_ms.push_back(first ? b : a);
+    ratio.push_back((ok_ms.back() / static_cast<double>(cells)) / (dt_ms.back() / n));
+  }
+  using hovcov::bench::median;
+  state.counters["order_k_ms"] = median(ok_ms);
+  state.counters["delaunay_ms"] = median(dt_ms);
+  state.counters["cells"] = static_cast<double>(cells);
+  state.counters["ratio"] = median(ratio);
+}
+
+// BM_BruteForcePaired/n/k: BM_BruteForceOrderK's build and BM_OrderK's likewise; `speedup` is
+// the median per pair of brute-force time / order-k time.
+void BM_BruteForcePaired(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), k = static_cast<int>(state.range(1));
+  const auto sites = uniform_sites(n);
+  const auto input = hovcov::bench::all_k_subsets(sites, k);
+  auto order_k = [&] {
+    return hovcov::bench::wall_ms([&] { benchmark::DoNotOptimize(hovcov::OrderKDiagram(sites, unit_square(), k).cells().size()); });
+  };
+  auto brute = [&] {
+    return hovcov::bench::wall_ms([&] { benchmark::DoNotOptimize(hovcov::bench::brute_force_cells(input, unit_square())); });
+  };
+  std::vector<double> ok_ms, bf_ms, speedup;
+  for (auto _ : state) {
+    const bool first = ok_ms.size() % 2 == 0;
+    const double a = first ? order_k() : brute(), b = first ? brute() : order_k();
+    ok_ms.push_back(first ? a : b), bf_ms.push_back(first ? b : a);
+    speedup.push_back(bf_ms.back() / ok_ms.back());
+  }
+  using hovcov::bench::median;
+  state.counters["order_k_ms"] = median(ok_ms);
+  state.counters["brute_ms"] = median(bf_ms);
+  state.counters["speedup"] = median(speedup);
+}
+
 }  // namespace
 
+BENCHMARK(BM_OrderKPaired)->Args({10000, 2})->Args({10000, 5})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BruteForcePaired)->Args({60, 3})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Delaunay)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OrderK)
     ->ArgsProduct({{100, 1000, 10000, 100000}, {1, 2, 3, 5}})
