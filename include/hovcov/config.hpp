@@ -22,7 +22,8 @@ inline constexpr double vertex_rounding_rel_precision = 1e-14;
 
 /// An order-k diagram of at least this many sites is built as two overlapping halves of the
 /// region, merged (two threads then build one each; see src/voronoi/region_split.hpp). The
-/// halves' shared work (each triangulates all sites at order 1) costs one thread about 10%.
+/// halves' overlap (each triangulates its own sites, those near the other half too) costs one
+/// thread about 9%.
 inline constexpr int split_build_min_sites = 4096;
 
 }  // namespace hovcov::config

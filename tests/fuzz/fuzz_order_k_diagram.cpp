@@ -5,8 +5,9 @@
 // coincident sites, sites on and outside Q's boundary, ulp-sized nudges, and scales from 2^-20
 // to 2^20 (exact powers of two, so the degeneracies stay exact). Out: nothing; the target aborts
 // when the diagram fails its own check (is_valid()), when the cell areas do not sum to |Q|, when
-// the split build (region_split.hpp) differs from the whole one, or, for small inputs, when the set of k-subsets with cells or an area differs from the independent
-// brute-force oracle (tests/support).
+// the split build (region_split.hpp) differs from the whole one, or, for small inputs, when the
+// set of k-subsets with cells or an area differs from the independent brute-force oracle
+// (tests/support).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
