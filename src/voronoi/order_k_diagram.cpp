@@ -37,6 +37,26 @@ void validate(const Points& sites, int order) {
   }
 }
 
+// The least, over the polygon's edges of positive length, of the farthest vertex from the
+// edge's line; 0 for a point or a segment.
+double polygon_width(const Points& polygon) {
+  double width = 0.0;
+  bool any_edge = false;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Vec2 a = polygon[i], e = polygon[(i + 1) % polygon.size()] - a;
+    const double length = e.norm();
+    if (!(length > 0.0)) continue;
+    double farthest = 0.0;
+    for (const Vec2& v : polygon) {
+      const Vec2 w = v - a;
+      farthest = std::max(farthest, std::abs(e.x() * w.y() - e.y() * w.x()) / length);
+    }
+    width = any_edge ? std::min(width, farthest) : farthest;
+    any_edge = true;
+  }
+  return width;
+}
+
 }  // namespace
 
 OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order, const OrderKOptions& options)
@@ -212,13 +232,10 @@ ValidityReport OrderKDiagram::check() const {
     } else if (cell.area == 0.0) {
       // Allowed only for a cell whose exact area is positive but thinner than the rounding of
       // its corners (e.g. sites a subnormal distance off a co-circular grid): its rounded
-      // polygon has collapsed to a point or a segment along x or y.
-      double w = 0.0, h = 0.0;
-      for (const Vec2& v : cell.polygon) {
-        w = std::max(w, std::abs(v.x() - cell.polygon.front().x()));
-        h = std::max(h, std::abs(v.y() - cell.polygon.front().y()));
-      }
-      if (std::min(w, h) > rounding) problem(name + ": zero area but wider than the rounding");
+      // polygon has collapsed to a point or a segment, in any direction (along a slanted edge
+      // of Q too: regressions/order_k_diagram/subnormal_sliver_on_slanted_edge). Its width is
+      // the least, over its edges, of the farthest vertex from the edge's line.
+      if (polygon_width(cell.polygon) > rounding) problem(name + ": zero area but wider than the rounding");
     }
     const AreaCentroid ac = polygon_area_centroid(cell.polygon);
     if (std::abs(ac.area - cell.area) > tol) problem(name + ": area differs from its polygon's");

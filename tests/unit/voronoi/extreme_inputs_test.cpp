@@ -4,6 +4,7 @@
 // against the independent brute-force oracle (tests/support).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -81,6 +82,40 @@ TEST(ExtremeInputs, SubnormalOffsetKeepsTheCellWithZeroArea) {
   int zero_area = 0;
   for (const auto& cell : d.cells()) zero_area += cell.area == 0.0 ? 1 : 0;
   EXPECT_EQ(zero_area, 1);  // T = {1, 5}: exactly positive, below the double range
+}
+
+// User sees: the same on a slanted edge of Q. Agents a subnormal distance off x = 0 and 4e-10
+// off a grid row leave the order-3 cell T = {0, 5, 10} as a sliver along the octagon's edge
+// from (0, 1024) to (1024, 0): 3e-10 long, its width below the smallest double, so it reads
+// area 0 and its corners round onto a diagonal segment. Found by fuzz_order_k_diagram
+// (regressions/order_k_diagram/subnormal_sliver_on_slanted_edge): check() measured thinness
+// along x and y only and called this valid cell wider than the rounding.
+TEST(ExtremeInputs, SubnormalSliverAlongASlantedEdgeOfQ) {
+  const Points octagon{{1024, 0}, {3072, 0}, {4096, 1024}, {4096, 3072},
+                       {3072, 4096}, {1024, 4096}, {0, 3072}, {0, 1024}};
+  Points sites;
+  for (int i = 0; i < 12; ++i) sites.emplace_back(1024.0 * (i % 5), 1024.0 * (i / 5));
+  const double subnormal = 2.0236928853657458e-320;
+  sites[0].x() = subnormal;
+  sites[5] = Vec2(subnormal, 1024.0000000004095);
+  sites[10] = Vec2(-subnormal, 2047.9999999995905);
+  const OrderKDiagram d(sites, ConvexPolygon(octagon), 3);
+  ASSERT_TRUE(d.is_valid()) << d.check().problems.front();
+  EXPECT_NEAR(area_sum(d), ConvexPolygon(octagon).area(), 1e-9 * ConvexPolygon(octagon).area());
+  EXPECT_TRUE(matches_oracle(d, brute_force_order_k(sites, octagon, 3), octagon));
+  const std::vector<int> sliver{0, 5, 10};
+  const auto it = std::find_if(d.cells().begin(), d.cells().end(),
+                               [&](const OrderKCell& c) { return c.sites == sliver; });
+  ASSERT_NE(it, d.cells().end());
+  EXPECT_EQ(it->area, 0.0);
+  ASSERT_FALSE(it->polygon.empty());
+  double x_extent = 0, y_extent = 0;
+  for (const Vec2& v : it->polygon) {
+    EXPECT_NEAR(v.x() + v.y(), 1024.0, 1e-9);  // on the edge x + y = 1024
+    x_extent = std::max(x_extent, std::abs(v.x() - it->polygon.front().x()));
+    y_extent = std::max(y_extent, std::abs(v.y() - it->polygon.front().y()));
+  }
+  EXPECT_GT(std::min(x_extent, y_extent), 1e-10);  // neither a point nor along x or y
 }
 
 // User sees: when all agents stand on one point, the partition is the single cell Q owned by
