@@ -36,7 +36,18 @@ class ByteReader {
   ByteReader(const std::uint8_t* data, std::size_t size) : p_(data), end_(data + size) {}
   std::uint8_t byte() { return p_ < end_ ? *p_++ : 0; }
   // A multiple of 2^-16 in [0, 1): exact in double, so grids and lines stay exact.
-  double unit() { return (byte() * 256.0 + byte()) / 65536.0; }
+  double unit() {
+    const int high = byte();  // read first: the operands of + are unsequenced
+    return (high * 256.0 + byte()) / 65536.0;
+  }
+  // (unit(), unit()), x read first. Reads are sequenced statement by statement throughout:
+  // the order of a call's arguments is unspecified (gcc reads them right to left, clang left to
+  // right), so the replay build (gcc) would decode another input than the libFuzzer build (clang)
+  // that found it.
+  Vec2 unit_point() {
+    const double x = unit();
+    return {x, unit()};
+  }
   bool empty() const { return p_ >= end_; }
 
  private:
@@ -53,7 +64,7 @@ Points region_of(ByteReader& in) {
       return {{0.25, 0}, {0.75, 0}, {1, 0.25}, {1, 0.75}, {0.75, 1}, {0.25, 1}, {0, 0.75}, {0, 0.25}};
     }
     default: {  // a triangle from the bytes (may be degenerate: then Q is rejected, as it must be)
-      const Vec2 a(in.unit(), in.unit()), b(in.unit(), in.unit()), c(in.unit(), in.unit());
+      const Vec2 a = in.unit_point(), b = in.unit_point(), c = in.unit_point();
       return {a, b, c};
     }
   }
@@ -70,7 +81,7 @@ Points sites_of(ByteReader& in, int n) {
   const int line_dir = in.byte() % 3;
   for (int i = 0; i < n; ++i) {
     switch (kind) {
-      case 0: s.emplace_back(in.unit(), in.unit()); break;                    // random
+      case 0: s.push_back(in.unit_point()); break;                              // random
       case 1: s.emplace_back(step * (i % 5), step * (i / 5 % 5)); break;        // grid
       case 2: {                                                                 // circle
         const int* c = circle5[i % 12];
@@ -85,16 +96,22 @@ Points sites_of(ByteReader& in, int n) {
         break;
       }
       case 4: {  // duplicates: copies of a few locations
-        if (i < 3) s.emplace_back(in.unit(), in.unit());
+        if (i < 3) s.push_back(in.unit_point());
         else s.push_back(s[in.byte() % i]);
         break;
       }
       default: {  // mixed, one choice per site, some outside Q (coordinates in [-0.5, 1.5))
         const int choice = in.byte() % 4;
-        if (choice == 0 || i == 0) s.emplace_back(2 * in.unit() - 0.5, 2 * in.unit() - 0.5);
-        else if (choice == 1) s.push_back(s[in.byte() % i]);
-        else if (choice == 2) s.emplace_back(step * (in.byte() % 8), step * (in.byte() % 8));
-        else s.emplace_back(circle5[i % 12][0] / 16.0 + 0.5, circle5[i % 12][1] / 16.0 + 0.5);
+        if (choice == 0 || i == 0) {
+          s.push_back(2 * in.unit_point() - Vec2(0.5, 0.5));
+        } else if (choice == 1) {
+          s.push_back(s[in.byte() % i]);
+        } else if (choice == 2) {
+          const int gx = in.byte() % 8;
+          s.emplace_back(step * gx, step * (in.byte() % 8));
+        } else {
+          s.emplace_back(circle5[i % 12][0] / 16.0 + 0.5, circle5[i % 12][1] / 16.0 + 0.5);
+        }
       }
     }
   }
