@@ -38,6 +38,19 @@ const EWPoint& ExactWeights::operator()(int c) {
   return *slot;
 }
 
+EPoint crossing_point(const Epeck::Line_2& l1, const Epeck::Line_2& l2) {
+  // CGAL::intersection first (one lazy construction, cheap to re-evaluate); it reports no
+  // point when the interval approximation of the point overflows, e.g. for a radical axis of
+  // sites a subnormal distance apart: CGAL's line-line intersection then tests is_finite on the
+  // intervals (regressions/order_k_diagram/subnormal_cluster_overflow). The point is then
+  // formed from the coefficients, which lazy exact arithmetic gets right.
+  const auto hit = CGAL::intersection(l1, l2);
+  if (hit)
+    if (const EPoint* p = boost::get<EPoint>(&*hit)) return *p;
+  const EFT det = l1.a() * l2.b() - l2.a() * l1.b();
+  return EPoint((l1.b() * l2.c() - l2.b() * l1.c()) / det, (l2.a() * l1.c() - l1.a() * l2.c()) / det);
+}
+
 std::vector<TaggedVertex> clip_power_cell(ExactWeights& w, int c, std::span<const int> neighbors) {
   const EWPoint wc = w(c);
   const auto& q = w.scaled_region();
@@ -84,9 +97,8 @@ std::vector<TaggedVertex> clip_power_cell(ExactWeights& w, int c, std::span<cons
       }
       if ((side[i] == CGAL::SMALLER && side[i1] == CGAL::LARGER) ||
           (side[i] == CGAL::LARGER && side[i1] == CGAL::SMALLER)) {
-        const auto hit = CGAL::intersection(support(poly[i], poly[i1]), axis);
-        const EPoint* x = hit ? boost::get<EPoint>(&*hit) : nullptr;
-        TaggedVertex tv{x ? *x : poly[i].p, {}};
+        // The edge's ends are strictly on either side of the axis: the lines cross.
+        TaggedVertex tv{crossing_point(support(poly[i], poly[i1]), axis), {}};
         // The new vertex lies on every line through both ends of the edge it cuts.
         for (int t : poly[i].tags)
           if (std::find(poly[i1].tags.begin(), poly[i1].tags.end(), t) != poly[i1].tags.end())

@@ -42,6 +42,9 @@ struct TaggedVertex {
   Tags tags;
 };
 
+// The point where two crossing (not parallel) lines meet, exact.
+EPoint crossing_point(const Epeck::Line_2& l1, const Epeck::Line_2& l2);
+
 // Q ∩ { pow(., c) <= pow(., u) for every u in neighbors }, exact, in scaled coordinates, each
 // vertex tagged with the lines through it (see Tags). Empty when the
 // intersection has no interior.

@@ -38,12 +38,17 @@ HalfPlane make_line(const FT& a, const FT& b, const FT& c) {
 
 /// The intersection of two non-parallel lines. One lazy construction from the original lines
 /// (not a chain of arithmetic nodes), so that exact re-evaluation stays cheap and shallow
-/// however many clips a polygon went through.
+/// however many clips a polygon went through. CGAL's line intersection reports no point when
+/// the interval approximation of the point overflows (lines of sites a subnormal distance
+/// apart: it tests is_finite on the intervals); the point is then formed by Cramer's rule
+/// from the lines' coefficients, in lazy exact arithmetic.
 EPoint intersect(const HalfPlane& l1, const HalfPlane& l2) {
   const auto x = CGAL::intersection(l1.line, l2.line);
-  const EPoint* p = x ? boost::get<EPoint>(&*x) : nullptr;
-  if (p == nullptr) throw std::logic_error("brute_force_order_k: parallel lines do not meet");
-  return *p;
+  if (const EPoint* p = x ? boost::get<EPoint>(&*x) : nullptr) return *p;
+  const ELine &a = l1.line, &b = l2.line;
+  const FT det = a.a() * b.b() - b.a() * a.b();
+  if (CGAL::is_zero(det)) throw std::logic_error("brute_force_order_k: parallel lines do not meet");
+  return EPoint((a.b() * b.c() - b.b() * a.c()) / det, (b.a() * a.c() - a.a() * b.c()) / det);
 }
 
 /// Exact convex polygon: vertex i and the index of the line carrying edge (i, i+1).

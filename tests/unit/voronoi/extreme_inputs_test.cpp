@@ -118,6 +118,34 @@ TEST(ExtremeInputs, SubnormalSliverAlongASlantedEdgeOfQ) {
   EXPECT_GT(std::min(x_extent, y_extent), 1e-10);  // neither a point nor along x or y
 }
 
+// User sees: four agents at (0, 3088) within a subnormal distance (two coincident, one each
+// side) and one a subnormal distance off x = 0 above them, in a 2^18 square: the cells of
+// every order are the oracle's, the sliver x in [0, 6.5e-319] of the middle copies included,
+// and the areas sum to |Q|. Found by fuzz_order_k_diagram
+// (regressions/order_k_diagram/subnormal_cluster_overflow): CGAL's intersection of two Epeck
+// lines reported no point when the interval approximation of the point overflowed, and the
+// clipping then took a corner of Q for the vertex (an order-1 cell reached the far corner,
+// the areas summed to 1.15 |Q|); the oracle, on the same call, threw "parallel lines".
+TEST(ExtremeInputs, SubnormalClusterWhoseVertexApproximationOverflows) {
+  const double s = 262144, subnormal = 1.2951634466340773e-318;
+  const Points square{{0, 0}, {s, 0}, {s, s}, {0, s}};
+  const Points sites{{118092, 84992}, {subnormal, 23568.000000026215}, {0, 3088},
+                     {-subnormal, 3088}, {subnormal, 3088}, {0, 3088}};
+  for (int k = 1; k <= 5; ++k) {
+    SCOPED_TRACE(k);
+    const OrderKDiagram d(sites, ConvexPolygon(square), k);
+    ASSERT_TRUE(d.is_valid()) << d.check().problems.front();
+    EXPECT_NEAR(area_sum(d), s * s, 1e-12 * s * s);
+    EXPECT_TRUE(matches_oracle(d, brute_force_order_k(sites, square, k), square));
+    if (k == 1) {  // site 2's cell: the strip between x = 0 and the bisector x = subnormal / 2
+      ASSERT_EQ(d.cells().size(), 4u);
+      EXPECT_EQ(d.cells()[2].sites, std::vector<int>{2});
+      EXPECT_GT(d.cells()[2].area, 0.0);
+      EXPECT_LT(d.cells()[2].area, subnormal * s);
+    }
+  }
+}
+
 // User sees: when all agents stand on one point, the partition is the single cell Q owned by
 // the k lowest indices (the documented tie rule); no error, no empty diagram.
 TEST(ExtremeInputs, AllAgentsCollocated) {
