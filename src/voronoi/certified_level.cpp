@@ -678,7 +678,8 @@ std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>
 struct CertifiedScratch {
   std::vector<I> qx, qy, qdx, qdy;
   std::vector<IWeighted> exact;
-  std::vector<char> finite, inside, outside, oriented, edge_status, hidden_status, degenerate, kind;
+  std::vector<char> finite, inside, outside, oriented, edge_status, hidden_status, degenerate, kind,
+      degenerate_vertex;
   std::vector<RT::Face_handle> faces;
   std::vector<I> cx, cy;
   std::vector<std::uint64_t> outside_edges;
@@ -980,9 +981,12 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
   // A degenerate power vertex inside or near Q would need the exact path's cluster handling.
   auto& degenerate = work.degenerate;
   degenerate.assign(face_count, 0);
+  auto& degenerate_vertex = work.degenerate_vertex;  // a vertex of a degenerate face
+  degenerate_vertex.assign(m, 0);
   for (int f : degenerate_faces) {
     if (in.final_level && !outside[f]) HOVCOV_UNCERTAIN("degenerate power vertex near Q");
     degenerate[f] = 1;
+    for (int i = 0; i < 3; ++i) degenerate_vertex[faces[f]->vertex(i)->info()] = 1;
   }
 
   out.has_cell.assign(m, 0);
@@ -1175,7 +1179,16 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     if (kind[c] == kClipped) continue;
     if (!weights) weights.emplace(in);
     const auto tagged = clip_power_cell(*weights, c, neighbors(c));
-    if (tagged.empty()) continue;
+    if (tagged.empty()) {
+      // A vertex of degenerate faces can have a power cell without interior, all of its
+      // centres outside Q: a lifted point on the segment between two others, e.g. T + {a, b}
+      // between T + {a, a} and T + {b, b} for coincident copies at a and at b. Its cell is then
+      // the edge that those two share, which crosses Q though they are no triangulation
+      // neighbours, so no clip tag records it (regressions/order_k_diagram/
+      // zero_area_power_cell_between_copies). The exact level tests such pairs directly.
+      if (degenerate_vertex[c]) HOVCOV_UNCERTAIN("zero-area power cell near Q");
+      continue;
+    }
     out.has_cell[c] = 1;
     std::vector<EPoint> poly;
     for (const auto& tv : tagged) {

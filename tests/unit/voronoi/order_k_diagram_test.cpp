@@ -177,6 +177,31 @@ TEST(OrderKDiagramVsOracle, CoincidentGroupsShareAnEdge) {
   EXPECT_EQ(d.adjacency(), (std::vector<std::vector<int>>{{1}, {0}}));
 }
 
+// Coincident pairs A at a and B at b: the candidate T + {a, b} has a power cell without
+// interior, the edge shared by T + {a, a} and T + {b, b} (its power function is their mean),
+// and those two are then no triangulation neighbours. In the sliver the edge's ends lie far
+// outside Q, so no degenerate power vertex is near Q and the level certifies; the adjacency of
+// the two cells must still be found (the exact level's touching test). Found by
+// fuzz_order_k_diagram (regressions/order_k_diagram/zero_area_power_cell_between_copies); before
+// the fix about one build in six here missed such a pair.
+TEST(OrderKDiagramVsOracle, CoincidentPairsShareAnEdgeAcrossASliver) {
+  const Points sliver = region_outline(RegionKind::sliver);
+  std::mt19937_64 rng(0x5eed0007);
+  auto dyadic = [&] { return static_cast<double>(rng() % 4096) / 4096.0; };
+  int failures = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const Vec2 a(dyadic(), dyadic() - 0.5), b(dyadic(), dyadic() - 0.5);
+    Points sites{a, a, b, b};
+    for (int i = 0; i < 5; ++i) sites.emplace_back(dyadic(), 2 * dyadic() - 1);
+    if (trial % 2 == 1) sites.push_back(b);
+    for (int k = 2; k <= 4; ++k)
+      if (!check_against_oracle(sites, sliver, k, "coincident pairs, trial " + std::to_string(trial)) &&
+          ++failures >= kMaxReportedFailures) {
+        return;
+      }
+  }
+}
+
 // Four sites of a rounded 0.2-spaced grid (0.7 and 0.9 are not exact in binary): at k = 3 the
 // cell {1,2,3} (where site 0 is farthest) exists with exact area about 6.2e-33, a sliver along
 // the top edge near (0.8, 1). It is a cell (positive area), so the diagram must be valid:
