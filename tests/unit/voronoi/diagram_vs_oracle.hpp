@@ -30,7 +30,9 @@ namespace hovcov::test {
 ///  - areas: |dA| <= area_rel * A + d (P + 8 d m)   (A the exact area, d = rounding_rel L,
 ///    m the vertex count; the 8 d m term covers cells smaller than the rounding itself);
 ///  - centroids: |dc| <= centroid_rel * diam Q + min(1, 2 tol_A / A) * diam(cell), since the
-///    centroid is a first moment (taken about a vertex) divided by the area.
+///    centroid is a first moment (taken about a vertex) divided by the area;
+///  - |W_i|: the sum of its cells' area tolerances (+ 1e-15 diam(Q)^2 for the summation): with
+///    Q far from the origin, the rounding term d P outgrows diam(Q)^2.
 /// The strict choice (area_rel relative to the cell's own area only, rounding_rel = 0) fails
 /// for cells thinner than about 1e-4 for the reason above.
 struct Tolerances {
@@ -153,6 +155,7 @@ inline ::testing::AssertionResult matches_oracle(const OrderKDiagram& d, const O
   // Per-cell values: all mismatches are listed (up to a few), not just the first.
   std::ostringstream cell_errors;
   int num_cell_errors = 0;
+  std::vector<double> area_tols(o.cells.size());  // per cell, for the sums |W_i| below
   for (std::size_t c = 0; c < o.cells.size(); ++c) {
     const OracleCell& want = o.cells[c];
     const OrderKCell& got = d.cells()[c];
@@ -162,6 +165,7 @@ inline ::testing::AssertionResult matches_oracle(const OrderKDiagram& d, const O
     const double d_round = tol.rounding_rel * length_scale;
     const double padded_perimeter = perimeter(want.polygon) + 8 * d_round * static_cast<double>(want.polygon.size());
     const double area_tol = tol.area_rel * want.area + d_round * padded_perimeter;
+    area_tols[c] = area_tol;
     const double centroid_tol =
         tol.centroid_rel * diam + std::min(1.0, 2 * area_tol / want.area) * diameter(want.polygon);
     std::ostringstream e;
@@ -203,19 +207,20 @@ inline ::testing::AssertionResult matches_oracle(const OrderKDiagram& d, const O
   const std::vector<std::vector<int>> want_nb = oracle_neighbors(o, n);
   for (int i = 0; i < n; ++i) {
     std::vector<int> want_p;
-    double want_w = 0;
+    double want_w = 0, w_tol = 0;  // |W_i| is a sum of cell areas: their tolerances add up
     for (std::size_t c = 0; c < o.cells.size(); ++c) {
       const auto& s = o.cells[c].sites;
       if (std::binary_search(s.begin(), s.end(), i)) {
         want_p.push_back(static_cast<int>(c));
         want_w += o.cells[c].area;
+        w_tol += area_tols[c];
       }
     }
     if (d.cells_of(i) != want_p) return ::testing::AssertionFailure() << "cells_of(" << i << ") differs";
     if (d.neighbors(i) != want_nb[static_cast<std::size_t>(i)]) {
       return ::testing::AssertionFailure() << "neighbors(" << i << ") differs";
     }
-    if (std::abs(d.area_W(i) - want_w) > tol.area_rel * want_w + 1e-15 * diam * diam) {
+    if (std::abs(d.area_W(i) - want_w) > w_tol + 1e-15 * diam * diam) {
       return ::testing::AssertionFailure() << "area_W(" << i << ") = " << d.area_W(i) << ", expected " << want_w;
     }
   }

@@ -202,6 +202,16 @@ TEST(OrderKDiagramVsOracle, CoincidentPairsShareAnEdgeAcrossASliver) {
   }
 }
 
+// A sliver 1000 times longer than high, four times its length from the origin, with four
+// copies of one site and one copy a 1e-13 nudge off them. Every order: the oracle's cells; and
+// |W_0|, the sum of about ten cells, within the sum of their rounding tolerances (the harness
+// once bounded it by diam(Q)^2, too small here: found by a randomised sweep of such layouts).
+TEST(OrderKDiagramVsOracle, OffsetSliverWithACoincidentGroup) {
+  const Points sliver{{128, 0}, {160, 0}, {160, 0.032000000000000001}, {128, 0.032000000000000001}};
+  const Points sites{{144, 16}, {144, 16}, {144, -16}, {144, 16}, {144, 16.000000000003201}, {152, 16}};
+  for (int k = 1; k <= 5; ++k) check_against_oracle(sites, sliver, k, "offset sliver, coincident group");
+}
+
 // Four sites of a rounded 0.2-spaced grid (0.7 and 0.9 are not exact in binary): at k = 3 the
 // cell {1,2,3} (where site 0 is farthest) exists with exact area about 6.2e-33, a sliver along
 // the top edge near (0.8, 1). It is a cell (positive area), so the diagram must be valid:
