@@ -12,7 +12,8 @@ namespace hovcov::config {
 inline constexpr const char* version = "0.1.0";
 
 /// Relative tolerance of `OrderKDiagram::is_valid()` for sums of areas (a check of the
-/// double-precision output, not of the exact combinatorics).
+/// double-precision output, not of the exact combinatorics), on top of the corners' rounding
+/// (vertex_rounding_rel_precision) times the cells' perimeters.
 inline constexpr double validity_area_rel_tol = 1e-9;
 
 /// Precision requested when exact cell vertices are rounded to double: each rounded coordinate

@@ -57,6 +57,12 @@ double polygon_width(const Points& polygon) {
   return width;
 }
 
+double polygon_perimeter(const Points& polygon) {
+  double p = 0.0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) p += (polygon[(i + 1) % polygon.size()] - polygon[i]).norm();
+  return p;
+}
+
 }  // namespace
 
 OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order, const OrderKOptions& options)
@@ -215,7 +221,7 @@ ValidityReport OrderKDiagram::check() const {
   double scale = 0.0;
   for (const Vec2& q : region_.vertices()) scale = std::max({scale, std::abs(q.x()), std::abs(q.y())});
   const double rounding = 4.0 * config::vertex_rounding_rel_precision * scale;
-  double total = 0.0;
+  double total = 0.0, rounding_slack = 0.0;
   const int n = num_sites();
   for (std::size_t c = 0; c < cells_.size(); ++c) {
     const OrderKCell& cell = cells_[c];
@@ -237,8 +243,13 @@ ValidityReport OrderKDiagram::check() const {
       // the least, over its edges, of the farthest vertex from the edge's line.
       if (polygon_width(cell.polygon) > rounding) problem(name + ": zero area but wider than the rounding");
     }
+    // Areas come from corners rounded within `rounding`, so each may be off by up to `rounding`
+    // times the cell's perimeter: for a thin Q far from the origin that outgrows the relative
+    // tolerance (regressions/order_k_diagram/offset_thin_triangle_area_sum).
+    const double slack = rounding * polygon_perimeter(cell.polygon);
+    rounding_slack += slack;
     const AreaCentroid ac = polygon_area_centroid(cell.polygon);
-    if (std::abs(ac.area - cell.area) > tol) problem(name + ": area differs from its polygon's");
+    if (std::abs(ac.area - cell.area) > tol + slack) problem(name + ": area differs from its polygon's");
     // Convex and counter-clockwise: no right turn beyond the rounding of the vertices.
     const std::size_t m = cell.polygon.size();
     for (std::size_t i = 0; m >= 3 && i < m; ++i) {
@@ -259,7 +270,12 @@ ValidityReport OrderKDiagram::check() const {
     }
     total += cell.area;
   }
-  if (std::abs(total - q_area) > tol) problem("cell areas sum to " + std::to_string(total) + ", not |Q|");
+  if (std::abs(total - q_area) > tol + rounding_slack) {
+    std::ostringstream s;
+    s.precision(17);
+    s << "cell areas sum to " << total << ", not |Q| = " << q_area;
+    problem(s.str());
+  }
   double w_total = 0.0;
   for (int i = 0; i < n; ++i) {
     w_total += area_W(i);
@@ -270,7 +286,7 @@ ValidityReport OrderKDiagram::check() const {
   std::size_t memberships = 0;
   for (const auto& c : cells_of_) memberships += c.size();
   if (memberships != cells_.size() * static_cast<std::size_t>(order_)) problem("cells_of inconsistent with T");
-  if (std::abs(w_total - order_ * q_area) > order_ * tol) problem("sum of |W_i| != k |Q|");
+  if (std::abs(w_total - order_ * q_area) > order_ * (tol + rounding_slack)) problem("sum of |W_i| != k |Q|");
   for (std::size_t c = 0; c < adjacency_.size(); ++c)
     for (int d : adjacency_[c]) {
       if (d == static_cast<int>(c)) problem("cell " + std::to_string(c) + " adjacent to itself");

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "hovcov/config.hpp"
 #include "hovcov/error.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
@@ -135,6 +136,13 @@ std::string describe(const Points& region, const Points& sites, int k) {
   return o.str();
 }
 
+std::string exact_digits(double v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << v;
+  return o.str();
+}
+
 [[noreturn]] void fail(const std::string& what, const Points& region, const Points& sites, int k) {
   std::fprintf(stderr, "fuzz_order_k_diagram: %s\n%s\n", what.c_str(),
                describe(region, sites, k).c_str());
@@ -169,16 +177,29 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   const hovcov::ValidityReport report = diagram.check();
   if (!report.ok()) fail("check() failed: " + report.problems.front(), region, sites, k);
-  double sum = 0;
+  // Areas come from corners rounded within 4 config::vertex_rounding_rel_precision times Q's
+  // largest |coordinate|: each is off by up to that times the cell's perimeter, more than
+  // 1e-9 |Q| for a thin Q far from the origin (regressions/order_k_diagram/
+  // offset_thin_triangle_area_sum).
+  double q_scale = 0;
+  for (const Vec2& v : region) q_scale = std::max({q_scale, std::abs(v.x()), std::abs(v.y())});
+  auto slack = [&](const hovcov::OrderKCell& c) {
+    double perimeter = 0;
+    for (std::size_t i = 0; i < c.polygon.size(); ++i)
+      perimeter += (c.polygon[(i + 1) % c.polygon.size()] - c.polygon[i]).norm();
+    return 4 * hovcov::config::vertex_rounding_rel_precision * q_scale * perimeter;
+  };
+  const double area_tol = 1e-9 * q->area();
+  double sum = 0, sum_slack = 0;
   for (const hovcov::OrderKCell& c : diagram.cells()) {
     // area 0 only for a cell below the double range, which check() has already vetted
     // (regressions/order_k_diagram/subnormal_offset_grid).
     if (!(c.area >= 0) || !c.centroid.allFinite()) fail("cell with bad area or centroid", region, sites, k);
     sum += c.area;
+    sum_slack += slack(c);
   }
-  if (std::abs(sum - q->area()) > 1e-9 * q->area())
-    fail("cell areas sum to " + std::to_string(sum) + ", |Q| = " + std::to_string(q->area()),
-         region, sites, k);
+  if (std::abs(sum - q->area()) > area_tol + sum_slack)
+    fail("cell areas sum to " + exact_digits(sum) + ", |Q| = " + exact_digits(q->area()), region, sites, k);
 
   // The same input built split into two parts of Q (src/voronoi/region_split.hpp; forced for
   // any number of sites): at the sites' median (also past the input's end), at a place from the
@@ -196,7 +217,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t c = 0; c < split.cells().size(); ++c) {
       const hovcov::OrderKCell &a = split.cells()[c], &b = diagram.cells()[c];
       if (a.sites != b.sites) fail("split build: cell " + std::to_string(c) + ": other k-subset", region, sites, k);
-      if (std::abs(a.area - b.area) > 1e-9 * q->area())
+      if (std::abs(a.area - b.area) > area_tol + slack(a) + slack(b))
         fail("split build: cell " + std::to_string(c) + ": other area", region, sites, k);
     }
     if (split.adjacency() != diagram.adjacency()) fail("split build: other adjacency", region, sites, k);
@@ -211,7 +232,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t c = 0; c < o.cells.size(); ++c) {
       const hovcov::OrderKCell& d = diagram.cells()[c];
       if (d.sites != o.cells[c].sites) fail("cell " + std::to_string(c) + ": other k-subset", region, sites, k);
-      if (std::abs(d.area - o.cells[c].area) > 1e-9 * q->area())
+      if (std::abs(d.area - o.cells[c].area) > area_tol + slack(d))
         fail("cell " + std::to_string(c) + ": area differs from the oracle's", region, sites, k);
     }
   }

@@ -167,7 +167,9 @@ class OrderKDiagram {
 
   /// Checks the invariants: areas sum to |Q|, sum_i |W_i| = k|Q|, every polygon convex and
   /// counter-clockwise with the stated area, |T| = k ascending and distinct, adjacency symmetric
-  /// and irreflexive, cells_of consistent with T.
+  /// and irreflexive, cells_of consistent with T. Sums of areas are compared within
+  /// config::validity_area_rel_tol |Q| plus, per cell, the rounding of its corners times its
+  /// perimeter (the corners' precision bounds the areas' for a thin Q far from the origin).
   /// @return the violated invariants (empty when valid); never throws for a built diagram.
   ValidityReport check() const;
   /// @return check().ok().

@@ -146,6 +146,24 @@ TEST(ExtremeInputs, SubnormalClusterWhoseVertexApproximationOverflows) {
   }
 }
 
+// User sees: a region 7.6e-6 wide at x = 64 (a thin triangle) is valid at every order, and its
+// cells are the oracle's. Corners are rounded to about 1e-14 of 64, so each cell's area is only
+// that good times its perimeter; here the areas sum to |Q| = 2.1e-8 within 2e-7 relative, and
+// check() once demanded 1e-9 (regressions/order_k_diagram/offset_thin_triangle_area_sum, found
+// by fuzz_order_k_diagram at offset 16).
+TEST(ExtremeInputs, ThinRegionFarFromTheOrigin) {
+  const double w = std::ldexp(1.0, -17);
+  const Points triangle{{64 + w, 0.96875}, {64, 0}, {64, 0.00555419921875}};
+  Points sites;
+  for (int i = 0; i < 12; ++i) sites.emplace_back(64 + 0.25 * (i % 5), 0.25 * (i / 5));
+  for (int k = 1; k <= 4; ++k) {
+    SCOPED_TRACE(k);
+    const OrderKDiagram d(sites, ConvexPolygon(triangle), k);
+    ASSERT_TRUE(d.is_valid()) << d.check().problems.front();
+    EXPECT_TRUE(matches_oracle(d, brute_force_order_k(sites, triangle, k), triangle));
+  }
+}
+
 // User sees: when all agents stand on one point, the partition is the single cell Q owned by
 // the k lowest indices (the documented tie rule); no error, no empty diagram.
 TEST(ExtremeInputs, AllAgentsCollocated) {
