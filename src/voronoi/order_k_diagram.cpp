@@ -259,12 +259,14 @@ ValidityReport OrderKDiagram::check() const {
       if (cross < -(1e-9 * u.norm() * v.norm() + rounding * (u.norm() + v.norm())))
         problem(name + ": not convex counter-clockwise at vertex " + std::to_string((i + 1) % m));
     }
+    // In Q, up to the rounding of the corners (a corner of Q itself may be reported `rounding`
+    // off it: regressions/order_k_diagram/offset_octagon_corner_rounding).
     for (const Vec2& p : cell.polygon) {
       bool inside = true;
       const auto& q = region_.vertices();
       for (std::size_t i = 0; i < q.size(); ++i) {
         const Vec2 e = q[(i + 1) % q.size()] - q[i], w = p - q[i];
-        if (e.x() * w.y() - e.y() * w.x() < -1e-9 * e.norm() * (1.0 + w.norm())) inside = false;
+        if (e.x() * w.y() - e.y() * w.x() < -e.norm() * (1e-9 * (1.0 + w.norm()) + rounding)) inside = false;
       }
       if (!inside) problem(name + ": vertex outside the region");
     }

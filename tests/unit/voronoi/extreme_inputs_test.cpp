@@ -164,6 +164,23 @@ TEST(ExtremeInputs, ThinRegionFarFromTheOrigin) {
   }
 }
 
+// User sees: an octagon of width 2^20 at x = 2^22 is valid at order 2 and has the oracle's
+// cells. A corner of Q rounded within 1e-14 of its coordinates may land 1e-8 outside Q, which
+// check() once refused, allowing only 1e-9 whatever the coordinates
+// (regressions/order_k_diagram/offset_octagon_corner_rounding, found by fuzz_order_k_diagram).
+TEST(ExtremeInputs, CornerRoundingFarFromTheOrigin) {
+  const double s = 1 << 20, x0 = 1 << 22;
+  const Points octagon{{x0 + s / 4, 0},     {x0 + 3 * s / 4, 0}, {x0 + s, s / 4},     {x0 + s, 3 * s / 4},
+                       {x0 + 3 * s / 4, s}, {x0 + s / 4, s},     {x0, 3 * s / 4},     {x0, s / 4}};
+  Points sites;
+  for (int i = 0; i < 12; ++i) sites.emplace_back(x0 + s / 8 * (i % 5), s / 8 * (i / 5));
+  sites[4].y() = -1.048576e-07;
+  sites[11].y() = 262143.99999989514;
+  const OrderKDiagram d(sites, ConvexPolygon(octagon), 2);
+  ASSERT_TRUE(d.is_valid()) << d.check().problems.front();
+  EXPECT_TRUE(matches_oracle(d, brute_force_order_k(sites, octagon, 2), octagon));
+}
+
 // User sees: when all agents stand on one point, the partition is the single cell Q owned by
 // the k lowest indices (the documented tie rule); no error, no empty diagram.
 TEST(ExtremeInputs, AllAgentsCollocated) {
