@@ -58,6 +58,12 @@ AreaCentroid polygon_area_centroid(const Points& ccw) {
   return {0.5 * twice_area, o + moment / (3.0 * twice_area)};
 }
 
+double polygon_perimeter(const Points& polygon) {
+  double p = 0.0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) p += (polygon[(i + 1) % polygon.size()] - polygon[i]).norm();
+  return p;
+}
+
 ConvexPolygon::ConvexPolygon(const Points& input) {
   if (input.size() < 3)
     throw InvalidInput("region: a polygon needs at least 3 vertices (got " +

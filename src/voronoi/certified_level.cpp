@@ -1015,12 +1015,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     center = center_of[f->info()];
     return tight_of[f->info()] != 0;
   };
-  auto tiny = [&](const Points& poly) {
-    const AreaCentroid ac = polygon_area_centroid(poly);
-    double perimeter = 0.0;
-    for (std::size_t i = 0; i < poly.size(); ++i) perimeter += (poly[(i + 1) % poly.size()] - poly[i]).norm();
-    return !(ac.area > 1e3 * tol * 2.0 * scale * perimeter);
-  };
+  auto tiny = [&](const Points& poly) { return too_thin_for_rounding(poly, scale); };
 
   // Pass 1, per candidate and independent (parallel): everything that intervals decide. What
   // needs exact arithmetic is only marked, and done in pass 2, serially in candidate order: the

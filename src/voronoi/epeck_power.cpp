@@ -137,15 +137,16 @@ Points round_polygon(const std::vector<EPoint>& poly, int j, double scale) {
   return out;
 }
 
+bool too_thin_for_rounding(const Points& poly, double scale) {
+  const double rounding = config::vertex_rounding_rel_precision * 2.0 * scale;
+  return !(polygon_area_centroid(poly).area > 1e3 * rounding * polygon_perimeter(poly));
+}
+
 void finish_final_cell(LevelCells& out, int c, const std::vector<EPoint>& exact, int j, double scale) {
   Points poly = round_polygon(exact, j, scale);
   poly.erase(std::unique(poly.begin(), poly.end()), poly.end());
   while (poly.size() > 1 && poly.back() == poly.front()) poly.pop_back();
-  const AreaCentroid ac = polygon_area_centroid(poly);
-  double perimeter = 0.0;
-  for (std::size_t i = 0; i < poly.size(); ++i) perimeter += (poly[(i + 1) % poly.size()] - poly[i]).norm();
-  const double rounding = config::vertex_rounding_rel_precision * 2.0 * scale;
-  if (!(ac.area > 1e3 * rounding * perimeter)) {
+  if (too_thin_for_rounding(poly, scale)) {
     // Shoelace on the exact corners (scaled by j), then unscaled.
     EFT twice_area = 0, mx = 0, my = 0;
     const std::size_t m = exact.size();

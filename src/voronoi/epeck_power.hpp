@@ -66,6 +66,11 @@ Points round_polygon(const std::vector<EPoint>& poly, int j, double scale);
 // (cells within ~1e3 rounding units of degenerate).
 void finish_final_cell(LevelCells& out, int c, const std::vector<EPoint>& exact, int j, double scale);
 
+// True when a rounded polygon's area is within ~1e3 rounding units (of corners rounded as
+// round_exact does, for a region of largest |coordinate| `scale`) of zero, times its perimeter:
+// its area and centroid are then to be taken from the exact corners.
+bool too_thin_for_rounding(const Points& poly, double scale);
+
 // The region's largest |coordinate|.
 double region_scale(const Points& region);
 

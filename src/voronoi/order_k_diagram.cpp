@@ -57,12 +57,6 @@ double polygon_width(const Points& polygon) {
   return width;
 }
 
-double polygon_perimeter(const Points& polygon) {
-  double p = 0.0;
-  for (std::size_t i = 0; i < polygon.size(); ++i) p += (polygon[(i + 1) % polygon.size()] - polygon[i]).norm();
-  return p;
-}
-
 }  // namespace
 
 OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order, const OrderKOptions& options)

@@ -126,21 +126,19 @@ Points sites_of(ByteReader& in, int n) {
   return s;
 }
 
-std::string describe(const Points& region, const Points& sites, int k) {
-  std::ostringstream o;
-  o.precision(17);
-  o << "k = " << k << "\nregion:";
-  for (const Vec2& v : region) o << " (" << v.x() << ", " << v.y() << ")";
-  o << "\nsites:";
-  for (const Vec2& v : sites) o << " (" << v.x() << ", " << v.y() << ")";
-  return o.str();
-}
-
 std::string exact_digits(double v) {
   std::ostringstream o;
   o.precision(17);
   o << v;
   return o.str();
+}
+
+std::string describe(const Points& region, const Points& sites, int k) {
+  std::string s = "k = " + std::to_string(k) + "\nregion:";
+  for (const Vec2& v : region) s += " (" + exact_digits(v.x()) + ", " + exact_digits(v.y()) + ")";
+  s += "\nsites:";
+  for (const Vec2& v : sites) s += " (" + exact_digits(v.x()) + ", " + exact_digits(v.y()) + ")";
+  return s;
 }
 
 [[noreturn]] void fail(const std::string& what, const Points& region, const Points& sites, int k) {
@@ -184,10 +182,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   double q_scale = 0;
   for (const Vec2& v : region) q_scale = std::max({q_scale, std::abs(v.x()), std::abs(v.y())});
   auto slack = [&](const hovcov::OrderKCell& c) {
-    double perimeter = 0;
-    for (std::size_t i = 0; i < c.polygon.size(); ++i)
-      perimeter += (c.polygon[(i + 1) % c.polygon.size()] - c.polygon[i]).norm();
-    return 4 * hovcov::config::vertex_rounding_rel_precision * q_scale * perimeter;
+    return 4 * hovcov::config::vertex_rounding_rel_precision * q_scale * hovcov::polygon_perimeter(c.polygon);
   };
   const double area_tol = 1e-9 * q->area();
   double sum = 0, sum_slack = 0;

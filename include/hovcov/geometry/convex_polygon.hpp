@@ -49,4 +49,9 @@ struct AreaCentroid {
 /// No validation and no exceptions; pure function.
 AreaCentroid polygon_area_centroid(const Points& ccw);
 
+/// Perimeter of a closed polygon (the edge from the last corner back to the first included).
+/// @param[in] polygon  m by 2 corners, either orientation, no closing repeat; 0 for m < 2.
+/// No validation and no exceptions; pure function.
+double polygon_perimeter(const Points& polygon);
+
 }  // namespace hovcov
