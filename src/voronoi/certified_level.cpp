@@ -550,15 +550,10 @@ std::optional<LevelCells> first_level(const LevelInput& in, const std::vector<I>
       if (CGAL::orientation(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()) != CGAL::LEFT_TURN)
         return std::nullopt;
   } else {
-    std::vector<std::pair<K::Point_2, int>> order;
-    order.reserve(m);
-    for (int c = 0; c < m; ++c) order.emplace_back(K::Point_2(pos[c].x(), pos[c].y()), c);
-    using Map = CGAL::First_of_pair_property_map<std::pair<K::Point_2, int>>;
-    CGAL::hilbert_sort(order.begin(), order.end(), CGAL::Spatial_sort_traits_adapter_2<K, Map>(Map(), K()),
-                       CGAL::Hilbert_sort_middle_policy());  // (as in insert_in_hilbert_order.hpp)
+    // The locations are numbered along a Hilbert curve (group_locations): their own order.
     DT::Face_handle hint;
-    for (const auto& [p, c] : order) {
-      const auto v = dt.insert(p, hint);
+    for (int c = 0; c < m; ++c) {
+      const auto v = dt.insert(K::Point_2(pos[c].x(), pos[c].y()), hint);
       v->info() = c;
       vertex_of[c] = v;
       hint = v->face();
@@ -775,7 +770,7 @@ std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fal
     // The earlier triangulation; the certificates below decide whether it is this one's.
     if (!triangulation_from_faces(rt, points, *in.hint_faces, vertex_of)) HOVCOV_UNCERTAIN("warm start");
   } else {
-    insert_in_hilbert_order(rt, input);
+    insert_in_candidate_order(rt, input);
   }
   if (rt.dimension() != 2) HOVCOV_UNCERTAIN("not two-dimensional");
 

@@ -1,7 +1,14 @@
 #pragma once
-// Internal: inserts weighted points into a CGAL regular triangulation in Hilbert order, without
-// the random shuffle that CGAL's range insertion does (its generator's state would make two
-// builds of the same input insert in different orders, and so start cell outlines differently).
+// Internal: inserts weighted points into a CGAL regular triangulation in a spatially coherent
+// order, without the random shuffle that CGAL's range insertion does (its generator's state
+// would make two builds of the same input insert in different orders, and so start cell
+// outlines differently):
+//  - insert_in_candidate_order: in the candidates' own order. The certified levels use it: the
+//    locations are numbered along a Hilbert curve and each level's candidates come out in the
+//    order of the cells they are derived from (k_set_construction.cpp), so the order is already
+//    coherent, and sorting it again cost about 5% of an order-5 build.
+//  - insert_in_hilbert_order: sorted along a Hilbert curve first, whatever the input order. The
+//    exact level keeps it: it is rare, and its exact arithmetic outweighs a sort.
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/hilbert_sort.h>
 #include <CGAL/property_map.h>
@@ -30,6 +37,20 @@ void insert_in_hilbert_order(RT& rt, const std::vector<std::pair<typename RT::We
     const auto v = rt.insert(input[entry.second].first, hint);
     if (v != typename RT::Vertex_handle()) {
       v->info() = entry.second;
+      hint = v->face();
+    }
+  }
+}
+
+// `input[c] = (weighted point, c)`, inserted in order c = 0, 1, ...; every vertex (hidden ones
+// too) gets info c.
+template <class RT>
+void insert_in_candidate_order(RT& rt, const std::vector<std::pair<typename RT::Weighted_point, int>>& input) {
+  typename RT::Face_handle hint;
+  for (const auto& [wp, c] : input) {
+    const auto v = rt.insert(wp, hint);
+    if (v != typename RT::Vertex_handle()) {
+      v->info() = c;
       hint = v->face();
     }
   }

@@ -7,7 +7,12 @@
 #include <algorithm>
 #include <cstdint>
 #include <numeric>
+#include <span>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/hilbert_sort.h>
+#include <CGAL/property_map.h>
 #include <tbb/parallel_invoke.h>
 
 #include "for_chunks.hpp"
@@ -25,17 +30,33 @@ Locations group_locations(const Points& sites) {
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
     return sites[a].x() != sites[b].x() ? sites[a].x() < sites[b].x() : sites[a].y() < sites[b].y();
   });
-  Locations loc;
-  loc.position.reserve(sites.size());
-  loc.members.start.reserve(sites.size() + 1);
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    const Vec2& p = sites[order[i]];
-    if (i > 0 && p == sites[order[i - 1]]) continue;  // one more member of the last location
-    if (i > 0) loc.members.start.push_back(static_cast<int>(i));
-    loc.position.push_back(p);
+  // Runs of equal positions in `order` (stable sort: members ascending within a run).
+  std::vector<int> run_start;
+  for (std::size_t i = 0; i < order.size(); ++i)
+    if (i == 0 || sites[order[i]] != sites[order[i - 1]]) run_start.push_back(static_cast<int>(i));
+  run_start.push_back(static_cast<int>(order.size()));
+  // Locations numbered along a Hilbert curve: level 1's candidates are the locations, each
+  // level's candidates come out in the order of the cells they are derived from, so every level
+  // is spatially coherent in its own order and is inserted in it (certified_level), with no sort.
+  using K = CGAL::Epick;
+  std::vector<std::pair<K::Point_2, int>> curve;
+  curve.reserve(run_start.size() - 1);
+  for (std::size_t r = 0; r + 1 < run_start.size(); ++r) {
+    const Vec2& p = sites[order[run_start[r]]];
+    curve.emplace_back(K::Point_2(p.x(), p.y()), static_cast<int>(r));
   }
-  loc.members.start.push_back(static_cast<int>(order.size()));
-  loc.members.list = std::move(order);  // stable sort: ascending within a location
+  using Map = CGAL::First_of_pair_property_map<std::pair<K::Point_2, int>>;
+  CGAL::hilbert_sort(curve.begin(), curve.end(), CGAL::Spatial_sort_traits_adapter_2<K, Map>(Map(), K()),
+                     CGAL::Hilbert_sort_middle_policy());  // (as in insert_in_hilbert_order.hpp)
+  Locations loc;
+  loc.position.reserve(curve.size());
+  loc.members.start.reserve(curve.size() + 1);
+  loc.members.list.reserve(order.size());
+  for (const auto& entry : curve) {
+    const int r = entry.second;
+    loc.position.push_back(sites[order[run_start[r]]]);
+    loc.members.push_back(std::span<const int>(order.data() + run_start[r], order.data() + run_start[r + 1]));
+  }
   return loc;
 }
 
