@@ -6,7 +6,8 @@
 // asks Epick's filtered (and, behind it, exact) predicate. So its answers are Epick's, exactly;
 // only their cost changes. A triangulation whose points are all known in advance can first
 // use one error bound for every call (semi-static, `for_points`), which saves computing the
-// per-call bound for nearly every test.
+// per-call bound for nearly every test. The orientation test (of the bare points, in every
+// flip and every step of point location) gets the same semi-static first step before Epick's.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
@@ -39,8 +40,11 @@ struct FilteredPowerTraits : CGAL::Epick {
   // Bound on |computed - exact| of the determinant below valid for every four of the points
   // (0: none known). P <= 6 X Y Z for differences |dx| <= X, |dy| <= Y, |dz| <= Z.
   double static_bound = 0.0;
+  // Bound on |computed - exact| of the orientation determinant for any three of the points'
+  // bare points (0: none known).
+  double orientation_bound = 0.0;
 
-  // Traits whose semi-static bound holds for any four of `points` (a range of Weighted_point_2).
+  // Traits whose semi-static bounds hold for any four of `points` (a range of Weighted_point_2).
   template <class Range>
   static FilteredPowerTraits for_points(const Range& points) {
     FilteredPowerTraits traits;
@@ -58,7 +62,31 @@ struct FilteredPowerTraits : CGAL::Epick {
     const double perm = 6 * dx * dy * z * (1 + 1e-6);
     constexpr double u = std::numeric_limits<double>::epsilon() / 2;
     if (perm > 1e-200 && perm < 1e300) traits.static_bound = 16 * u * perm;  // false for NaN too
+    // (q - p) x (r - p) from exact differences |dx| <= dx, |dy| <= dy: each of its two products
+    // and the subtraction pass through 4 roundings, |computed - exact| <= gamma_4 * 2 dx dy;
+    // 10 u * dx dy bounds it, also for underflowed products when dx dy > 1e-200.
+    const double area = dx * dy * (1 + 1e-6);
+    if (area > 1e-200 && area < 1e300) traits.orientation_bound = 10 * u * area;
     return traits;
+  }
+
+  struct Orientation_2 {
+    using result_type = CGAL::Orientation;
+    using P = CGAL::Epick::Point_2;
+    CGAL::Orientation operator()(const P& p, const P& q, const P& r) const {
+      if (bound > 0) {
+        const double det = (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
+        if (det > bound) return CGAL::LEFT_TURN;
+        if (det < -bound) return CGAL::RIGHT_TURN;
+      }
+      return CGAL::Epick::Orientation_2()(p, q, r);
+    }
+    double bound = 0.0;
+  };
+  Orientation_2 orientation_2_object() const {
+    Orientation_2 orientation;
+    orientation.bound = orientation_bound;
+    return orientation;
   }
 
   struct Power_side_of_oriented_power_circle_2 {
