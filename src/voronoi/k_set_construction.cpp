@@ -82,13 +82,16 @@ Candidates next_candidates(const Candidates& cand, const LevelCells& level, cons
     if (level.has_cell[c]) expected += level.empty_circle_neighbors[c].size() + 1;
   // `expected` counts emissions, about 2 (order 2) to 5 (order 5) per distinct candidate, so a
   // table of that many slots is at most half full; twice that size only costs memory traffic
-  // (tens of MB at 10^5 cells). More candidates than half the slots grow it.
+  // (tens of MB at 10^5 cells). More candidates than half the slots grow it. A slot keeps the
+  // hash's upper half (its lower bits are the slot's place): 8 bytes, so that the table, which
+  // every emission reads at a random place, is half as large.
   std::size_t capacity = 16;
   while (capacity < expected) capacity *= 2;
   struct Slot {
-    std::uint64_t hash;
-    int candidate;  // -1: empty
+    std::uint32_t check;  // hash >> 32
+    int candidate;        // -1: empty
   };
+  static_assert(sizeof(Slot) == 8);
   std::vector<Slot> table(capacity, Slot{0, -1});
   next.flat.reserve(expected * w);
   std::vector<int> tuple(w);
@@ -98,11 +101,13 @@ Candidates next_candidates(const Candidates& cand, const LevelCells& level, cons
     for (std::size_t i = h & (capacity - 1);; i = (i + 1) & (capacity - 1)) {
       Slot& slot = table[i];
       if (slot.candidate < 0) {
-        slot = {h, next.size()};
+        slot = {static_cast<std::uint32_t>(h >> 32), next.size()};
         next.flat.insert(next.flat.end(), tuple.begin(), tuple.end());
         break;
       }
-      if (slot.hash == h && std::equal(tuple.begin(), tuple.end(), next.tuple(slot.candidate))) break;
+      if (slot.check == static_cast<std::uint32_t>(h >> 32) &&
+          std::equal(tuple.begin(), tuple.end(), next.tuple(slot.candidate)))
+        break;
     }
     if (2 * static_cast<std::size_t>(next.size()) > capacity) {  // more than expected: grow
       capacity *= 2;
@@ -112,7 +117,7 @@ Candidates next_candidates(const Candidates& cand, const LevelCells& level, cons
         for (int i = 0; i < w; ++i) hu += location_key(next.tuple(u)[i]);
         std::size_t i = hu & (capacity - 1);
         while (table[i].candidate >= 0) i = (i + 1) & (capacity - 1);
-        table[i] = {hu, u};
+        table[i] = {static_cast<std::uint32_t>(hu >> 32), u};
       }
     }
   };
