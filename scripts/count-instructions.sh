@@ -6,7 +6,8 @@
 #   bash scripts/count-instructions.sh warm 50 2   (a simulation step whose triangulations all certify)
 #   bash scripts/count-instructions.sh sim 50 2    (the same in the previous step's storage, as simulate builds)
 # Needs valgrind and build/release/tests/hovcov-icount (or HOVCOV_ICOUNT=path). Prints instructions per repetition
-# (a REPS = 0 run, which builds the sites and loads the libraries, is subtracted).
+# (a REPS = 0 run, which builds the sites and loads the libraries, is subtracted). Refuses the
+# count when the build under valgrind took the exact path (see below): use the paired benchmarks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=$1 n=$2 k=$3 reps=${4:-3} threads=${5:-1}
@@ -17,4 +18,11 @@ ir() {
 }
 base=$(ir 0)
 total=$(ir "$reps")
+# Under valgrind the SSE rounding mode stays round-to-nearest, so intervals are not conservative
+# and a certified level can fall back to the exact path where a native build does not (from
+# order 3 at 10^4 sites): such a count is not the native build's, so it is refused.
+if fallback=$(valgrind --tool=none "$exe" "$mode" "$n" "$k" 1 "$threads" 2>/dev/null | grep '^exact levels'); then
+  echo "$mode n=$n k=$k: under valgrind the build took the exact path ($fallback); no count" >&2
+  exit 1
+fi
 echo "$mode n=$n k=$k threads=$threads: $(( (total - base) / reps )) instructions per build"

@@ -2,8 +2,14 @@
 // The all-subsets peer of the k-set construction: every k-subset of n sites inserted into one
 // regular triangulation (the same certified/exact level the construction uses). Shared by
 // BM_BruteForceOrderK and the instruction-count driver hovcov-icount.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/hilbert_sort.h>
+#include <CGAL/property_map.h>
+
 #include <algorithm>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 #include "../../src/voronoi/level.hpp"
@@ -37,9 +43,30 @@ inline BruteForceInput all_k_subsets(const Points& sites, int k) {
 }
 
 /// The number of k-subsets with a cell in Q, computed by one regular triangulation of them all.
+/// The certified level inserts candidates in their own order, which the construction makes
+/// spatially coherent; lexicographic subsets are not, so they are first sorted along a Hilbert
+/// curve of their centroids (here, in the timed part, as the construction's own insertion once
+/// sorted every level).
 inline std::size_t brute_force_cells(const BruteForceInput& b, const ConvexPolygon& region) {
+  using K = CGAL::Epick;
+  const int k = b.candidates.j, m = b.candidates.size();
+  std::vector<std::pair<K::Point_2, int>> curve;
+  curve.reserve(m);
+  for (int c = 0; c < m; ++c) {
+    double x = 0, y = 0;
+    for (int i = 0; i < k; ++i) x += b.locations.position[b.candidates.tuple(c)[i]].x(), y += b.locations.position[b.candidates.tuple(c)[i]].y();
+    curve.emplace_back(K::Point_2(x / k, y / k), c);
+  }
+  using Map = CGAL::First_of_pair_property_map<std::pair<K::Point_2, int>>;
+  CGAL::hilbert_sort(curve.begin(), curve.end(), CGAL::Spatial_sort_traits_adapter_2<K, Map>(Map(), K()),
+                     CGAL::Hilbert_sort_middle_policy());
+  detail::Candidates sorted;
+  sorted.j = k;
+  sorted.flat.reserve(b.candidates.flat.size());
+  for (const auto& entry : curve)
+    sorted.flat.insert(sorted.flat.end(), b.candidates.tuple(entry.second), b.candidates.tuple(entry.second) + k);
   const char* reason = "";
-  const detail::LevelInput in{b.locations, b.candidates, region.vertices(), true};
+  const detail::LevelInput in{b.locations, sorted, region.vertices(), true};
   auto level = detail::certified_level(in, reason);
   const detail::LevelCells result = level ? std::move(*level) : detail::exact_level(in);
   return static_cast<std::size_t>(std::count(result.has_cell.begin(), result.has_cell.end(), 1));

@@ -20,6 +20,7 @@
 
 #include "../bench_sites.hpp"
 #include "../brute_force_build.hpp"
+#include "../../../src/voronoi/k_set_construction.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
 
 int main(int argc, char** argv) {
@@ -68,5 +69,12 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("%s n=%d k=%d reps=%d threads=%d: %zu cells/faces\n", mode, n, k, reps, threads, out);
+  // Valgrind runs the SSE unit in round-to-nearest whatever the program sets, so interval
+  // arithmetic is not conservative under it and a certificate can fail that does not fail
+  // natively (from order 3 at 10^4 sites): the level then takes the exact path, and the count is
+  // not the native build's. Said here so that the script can refuse the figure.
+  const auto& stats = hovcov::detail::last_build_stats();
+  if (reps > 0 && mode[0] != 'd' && mode[0] != 'b' && stats.exact_levels > 0)
+    std::printf("exact levels: %d (%s)\n", stats.exact_levels, stats.fallback_reason);
   return 0;
 }
