@@ -67,5 +67,6 @@ if(HOVCOV_BUILD_BENCH)
   endif()
   # Instruction-count driver for callgrind (scripts/count-instructions.sh).
   add_executable(hovcov-icount ${CMAKE_CURRENT_SOURCE_DIR}/bench/icount/hovcov_icount.cpp)
-  target_link_libraries(hovcov-icount PRIVATE hovcov_core CGAL::CGAL hovcov_warnings)
+  # The allocator of hovcov-bench, whose figures these counts stand beside.
+  target_link_libraries(hovcov-icount PRIVATE hovcov_core CGAL::CGAL hovcov_allocator hovcov_warnings)
 endif()
