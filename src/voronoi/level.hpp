@@ -34,7 +34,9 @@ struct Lists {
   bool operator==(const Lists&) const = default;
 };
 
-// Distinct site positions; coincident sites share one location, members ascending.
+// Distinct site positions; coincident sites share one location, members ascending. Numbered
+// along a Hilbert curve (group_locations), so that every level's candidates come in a spatially
+// coherent order (insert_in_hilbert_order.hpp).
 struct Locations {
   Points position;
   Lists members;  // per location: its sites

@@ -83,7 +83,9 @@ OrientationCounts compare_orientation_with_epick(const std::vector<WP>& pts, boo
     const auto got = fast(a, b, c);
     counts.wrong += got != want;
     counts.collinear += want == CGAL::COLLINEAR;
-    if (bound_scale == 1.0) EXPECT_EQ(got, want) << a << " | " << b << " | " << c;
+    if (bound_scale == 1.0) {
+      EXPECT_EQ(got, want) << a << " | " << b << " | " << c;
+    }
   };
   const int n = static_cast<int>(pts.size());
   if (all_triples) {
