@@ -9,6 +9,8 @@
 //    coherent, and sorting it again cost about 5% of an order-5 build.
 //  - insert_in_hilbert_order: sorted along a Hilbert curve first, whatever the input order. The
 //    exact level keeps it: it is rare, and its exact arithmetic outweighs a sort.
+//  - hilbert_order: that sort, for the locations' numbering (group_locations) and the
+//    benchmarks' all-subsets peer too.
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/hilbert_sort.h>
 #include <CGAL/property_map.h>
@@ -18,25 +20,36 @@
 
 namespace hovcov::detail {
 
+// The indices of `points` in the order of a Hilbert curve through them. The middle policy
+// (halving boxes) rather than the median one: the same locality for insertion, and no
+// nth_element passes over the points (5% of a build's time at 10^4 sites).
+template <class Traits>
+std::vector<int> hilbert_order(const std::vector<typename Traits::Point_2>& points, const Traits& traits = Traits()) {
+  using Entry = std::pair<typename Traits::Point_2, int>;
+  std::vector<Entry> curve;
+  curve.reserve(points.size());
+  for (std::size_t c = 0; c < points.size(); ++c) curve.emplace_back(points[c], static_cast<int>(c));
+  using Map = CGAL::First_of_pair_property_map<Entry>;
+  CGAL::hilbert_sort(curve.begin(), curve.end(), CGAL::Spatial_sort_traits_adapter_2<Traits, Map>(Map(), traits),
+                     CGAL::Hilbert_sort_middle_policy());
+  std::vector<int> order;
+  order.reserve(curve.size());
+  for (const Entry& e : curve) order.push_back(e.second);
+  return order;
+}
+
 // `input[c] = (weighted point, c)`; every vertex (hidden ones too) gets info c.
 template <class RT>
 void insert_in_hilbert_order(RT& rt, const std::vector<std::pair<typename RT::Weighted_point, int>>& input) {
-  using Bare = typename RT::Bare_point;
-  std::vector<std::pair<Bare, int>> order;
-  order.reserve(input.size());
+  std::vector<typename RT::Bare_point> bare_points;
+  bare_points.reserve(input.size());
   const auto bare = rt.geom_traits().construct_point_2_object();
-  for (const auto& [wp, c] : input) order.emplace_back(bare(wp), c);
-  using Map = CGAL::First_of_pair_property_map<std::pair<Bare, int>>;
-  // The middle policy (halving boxes) rather than the median one: the same locality for
-  // insertion, and no nth_element passes over the points (5% of a build's time at 10^4 sites).
-  CGAL::hilbert_sort(order.begin(), order.end(),
-                     CGAL::Spatial_sort_traits_adapter_2<typename RT::Geom_traits, Map>(Map(), rt.geom_traits()),
-                     CGAL::Hilbert_sort_middle_policy());
+  for (const auto& entry : input) bare_points.push_back(bare(entry.first));
   typename RT::Face_handle hint;
-  for (const auto& entry : order) {
-    const auto v = rt.insert(input[entry.second].first, hint);
+  for (int c : hilbert_order(bare_points, rt.geom_traits())) {
+    const auto v = rt.insert(input[c].first, hint);
     if (v != typename RT::Vertex_handle()) {
-      v->info() = entry.second;
+      v->info() = input[c].second;
       hint = v->face();
     }
   }

@@ -10,12 +10,10 @@
 #include <span>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Spatial_sort_traits_adapter_2.h>
-#include <CGAL/hilbert_sort.h>
-#include <CGAL/property_map.h>
 #include <tbb/parallel_invoke.h>
 
 #include "for_chunks.hpp"
+#include "insert_in_hilbert_order.hpp"
 #include "level.hpp"
 #include "region_split.hpp"
 
@@ -38,22 +36,18 @@ Locations group_locations(const Points& sites) {
   // Locations numbered along a Hilbert curve: level 1's candidates are the locations, each
   // level's candidates come out in the order of the cells they are derived from, so every level
   // is spatially coherent in its own order and is inserted in it (certified_level), with no sort.
-  using K = CGAL::Epick;
-  std::vector<std::pair<K::Point_2, int>> curve;
-  curve.reserve(run_start.size() - 1);
+  std::vector<CGAL::Epick::Point_2> firsts;
+  firsts.reserve(run_start.size() - 1);
   for (std::size_t r = 0; r + 1 < run_start.size(); ++r) {
     const Vec2& p = sites[order[run_start[r]]];
-    curve.emplace_back(K::Point_2(p.x(), p.y()), static_cast<int>(r));
+    firsts.emplace_back(p.x(), p.y());
   }
-  using Map = CGAL::First_of_pair_property_map<std::pair<K::Point_2, int>>;
-  CGAL::hilbert_sort(curve.begin(), curve.end(), CGAL::Spatial_sort_traits_adapter_2<K, Map>(Map(), K()),
-                     CGAL::Hilbert_sort_middle_policy());  // (as in insert_in_hilbert_order.hpp)
+  const std::vector<int> curve = hilbert_order(firsts, CGAL::Epick());
   Locations loc;
   loc.position.reserve(curve.size());
   loc.members.start.reserve(curve.size() + 1);
   loc.members.list.reserve(order.size());
-  for (const auto& entry : curve) {
-    const int r = entry.second;
+  for (const int r : curve) {
     loc.position.push_back(sites[order[run_start[r]]]);
     loc.members.push_back(std::span<const int>(order.data() + run_start[r], order.data() + run_start[r + 1]));
   }

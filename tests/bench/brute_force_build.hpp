@@ -3,15 +3,13 @@
 // regular triangulation (the same certified/exact level the construction uses). Shared by
 // BM_BruteForceOrderK and the instruction-count driver hovcov-icount.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Spatial_sort_traits_adapter_2.h>
-#include <CGAL/hilbert_sort.h>
-#include <CGAL/property_map.h>
 
 #include <algorithm>
 #include <numeric>
 #include <utility>
 #include <vector>
 
+#include "../../src/voronoi/insert_in_hilbert_order.hpp"
 #include "../../src/voronoi/level.hpp"
 #include "bench_sites.hpp"
 
@@ -48,23 +46,22 @@ inline BruteForceInput all_k_subsets(const Points& sites, int k) {
 /// curve of their centroids (here, in the timed part, as the construction's own insertion once
 /// sorted every level).
 inline std::size_t brute_force_cells(const BruteForceInput& b, const ConvexPolygon& region) {
-  using K = CGAL::Epick;
   const int k = b.candidates.j, m = b.candidates.size();
-  std::vector<std::pair<K::Point_2, int>> curve;
-  curve.reserve(m);
+  std::vector<CGAL::Epick::Point_2> centroids;
+  centroids.reserve(m);
   for (int c = 0; c < m; ++c) {
     double x = 0, y = 0;
-    for (int i = 0; i < k; ++i) x += b.locations.position[b.candidates.tuple(c)[i]].x(), y += b.locations.position[b.candidates.tuple(c)[i]].y();
-    curve.emplace_back(K::Point_2(x / k, y / k), c);
+    for (int i = 0; i < k; ++i) {
+      const Vec2& p = b.locations.position[b.candidates.tuple(c)[i]];
+      x += p.x(), y += p.y();
+    }
+    centroids.emplace_back(x / k, y / k);
   }
-  using Map = CGAL::First_of_pair_property_map<std::pair<K::Point_2, int>>;
-  CGAL::hilbert_sort(curve.begin(), curve.end(), CGAL::Spatial_sort_traits_adapter_2<K, Map>(Map(), K()),
-                     CGAL::Hilbert_sort_middle_policy());
   detail::Candidates sorted;
   sorted.j = k;
   sorted.flat.reserve(b.candidates.flat.size());
-  for (const auto& entry : curve)
-    sorted.flat.insert(sorted.flat.end(), b.candidates.tuple(entry.second), b.candidates.tuple(entry.second) + k);
+  for (const int c : detail::hilbert_order(centroids, CGAL::Epick()))
+    sorted.flat.insert(sorted.flat.end(), b.candidates.tuple(c), b.candidates.tuple(c) + k);
   const char* reason = "";
   const detail::LevelInput in{b.locations, sorted, region.vertices(), true};
   auto level = detail::certified_level(in, reason);
