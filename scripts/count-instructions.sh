@@ -12,17 +12,16 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=$1 n=$2 k=$3 reps=${4:-3} threads=${5:-1}
 exe=${HOVCOV_ICOUNT:-build/release/tests/hovcov-icount}
-ir() {
-  valgrind --tool=callgrind --callgrind-out-file=/dev/null "$exe" "$mode" "$n" "$k" "$1" "$threads" 2>&1 |
-    awk '/Collected/ {print $NF}'
-}
-base=$(ir 0)
-total=$(ir "$reps")
+run() { valgrind --tool=callgrind --callgrind-out-file=/dev/null "$exe" "$mode" "$n" "$k" "$1" "$threads" 2>&1; }
+base_run=$(run 0)
+total_run=$(run "$reps")
 # Under valgrind the SSE rounding mode stays round-to-nearest, so intervals are not conservative
 # and a certified level can fall back to the exact path where a native build does not (from
 # order 3 at 10^4 sites): such a count is not the native build's, so it is refused.
-if fallback=$(valgrind --tool=none "$exe" "$mode" "$n" "$k" 1 "$threads" 2>/dev/null | grep '^exact levels'); then
+if fallback=$(grep '^exact levels' <<<"$total_run"); then
   echo "$mode n=$n k=$k: under valgrind the build took the exact path ($fallback); no count" >&2
   exit 1
 fi
+base=$(awk '/Collected/ {print $NF}' <<<"$base_run")
+total=$(awk '/Collected/ {print $NF}' <<<"$total_run")
 echo "$mode n=$n k=$k threads=$threads: $(( (total - base) / reps )) instructions per build"

@@ -58,6 +58,12 @@ AreaCentroid polygon_area_centroid(const Points& ccw) {
   return {0.5 * twice_area, o + moment / (3.0 * twice_area)};
 }
 
+double largest_abs_coordinate(const Points& points) {
+  double s = 0.0;
+  for (const Vec2& q : points) s = std::max({s, std::abs(q.x()), std::abs(q.y())});
+  return s;
+}
+
 double polygon_perimeter(const Points& polygon) {
   double p = 0.0;
   for (std::size_t i = 0; i < polygon.size(); ++i) p += (polygon[(i + 1) % polygon.size()] - polygon[i]).norm();

@@ -168,10 +168,6 @@ void finish_final_cell(LevelCells& out, int c, const std::vector<EPoint>& exact,
   out.polygon[c] = std::move(poly);
 }
 
-double region_scale(const Points& region) {
-  double s = 0.0;
-  for (const Vec2& q : region) s = std::max({s, std::abs(q.x()), std::abs(q.y())});
-  return s;
-}
+double region_scale(const Points& region) { return largest_abs_coordinate(region); }
 
 }  // namespace hovcov::detail

@@ -212,8 +212,7 @@ ValidityReport OrderKDiagram::check() const {
   auto problem = [&](const std::string& s) { report.problems.push_back(s); };
   const double q_area = region_.area();
   const double tol = config::validity_area_rel_tol * q_area;
-  double scale = 0.0;
-  for (const Vec2& q : region_.vertices()) scale = std::max({scale, std::abs(q.x()), std::abs(q.y())});
+  const double scale = largest_abs_coordinate(region_.vertices());
   const double rounding = 4.0 * config::vertex_rounding_rel_precision * scale;
   double total = 0.0, rounding_slack = 0.0;
   const int n = num_sites();

@@ -179,8 +179,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // largest |coordinate|: each is off by up to that times the cell's perimeter, more than
   // 1e-9 |Q| for a thin Q far from the origin (regressions/order_k_diagram/
   // offset_thin_triangle_area_sum).
-  double q_scale = 0;
-  for (const Vec2& v : region) q_scale = std::max({q_scale, std::abs(v.x()), std::abs(v.y())});
+  const double q_scale = hovcov::largest_abs_coordinate(region);
   auto slack = [&](const hovcov::OrderKCell& c) {
     return 4 * hovcov::config::vertex_rounding_rel_precision * q_scale * hovcov::polygon_perimeter(c.polygon);
   };

@@ -54,4 +54,8 @@ AreaCentroid polygon_area_centroid(const Points& ccw);
 /// No validation and no exceptions; pure function.
 double polygon_perimeter(const Points& polygon);
 
+/// The largest |coordinate| of the points (0 for none): the scale that rounding to double is
+/// relative to. No validation and no exceptions; pure function.
+double largest_abs_coordinate(const Points& points);
+
 }  // namespace hovcov

@@ -74,7 +74,8 @@ int main(int argc, char** argv) {
   // natively (from order 3 at 10^4 sites): the level then takes the exact path, and the count is
   // not the native build's. Said here so that the script can refuse the figure.
   const auto& stats = hovcov::detail::last_build_stats();
-  if (reps > 0 && mode[0] != 'd' && mode[0] != 'b' && stats.exact_levels > 0)
+  const bool diagram_mode = std::strcmp(mode, "dt") != 0 && std::strcmp(mode, "brute") != 0;
+  if (reps > 0 && diagram_mode && stats.exact_levels > 0)
     std::printf("exact levels: %d (%s)\n", stats.exact_levels, stats.fallback_reason);
   return 0;
 }

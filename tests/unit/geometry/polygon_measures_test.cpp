@@ -33,6 +33,12 @@ TEST(PolygonMeasures, FarFromTheOrigin) {
   EXPECT_EQ(polygon_perimeter(ccw), 4.0);
 }
 
+TEST(PolygonMeasures, LargestAbsCoordinate) {
+  EXPECT_EQ(largest_abs_coordinate(Points{}), 0.0);
+  EXPECT_EQ(largest_abs_coordinate({{0.5, -3.0}, {2.0, 1.0}}), 3.0);
+  EXPECT_EQ(largest_abs_coordinate({{-7.0, 0.0}, {6.0, 6.5}}), 7.0);
+}
+
 TEST(PolygonMeasures, DegenerateInputs) {
   EXPECT_EQ(polygon_perimeter(Points{}), 0.0);
   EXPECT_EQ(polygon_perimeter(Points{{1, 2}}), 0.0);
