@@ -80,22 +80,17 @@ void validate(const Problem& problem, const Points& initial, const IntegratorOpt
   if (o.threads < 0) throw InvalidInput("simulate: threads must be >= 0");
 }
 
-// evaluate_dynamics with the diagram warm-started from `previous` (may be null) and, when
-// `keep`, keeping its triangulations for the next one, built in the storage of `recycle` (may
-// be null; OrderKOptions).
-Dynamics evaluate_dynamics_from(const Problem& problem, const Points& positions,
-                                const coverage::EvaluateOptions& options, const OrderKDiagram* previous,
-                                bool keep, OrderKDiagram* recycle = nullptr) {
+// evaluate_dynamics with the diagram from `builder` when given (which reuses its last build's
+// triangulations and recycled storage; the diagram is the same bits as a fresh one).
+Dynamics evaluate_dynamics_with(const Problem& problem, const Points& positions,
+                                const coverage::EvaluateOptions& options, OrderKBuilder* builder) {
   if (options.threads < 0) throw InvalidInput("evaluate_dynamics: threads must be >= 0");
   std::optional<Dynamics> d;
   // One arena for the build, the evaluation and the controller (the build runs in the arena it
   // is called from, so `threads` must hold for it too).
   with_threads(options.threads, [&] {
-    OrderKOptions build;
-    build.warm_start = previous;
-    build.keep_structure = keep;
-    build.recycle = recycle;
-    OrderKDiagram diagram(positions, problem.region, problem.order, build);
+    OrderKDiagram diagram = builder != nullptr ? builder->build(positions, problem.region, problem.order)
+                                               : OrderKDiagram(positions, problem.region, problem.order);
     coverage::Evaluation e = coverage::evaluate(diagram, *problem.density, *problem.cost, options);
     Points v = velocities(problem.controller, positions, e);
     d.emplace(Dynamics{std::move(diagram), std::move(e), std::move(v)});
@@ -160,23 +155,21 @@ class ClosedLoop {
   long evaluations() const { return evaluations_; }
 
  private:
-  // The latest record replaced; its diagram is kept as the next build's storage (spare_).
+  // The latest record replaced; its diagram's storage goes to the next build.
   void replace_last(Record r) {
-    if (last_ && last_->dynamics) spare_.emplace(std::move(last_->dynamics->diagram));
+    if (last_ && last_->dynamics) builder_.recycle(std::move(last_->dynamics->diagram));
     last_ = std::move(r);
   }
 
-  Record compute(const State& x) const {
+  Record compute(const State& x) {
     Record r;
     r.x = x;
     r.positions = to_points(x);
     const int n = static_cast<int>(r.positions.size());
     if (options_.mode == Mode::centralised) {
-      // Warm start from the latest diagram: consecutive states differ little, so its
-      // triangulations mostly certify for this one; the diagram is the same bits either way.
-      const OrderKDiagram* previous = last_ && last_->dynamics ? &last_->dynamics->diagram : nullptr;
-      Dynamics d = evaluate_dynamics_from(problem_, r.positions, eval_options_, previous, true,
-                                          spare_ ? &*spare_ : nullptr);
+      // The builder starts from the latest build's triangulations: consecutive states differ
+      // little, so they mostly certify for this one; the diagram is the same bits either way.
+      Dynamics d = evaluate_dynamics_with(problem_, r.positions, eval_options_, &builder_);
       r.H = d.evaluation.H;
       double g2 = 0.0;
       for (const auto& g : d.evaluation.gradient) g2 += g.squaredNorm();
@@ -210,8 +203,7 @@ class ClosedLoop {
   coverage::EvaluateOptions eval_options_;
   std::vector<std::vector<int>> sets_;
   std::optional<Record> last_;
-  // A diagram no longer needed (the one before last_'s), whose storage the next build reuses.
-  mutable std::optional<OrderKDiagram> spare_;
+  OrderKBuilder builder_;  // one build's triangulations and storage handed to the next
   Record keep_;
   long evaluations_ = 0;
 };
@@ -316,7 +308,7 @@ SimulationResult run(const Problem& problem, const Points& initial, const Integr
 
 Dynamics evaluate_dynamics(const Problem& problem, const Points& positions,
                            const coverage::EvaluateOptions& options) {
-  return evaluate_dynamics_from(problem, positions, options, nullptr, false);
+  return evaluate_dynamics_with(problem, positions, options, nullptr);
 }
 
 SimulationResult simulate(const Problem& problem, const Points& initial,

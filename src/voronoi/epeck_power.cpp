@@ -55,59 +55,28 @@ std::vector<TaggedVertex> clip_power_cell(ExactWeights& w, int c, std::span<cons
   const EWPoint wc = w(c);
   const auto& q = w.scaled_region();
   const int nq = static_cast<int>(q.size());
-  // Q's edge e is tag -1-e; a vertex carries the tags of every line through it, so an edge's
-  // supporting line is a tag its two ends share. Intersections are always taken between two
-  // such primitive lines, never of lines through constructed points, to keep the interval
-  // approximations tight.
-  std::vector<TaggedVertex> poly, next;
+  std::vector<TaggedVertex> poly;
   for (int i = 0; i < nq; ++i) poly.push_back({q[i], {-1 - ((i + nq - 1) % nq), -1 - i}});
   const Epeck kernel;
   const auto compare = kernel.compare_power_distance_2_object();
   const auto radical_axis = kernel.construct_radical_axis_2_object();
-  auto support = [&](const TaggedVertex& a, const TaggedVertex& b) -> Epeck::Line_2 {
-    for (int t : a.tags)
-      if (std::find(b.tags.begin(), b.tags.end(), t) != b.tags.end())
-        return t >= 0 ? radical_axis(wc, w(t)) : Epeck::Line_2(q[-1 - t], q[(-1 - t + 1) % nq]);
-    return Epeck::Line_2(a.p, b.p);
+  auto line_of = [&](const TaggedVertex& a, const TaggedVertex& b, int t) -> Epeck::Line_2 {
+    if (t == kNoTag) return Epeck::Line_2(a.p, b.p);
+    return t >= 0 ? radical_axis(wc, w(t)) : Epeck::Line_2(q[-1 - t], q[(-1 - t + 1) % nq]);
   };
-  std::vector<CGAL::Comparison_result> side;
+  ClipBuffers<TaggedVertex> buffers;
   for (int u : neighbors) {
     const EWPoint& wu = w(u);
-    side.clear();
-    bool any_in = false, any_out = false;
-    for (const auto& tv : poly) {
-      side.push_back(compare(tv.p, wc, wu));
-      any_in |= side.back() == CGAL::SMALLER;
-      any_out |= side.back() == CGAL::LARGER;
-    }
-    if (!any_in) return {};  // in the closed outer half-plane: no interior left
-    if (!any_out) {
-      for (std::size_t i = 0; i < poly.size(); ++i)
-        if (side[i] == CGAL::EQUAL) poly[i].tags.push_back(u);
-      continue;
-    }
-    next.clear();
-    const auto axis = radical_axis(wc, wu);
-    const std::size_t m = poly.size();
-    for (std::size_t i = 0; i < m; ++i) {
-      const std::size_t i1 = (i + 1) % m;
-      if (side[i] != CGAL::LARGER) {
-        next.push_back(poly[i]);
-        if (side[i] == CGAL::EQUAL) next.back().tags.push_back(u);
-      }
-      if ((side[i] == CGAL::SMALLER && side[i1] == CGAL::LARGER) ||
-          (side[i] == CGAL::LARGER && side[i1] == CGAL::SMALLER)) {
-        // The edge's ends are strictly on either side of the axis: the lines cross.
-        TaggedVertex tv{crossing_point(support(poly[i], poly[i1]), axis), {}};
-        // The new vertex lies on every line through both ends of the edge it cuts.
-        for (int t : poly[i].tags)
-          if (std::find(poly[i1].tags.begin(), poly[i1].tags.end(), t) != poly[i1].tags.end())
-            tv.tags.push_back(t);
-        tv.tags.push_back(u);
-        next.push_back(std::move(tv));
-      }
-    }
-    std::swap(poly, next);
+    std::optional<Epeck::Line_2> axis;  // built at the first crossing
+    auto side = [&](const TaggedVertex& v) {
+      const auto r = compare(v.p, wc, wu);
+      return r == CGAL::SMALLER ? 1 : r == CGAL::EQUAL ? 0 : -1;
+    };
+    auto cut = [&](const TaggedVertex& a, const TaggedVertex& b, int t) -> std::optional<TaggedVertex> {
+      if (!axis) axis = radical_axis(wc, wu);
+      return TaggedVertex{crossing_point(line_of(a, b, t), *axis), {}};
+    };
+    if (clip_tagged(poly, u, side, cut, buffers) == ClipStep::empty) return {};
   }
   std::vector<EPoint> points;
   for (const auto& tv : poly) points.push_back(tv.p);

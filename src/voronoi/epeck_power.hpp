@@ -3,12 +3,12 @@
 // half-planes. Shared by the exact and the certified level.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 
-#include <boost/container/small_vector.hpp>
 #include <optional>
 #include <span>
 #include <vector>
 
 #include "level.hpp"
+#include "tagged_clip.hpp"
 
 namespace hovcov::detail {
 
@@ -34,9 +34,6 @@ class ExactWeights {
   std::vector<EPoint> scaled_region_;
 };
 
-// Lines through a clipped vertex: neighbour ids u >= 0 (radical axis with u) and Q's edges
-// e as -1-e.
-using Tags = boost::container::small_vector<int, 4>;
 struct TaggedVertex {
   EPoint p;
   Tags tags;

@@ -1,15 +1,21 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Internal: one level j of the k-set construction. Candidates are j-sets of site locations; a
-// level decides which have a cell of positive area in Q and, at the final level, the cells'
-// polygons and which cells touch.
+// Internal: the types that the stages of the k-set construction share (the bottom of
+// src/voronoi's includes). One level j: candidates are j-sets of site locations; a level
+// decides which have a cell of positive area in Q and, at the final level, the cells' polygons
+// and which cells touch. A build: the levels 1..k of Q, or of two parts of Q (region_split.hpp),
+// and what it can hand to the next build (BuildStructure).
 #include <initializer_list>
 #include <iterator>
 #include <optional>
 #include <span>
 #include <utility>
+#include <variant>
 #include <vector>
 
+#include "hovcov/config.hpp"
 #include "hovcov/geometry/vec2.hpp"
+#include "hovcov/voronoi/order_k_diagram.hpp"
 
 namespace hovcov::detail {
 
@@ -65,12 +71,41 @@ struct LevelStructure {
   std::vector<char> has_cell, interior;
 };
 
+// Why a certified level gives up: the first certificate that was uncertain.
+struct Fallback {
+  const char* reason;
+};
+
+// A certified stage's result, or the reason to fall back.
+template <class T = std::monostate>
+class Certified {
+ public:
+  Certified(T value) : value_(std::move(value)) {}  // NOLINT: implicit, as a return value
+  Certified(Fallback fallback) : value_(fallback) {}  // NOLINT
+  explicit operator bool() const { return value_.index() == 0; }
+  T& operator*() { return std::get<0>(value_); }
+  T* operator->() { return &std::get<0>(value_); }
+  const char* reason() const { return std::get<1>(value_).reason; }
+  Fallback fallback() const { return std::get<1>(value_); }
+
+ private:
+  std::variant<T, Fallback> value_;
+};
+
+// Whether the loops of a build may use oneTBB (in the caller's arena), and, when grain > 0, the
+// chunk size of every parallel loop (tests: small inputs exercise the parallel path too). The
+// result is the same bits for every value.
+struct Parallelism {
+  bool enabled = false;
+  int grain = 0;
+};
+
 struct LevelInput {
   const Locations& locations;
   const Candidates& candidates;
   const Points& region;   // ccw, validated
   bool final_level;       // polygons and touching pairs are wanted
-  bool parallel = false;  // may use oneTBB (in the caller's arena); the result is the same
+  Parallelism parallel;
   // Warm start: faces of an earlier triangulation of the same candidates, tried instead of
   // building one; the level is nullopt (to be built afresh) when they do not certify.
   const std::vector<int>* hint_faces = nullptr;
@@ -94,12 +129,54 @@ struct LevelCells {
   std::vector<int> faces;
 };
 
-// Fast path: double-precision regular triangulation whose every decision is certified with
-// interval arithmetic on the exact values; nullopt when a certificate is uncertain (degenerate
-// or nearly degenerate input), and then `exact_level` decides.
-std::optional<LevelCells> certified_level(const LevelInput& in, const char*& fallback_reason);
+// Fast path (certified_level.cpp): double-precision regular triangulation whose every decision
+// is certified with interval arithmetic on the exact values; the reason to fall back when a
+// certificate is uncertain (degenerate or nearly degenerate input): `exact_level` decides then.
+Certified<LevelCells> certified_level(const LevelInput& in);
 
 // Exact path: CGAL Epeck throughout (lazy exact rationals).
 LevelCells exact_level(const LevelInput& in);
+
+struct KSetCell {
+  std::vector<int> sites;  // T, ascending
+  Points polygon;          // exact vertices rounded to double, ccw, no collinear vertices
+  // area and centroid of the exact polygon, for cells too small for the rounded one
+  std::optional<std::pair<double, Vec2>> moments;
+};
+
+// The triangulations of a build, kept as a warm start for a later one: the sites' grouping into
+// locations (Locations::members) and the recordable levels (LevelStructure, empty faces where
+// not recordable).
+// A split build (region_split.hpp) keeps its parts' structures instead.
+struct BuildStructure {
+  Lists locations;
+  std::vector<LevelStructure> levels;
+  std::vector<BuildStructure> parts;  // lower, upper; empty for a whole build
+};
+
+// How the levels of a build were decided (public: OrderKBuilder::last_stats).
+using BuildStats = OrderKBuildStats;
+
+struct KSetResult {
+  std::vector<KSetCell> cells;  // sorted lexicographically by T
+  std::vector<std::vector<int>> adjacency;  // per cell: the cells its closure touches, ascending
+  BuildStats stats;
+};
+
+// How a build runs. The result does not depend on `parallel`; the split (region_split.hpp)
+// changes only the rounding of the joined cells' vertices.
+struct BuildSettings {
+  Parallelism parallel;
+  bool force_exact = false;  // skip the certified fast path (tests compare the two)
+  int split_min_sites = config::split_build_min_sites;  // builds of at least this many are split
+  std::optional<double> split_at;  // where to split (default: the sites' median)
+};
+
+// What one build hands to the next (OrderKBuilder): all may be null, none changes the result.
+struct BuildReuse {
+  const BuildStructure* warm_start = nullptr;  // an earlier build's triangulations, tried first
+  BuildStructure* record = nullptr;            // receives this build's
+  KSetResult* storage = nullptr;               // an earlier result whose capacity the result takes
+};
 
 }  // namespace hovcov::detail

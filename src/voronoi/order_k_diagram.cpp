@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "hovcov/voronoi/order_k_diagram.hpp"
 
 #include <algorithm>
@@ -5,10 +6,10 @@
 #include <sstream>
 
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/task_arena.h>
 
 #include "hovcov/config.hpp"
 #include "hovcov/error.hpp"
+#include "diagram_build.hpp"
 #include "for_chunks.hpp"
 #include "k_set_construction.hpp"
 
@@ -18,7 +19,7 @@ namespace {
 // Exact values are formed from squares of coordinates; keep them far from overflow.
 constexpr double max_abs_coordinate = 1e150;
 
-void validate(const Points& sites, int order) {
+void validate_sites(const Points& sites, int order) {
   const int n = static_cast<int>(sites.size());
   if (n < 2) throw InvalidInput("sites: at least 2 sites are needed (got " + std::to_string(n) + ")");
   if (order < 1 || order > n - 1)
@@ -59,60 +60,53 @@ double polygon_width(const Points& polygon) {
 
 }  // namespace
 
-OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order, const OrderKOptions& options)
-    : sites_(std::move(sites)), region_(std::move(region)), order_(order) {
-  validate(sites_, order_);
+namespace detail {
+
+void validate_build(const Points& sites, int order, const OrderKOptions& options) {
+  validate_sites(sites, order);
   if (options.threads < 0)
     throw InvalidInput("OrderKDiagram: threads = " + std::to_string(options.threads) +
                        " must be >= 0 (0: oneTBB's default)");
-  const bool parallel = options.threads != 1;
-  if (options.threads > 1) {
-    tbb::task_arena arena(options.threads);
-    arena.execute([&] { build(parallel, options); });
-  } else {
-    build(parallel, options);
-  }
+  const OrderKTuning& t = options.tuning;
+  if (t.split_min_sites < 2)
+    throw InvalidInput("OrderKDiagram: tuning.split_min_sites = " + std::to_string(t.split_min_sites) + " must be >= 2");
+  if (t.parallel_grain < 0)
+    throw InvalidInput("OrderKDiagram: tuning.parallel_grain = " + std::to_string(t.parallel_grain) + " must be >= 0");
+  if (t.split_at && !std::isfinite(*t.split_at)) throw InvalidInput("OrderKDiagram: tuning.split_at must be finite");
 }
 
-void OrderKDiagram::build(bool parallel, const OrderKOptions& options) {
-  const detail::BuildStructure* warm =
-      options.warm_start != nullptr ? options.warm_start->structure_.get() : nullptr;
-  std::shared_ptr<detail::BuildStructure> kept;
-  if (options.keep_structure) kept = std::make_shared<detail::BuildStructure>();
-  // A recycled diagram's lists go to the construction (cells' T and polygons, adjacency) and
-  // back here (cells_of, N_i), so that their capacity is reused.
-  detail::KSetResult reuse;
-  OrderKDiagram* recycle = options.recycle != options.warm_start && options.recycle != this ? options.recycle : nullptr;
-  if (recycle != nullptr) {
-    reuse.cells.resize(recycle->cells_.size());
-    for (std::size_t c = 0; c < reuse.cells.size(); ++c) {
-      reuse.cells[c].sites = std::move(recycle->cells_[c].sites);
-      reuse.cells[c].polygon = std::move(recycle->cells_[c].polygon);
-    }
-    reuse.adjacency = std::move(recycle->adjacency_);
-    cells_ = std::move(recycle->cells_);
-    cells_of_ = std::move(recycle->cells_of_);
-    neighbors_ = std::move(recycle->neighbors_);
-    for (auto* v : {&recycle->adjacency_, &recycle->cells_of_, &recycle->neighbors_}) v->clear();
-    recycle->cells_.clear();
-    recycle->structure_.reset();
-  }
-  detail::KSetResult raw = detail::build_order_k(sites_, region_.vertices(), order_, false, parallel, warm, kept.get(),
-                                                 recycle != nullptr ? &reuse : nullptr);
-  structure_ = std::move(kept);
+BuildSettings settings_of(const OrderKOptions& options) {
+  BuildSettings settings;
+  settings.parallel = {options.threads != 1, options.tuning.parallel_grain};
+  settings.split_min_sites = options.tuning.split_min_sites;
+  settings.split_at = options.tuning.split_at;
+  return settings;
+}
+
+}  // namespace detail
+
+OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order, const OrderKOptions& options)
+    : sites_(std::move(sites)), region_(std::move(region)), order_(order) {
+  detail::validate_build(sites_, order_, options);
+  const detail::BuildSettings settings = detail::settings_of(options);
+  detail::in_arena(options.threads, [&] {
+    finish(detail::build_order_k(sites_, region_.vertices(), order_, settings), settings.parallel);
+  });
+}
+
+OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order, Unbuilt)
+    : sites_(std::move(sites)), region_(std::move(region)), order_(order) {}
+
+void OrderKDiagram::finish(detail::KSetResult&& raw, const detail::Parallelism& par) {
   using detail::for_chunks;
   const int num_cells = static_cast<int>(raw.cells.size());
-
   // The cells come sorted by T, with their adjacency lists.
   cells_.resize(num_cells);
-  const int k = order_;
-  std::vector<int> flat_t(static_cast<std::size_t>(num_cells) * k);  // T of cell c at c * k (N_i below)
-  for_chunks(parallel, num_cells, 1024, [&](int begin, int end) {
+  for_chunks(par, num_cells, 1024, [&](int begin, int end) {
     for (int r = begin; r < end; ++r) {
       auto& src = raw.cells[r];
       OrderKCell& cell = cells_[r];
       cell.sites = std::move(src.sites);
-      std::copy(cell.sites.begin(), cell.sites.end(), flat_t.begin() + static_cast<std::ptrdiff_t>(r) * k);
       cell.polygon = std::move(src.polygon);
       // Canonical start (the lowest-leftmost corner), so that outputs do not depend on where the
       // construction happened to start an outline.
@@ -133,20 +127,31 @@ void OrderKDiagram::build(bool parallel, const OrderKOptions& options) {
     }
   });
   adjacency_ = std::move(raw.adjacency);
+  index_cells();
+  find_neighbors(par);
+}
 
+// P_i: the cells of each agent, ascending.
+void OrderKDiagram::index_cells() {
   const int n = num_sites();
   cells_of_.resize(n);
   for (auto& list : cells_of_) list.clear();
-  {
-    std::vector<int> count(n, 0);
-    for (const OrderKCell& cell : cells_)
-      for (int i : cell.sites) ++count[i];
-    for (int i = 0; i < n; ++i) cells_of_[i].reserve(count[i]);
-  }
-  for (int c = 0; c < num_cells; ++c)
+  std::vector<int> count(n, 0);
+  for (const OrderKCell& cell : cells_)
+    for (int i : cell.sites) ++count[i];
+  for (int i = 0; i < n; ++i) cells_of_[i].reserve(count[i]);
+  for (int c = 0; c < static_cast<int>(cells_.size()); ++c)
     for (int i : cells_[c].sites) cells_of_[i].push_back(c);
+}
 
-  // N_i: agents sharing a cell with i, and members of cells adjacent to a cell of P_i.
+// N_i: agents sharing a cell with i, and members of cells adjacent to a cell of P_i.
+void OrderKDiagram::find_neighbors(const detail::Parallelism& parallel) {
+  using detail::for_chunks;
+  const int n = num_sites(), k = order_;
+  const int num_cells = static_cast<int>(cells_.size());
+  std::vector<int> flat_t(static_cast<std::size_t>(num_cells) * k);  // T of cell c at c * k
+  for (int c = 0; c < num_cells; ++c)
+    std::copy(cells_[c].sites.begin(), cells_[c].sites.end(), flat_t.begin() + static_cast<std::ptrdiff_t>(c) * k);
   neighbors_.resize(n);  // each assigned below
   // Stamp arrays per thread: they only remove repeats of agents, and of cells (a cell adjacent
   // to several cells of P_i is read once).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "region_split.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -12,19 +13,6 @@
 #include "for_chunks.hpp"
 
 namespace hovcov::detail {
-
-int& split_min_sites_override() {
-  static int n = 0;
-  return n;
-}
-bool& split_at_override_set() {
-  static bool set = false;
-  return set;
-}
-double& split_at_override() {
-  static double at = 0.0;
-  return at;
-}
 
 namespace {
 
@@ -74,9 +62,8 @@ std::optional<Points> part_of(const Points& q, double c, int axis, bool keep_bel
 
 }  // namespace
 
-std::optional<RegionSplit> plan_split(const Points& sites, const Points& region_ccw) {
-  const int threshold = split_min_sites_override() > 0 ? split_min_sites_override() : config::split_build_min_sites;
-  if (static_cast<int>(sites.size()) < threshold) return std::nullopt;
+std::optional<RegionSplit> plan_split(const Points& sites, const Points& region_ccw, const BuildSettings& settings) {
+  if (static_cast<int>(sites.size()) < settings.split_min_sites) return std::nullopt;
   double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL}, scale = 0.0;
   for (const Vec2& q : region_ccw)
     for (int a = 0; a < 2; ++a) {
@@ -96,8 +83,8 @@ std::optional<RegionSplit> plan_split(const Points& sites, const Points& region_
   if (!(split.zone > 1e3 * split.tolerance)) return std::nullopt;  // Q too small for its offset
 
   double at;
-  if (split_at_override_set()) {
-    at = split_at_override();
+  if (settings.split_at) {
+    at = *settings.split_at;
   } else {
     // The sites' median (the parts' work grows with their sites), kept in Q's middle half.
     std::vector<double> c(sites.size());
@@ -256,7 +243,7 @@ std::optional<Points> kept_run(const Points& poly, const Beyond& beyond) {
 
 }  // namespace
 
-std::optional<KSetResult> merge_parts(KSetResult& lower, KSetResult& upper, const RegionSplit& split, bool parallel) {
+std::optional<KSetResult> merge_parts(KSetResult& lower, KSetResult& upper, const RegionSplit& split, const Parallelism& parallel) {
   const int axis = split.axis;
   const double at = split.at, zone = split.zone;
   auto c = [axis](const Vec2& v) { return coord(v, axis); };

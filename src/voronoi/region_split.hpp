@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: a large build as two builds over two overlapping parts of Q, merged (so that two
 // threads each build one part: CGAL's insertion, the largest share of a build, is serial).
@@ -24,7 +25,7 @@
 #include <optional>
 
 #include "hovcov/geometry/vec2.hpp"
-#include "k_set_construction.hpp"
+#include "level.hpp"
 
 namespace hovcov::detail {
 
@@ -38,15 +39,10 @@ struct RegionSplit {
   Vec2 box_min, box_max;    // Q's bounding box
 };
 
-// Tests only: when > 0, builds of at least this many sites are split (instead of
-// config::split_build_min_sites); when `split_at_override_set`, `at` is split_at_override().
-int& split_min_sites_override();
-bool& split_at_override_set();
-double& split_at_override();
-
 // The split of Q for these sites, or nullopt when the build is to be whole: fewer sites than
-// the threshold, or no chords with exact ends found near the sites' median.
-std::optional<RegionSplit> plan_split(const Points& sites, const Points& region_ccw);
+// settings.split_min_sites, or no chords with exact ends found near settings.split_at (default:
+// the sites' median).
+std::optional<RegionSplit> plan_split(const Points& sites, const Points& region_ccw, const BuildSettings& settings);
 
 // The sites a part's build needs (ascending indices): all on the part's side of its chord, and
 // those beyond it that can be among the k nearest of a point of the part. A site farther beyond
@@ -58,8 +54,9 @@ std::optional<RegionSplit> plan_split(const Points& sites, const Points& region_
 std::vector<int> part_sites(const Points& sites, const RegionSplit& split, bool lower, int k, bool pass_over = true);
 
 // The diagram of Q from the parts' diagrams (both sorted by T); nullopt where a joined cell
-// would need exact moments (see above). The parts are left moved from. `parallel`: as in
-// build_order_k (the result is the same).
-std::optional<KSetResult> merge_parts(KSetResult& lower, KSetResult& upper, const RegionSplit& split, bool parallel);
+// would need exact moments (see above). The parts are left moved from. The result does not
+// depend on `parallel`.
+std::optional<KSetResult> merge_parts(KSetResult& lower, KSetResult& upper, const RegionSplit& split,
+                                      const Parallelism& parallel);
 
 }  // namespace hovcov::detail

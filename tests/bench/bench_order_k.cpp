@@ -34,19 +34,16 @@ void BM_OrderK(benchmark::State& state) {
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-// BM_OrderKWarm/n/k: the build warm-started from a kept diagram of the same sites (every level
-// certifies the kept triangulation: a simulation step's best case), keeping its own.
+// BM_OrderKWarm/n/k: an OrderKBuilder's build after one of the same sites (every level
+// certifies the last build's triangulation: a simulation step's best case).
 void BM_OrderKWarm(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), k = static_cast<int>(state.range(1));
   const auto sites = uniform_sites(n);
-  hovcov::OrderKOptions keep;
-  keep.keep_structure = true;
-  const hovcov::OrderKDiagram start(sites, unit_square(), k, keep);
-  hovcov::OrderKOptions o = keep;
-  o.warm_start = &start;
+  hovcov::OrderKBuilder builder;
+  (void)builder.build(sites, unit_square(), k);
   std::size_t cells = 0;
   for (auto _ : state) {
-    hovcov::OrderKDiagram d(sites, unit_square(), k, o);
+    hovcov::OrderKDiagram d = builder.build(sites, unit_square(), k);
     cells = d.cells().size();
     benchmark::DoNotOptimize(cells);
   }

@@ -62,9 +62,8 @@ inline std::size_t brute_force_cells(const BruteForceInput& b, const ConvexPolyg
   sorted.flat.reserve(b.candidates.flat.size());
   for (const int c : detail::hilbert_order(centroids, CGAL::Epick()))
     sorted.flat.insert(sorted.flat.end(), b.candidates.tuple(c), b.candidates.tuple(c) + k);
-  const char* reason = "";
   const detail::LevelInput in{b.locations, sorted, region.vertices(), true};
-  auto level = detail::certified_level(in, reason);
+  auto level = detail::certified_level(in);
   const detail::LevelCells result = level ? std::move(*level) : detail::exact_level(in);
   return static_cast<std::size_t>(std::count(result.has_cell.begin(), result.has_cell.end(), 1));
 }

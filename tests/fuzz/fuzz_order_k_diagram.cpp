@@ -24,7 +24,7 @@
 #include "hovcov/geometry/convex_polygon.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
 #include "support/brute_force_oracle.hpp"
-#include "support/split_scope.hpp"
+#include "support/built_diagram.hpp"
 
 namespace {
 
@@ -201,10 +201,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int split_mode = in.byte() % 3;
   if (split_mode != 1) {
     const double at = region.front().x() + (q->vertices().back().x() - region.front().x()) * in.unit();
-    const hovcov::OrderKDiagram split = [&] {
-      const hovcov::test::SplitScope scope(2, split_mode == 2 ? std::optional<double>(at) : std::nullopt);
-      return hovcov::OrderKDiagram(sites, *q, k);
-    }();
+    const hovcov::OrderKDiagram split(
+        sites, *q, k, hovcov::test::split_options(2, split_mode == 2 ? std::optional<double>(at) : std::nullopt));
     const hovcov::ValidityReport split_report = split.check();
     if (!split_report.ok()) fail("split build: check() failed: " + split_report.problems.front(), region, sites, k);
     if (split.cells().size() != diagram.cells().size()) fail("split build: other number of cells", region, sites, k);

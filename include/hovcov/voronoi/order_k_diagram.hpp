@@ -1,81 +1,44 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// OrderKDiagram: the exact order-k Voronoi partition of a convex region.
+/// OrderKDiagram: the exact order-k Voronoi partition of a convex region; OrderKBuilder: builds
+/// one after another that reuse what the last one found.
 ///
-/// In: n >= 2 sites (agents) p_0..p_{n-1}, a convex region Q, an order 1 <= k <= n-1.
-/// Out: the cells V(T) of positive area (docs/mathematics.md, "Order-k cells"), each with its sorted k-subset
-/// T, its convex polygon (counter-clockwise), area and centroid; the adjacency of cells (closed
-/// cells that share at least one point); P_i (`cells_of`) and the neighbour sets N_i.
+/// In: n >= 2 sites p_0..p_{n-1} (finite, |coordinates| <= 1e150, coincident allowed, inside Q or
+/// not), a convex region Q, an order 1 <= k <= n-1. Out: the cells V(T) ∩ Q of positive area
+/// (docs/mathematics.md, "Order-k cells"), sorted by T, each with its polygon (counter-clockwise),
+/// area and centroid; the adjacency of cells (closures that share a point); P_i (`cells_of`),
+/// N_i (`neighbors`) and |W_i| (`area_W`).
 ///
-/// Construction (docs/mathematics.md, "How the cells are found"): level 1 is the Delaunay triangulation of the
-/// distinct site locations; level j inserts the candidate j-sets (a level-(j-1) cell plus one
-/// Delaunay neighbour of a member, or one more copy of a coincident member) as weighted points
-/// (s_T = sum p_t, w_T = |s_T|^2 - j sum |p_t|^2) into a CGAL Regular_triangulation_2 and clips
-/// each power cell to Q. A level-(j-1) cell whose whole power cell lies strictly inside Q takes
-/// fewer candidates: T + b for the new member b of each neighbour cell T - a + b (the region of
-/// the j-th nearest site crosses the boundary of V(T), since that site is not in V(T)).
-/// Between levels a superset of the cells is enough, so every triangulation vertex is kept but
-/// those whose bounded power cell lies certainly outside one edge of Q.
+/// Guarantees. Which k-sets have cells, which cells touch, and zero-area rejection are exact for
+/// the given doubles, co-circular (grid), collinear and coincident sites included. Only outputs
+/// are rounded: each vertex within config::vertex_rounding_rel_precision times (|coordinate| +
+/// Q's largest |coordinate|) of the exact one; area and centroid from the rounded vertices (from
+/// the exact ones for cells within ~1e3 rounding units of degenerate). Coincident sites: the
+/// lower index is closer. The result is bitwise the same for every thread count and whether or
+/// not an OrderKBuilder reused an earlier build; `tuning` changes the bits of cells joined
+/// across a split only (at the last place). How the cells are found, and why each step is
+/// exact: docs/construction.md.
 ///
-/// Large inputs (config::split_build_min_sites sites or more) are built as two such builds, one
-/// for each of two overlapping parts of Q (across its longer extent, at the sites' median),
-/// merged: two threads then build one part each, where the triangulation inside a build is
-/// serial. The parts' chords end exactly on Q's edges, which makes the merged combinatorics
-/// exact (src/voronoi/region_split.hpp gives the argument); a cell crossing the overlap is
-/// joined from its two pieces. When no chord with exact ends is found (Q without an edge that
-/// a nearby axis-parallel line meets in a double point: axis-aligned rectangles always have
-/// one), or Q is narrower than about 1/1000 of its largest coordinate (its offset from the
-/// origin would make the rounding of two reports of one corner too coarse to match them), or a
-/// joined cell would be too thin for its rounded pieces, Q is built whole.
-///
-/// Exactness. Everything that decides combinatorics is exact for the given doubles: sums,
-/// weights, power centres and clipping are CGAL Epeck (lazy exact rationals behind interval
-/// filters), so which k-sets have cells, which cells are adjacent, and zero-area rejection are
-/// exact also for co-circular (grid), collinear and coincident sites. Only the outputs are
-/// rounded: each polygon vertex is the exact vertex rounded to double within
-/// `config::vertex_rounding_rel_precision` times (|coordinate| + Q's largest |coordinate|); area
-/// and centroid are computed from the rounded vertices (exactly for cells within ~1e3 rounding
-/// units of degenerate). Speed: each level is first built in double precision (CGAL Epick with a
-/// statically filtered power test) and certified with interval arithmetic on the exact values;
-/// only where a certificate is uncertain (co-circular, collinear, coincident or nearly so) is the
-/// level rebuilt in Epeck. Limits: |coordinates| must be finite; squares of coordinates must not
-/// overflow (|x| < 1e150) since exact values are formed from them.
-///
-/// Threads (OrderKOptions::threads): the parts of a split build, and within a build the
-/// certification, clipping and output of a level and the final sorting, run as oneTBB tasks
-/// that write only their own slots; the double-precision triangulation, the exact fallback and
-/// all exact (Epeck) work of a build stay serial, in a fixed order. Whether and where a build is
-/// split depends on the input only. So the diagram is bitwise the same for every thread count.
-///
-/// Ties (coincident sites) follow docs/mathematics.md: the lower index is closer, so a cell's T contains the
-/// lowest-indexed copies of a coincident group. Sites on Q's boundary or outside Q are legal.
-///
-/// Warm start (OrderKOptions::warm_start): a diagram built before, e.g. at the previous step of a
-/// simulation, whose triangulations were kept (OrderKOptions::keep_structure). A level whose
-/// candidate k-sets are the same as there first tries the earlier triangulation instead of
-/// building one, and takes it only if the same certificates as a fresh build's prove it is this
-/// input's (unique) triangulation: every face counter-clockwise, the hull convex and turning once,
-/// every edge strictly locally regular; otherwise the level is built afresh. Everything computed
-/// from a triangulation depends only on the triangulation itself, so the diagram is bitwise the
-/// same with or without a warm start.
-///
-/// Deterministic: the same input gives the same bits. Thread-safety: a constructed diagram is
-/// immutable, and its const member functions may be called concurrently; concurrent
-/// constructions are independent.
+/// Thread-safety: a built diagram is immutable and its const members may be called
+/// concurrently; concurrent constructions are independent. An OrderKBuilder is not to be used by
+/// two threads at once (one builder per thread; a moved-from builder may be assigned to or
+/// destroyed, or used again: it then starts afresh).
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "hovcov/config.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
 #include "hovcov/geometry/vec2.hpp"
 
 namespace hovcov {
 
 namespace detail {
-struct BuildStructure;  // the kept triangulations (src/voronoi/k_set_construction.hpp)
+struct KSetResult;   // src/voronoi/level.hpp
+struct Parallelism;
 }
-
-class OrderKDiagram;
 
 /// One order-k cell V(T) ∩ Q of positive area (coordinates in Q's length unit).
 struct OrderKCell {
@@ -93,24 +56,37 @@ struct OrderKCell {
   Vec2 centroid = Vec2::Zero();
 };
 
-/// Options of the OrderKDiagram construction.
+/// How a build is organised: speed only (see the file comment for what it changes).
+struct OrderKTuning {
+  /// Builds of at least this many sites are made as two builds over two overlapping parts of Q,
+  /// one per thread, and merged (docs/construction.md, "Split builds").
+  int split_min_sites = config::split_build_min_sites;
+  /// Where the parts meet, along Q's longer extent; nullopt: at the sites' median.
+  std::optional<double> split_at;
+  /// When > 0, every parallel loop of a build splits into chunks of this many items (so that
+  /// tests exercise the parallel path on small inputs).
+  int parallel_grain = 0;
+};
+
+/// Options of a build.
 struct OrderKOptions {
   /// Worker threads: 0 = oneTBB's default (all cores, or a tbb::global_control limit);
-  /// n >= 1 runs in a tbb::task_arena of n threads (1 = the calling thread only). The diagram is
-  /// bitwise identical for every value.
+  /// n >= 1 runs in a tbb::task_arena of n threads (1 = the calling thread only).
   int threads = 0;
-  /// A diagram to warm-start from (see the file comment), or nullptr. Any diagram will do (it
-  /// helps when the sites moved little); it must outlive the construction only. The result does
-  /// not depend on it.
-  const OrderKDiagram* warm_start = nullptr;
-  /// Keep this diagram's triangulations, for use as a later warm start (a few ints per
-  /// candidate k-set of every level).
-  bool keep_structure = false;
-  /// A diagram that is no longer needed (e.g. the one before the warm start in a simulation),
-  /// or nullptr: this construction takes its lists' storage instead of allocating its own, and
-  /// leaves it empty (to be destroyed or assigned to only). Ignored when it is the warm start.
-  /// The result does not depend on it.
-  OrderKDiagram* recycle = nullptr;
+  OrderKTuning tuning;  ///< split and chunking (speed only)
+};
+
+/// How the levels of a build were decided (OrderKBuilder::last_stats; for tests and benchmarks).
+struct OrderKBuildStats {
+  int certified_levels = 0;      ///< levels decided by the certified fast path
+  int exact_levels = 0;          ///< levels decided exactly (a certificate was uncertain)
+  int warm_levels = 0;           ///< certified levels that took the last build's triangulation
+  int kept_candidates = 0;       ///< levels whose candidates were the last build's
+  int rederived_candidates = 0;  ///< levels whose candidates were derived again although all below were warm
+  const char* fallback_reason = "";  ///< the first uncertain certificate of the last exact level
+  std::vector<int> candidates, cells;  ///< per level: candidate j-sets, cells kept
+  int split_parts = 0;  ///< 2 when the build was split (the counts above are the parts' sums)
+  int part_sites = 0;   ///< a split build: the larger part's number of sites
 };
 
 /// Result of `OrderKDiagram::check()`: empty `problems` means valid.
@@ -129,9 +105,9 @@ class OrderKDiagram {
   ///                    |coordinates| <= 1e150; coincident sites are allowed.
   /// @param[in] region  the convex region Q.
   /// @param[in] order   k, 1 <= k <= n-1.
-  /// @param[in] options worker threads (OrderKOptions); the result does not depend on them.
+  /// @param[in] options worker threads and tuning (speed only).
   /// @throws InvalidInput for n < 2, k out of range, NaN/infinite or overflowing coordinates,
-  ///         threads < 0.
+  ///         threads < 0, split_min_sites < 2, parallel_grain < 0, a non-finite split_at.
   OrderKDiagram(Points sites, ConvexPolygon region, int order, const OrderKOptions& options = {});
 
   /// @return k.
@@ -174,11 +150,14 @@ class OrderKDiagram {
   ValidityReport check() const;
   /// @return check().ok().
   bool is_valid() const { return check().ok(); }
-  /// @return true when the triangulations were kept (OrderKOptions::keep_structure).
-  bool has_structure() const { return structure_ != nullptr; }
 
  private:
-  void build(bool parallel, const OrderKOptions& options);
+  friend class OrderKBuilder;
+  struct Unbuilt {};
+  OrderKDiagram(Points sites, ConvexPolygon region, int order, Unbuilt);
+  void finish(detail::KSetResult&& raw, const detail::Parallelism& parallel);
+  void index_cells();
+  void find_neighbors(const detail::Parallelism& parallel);
 
   Points sites_;
   ConvexPolygon region_;
@@ -187,7 +166,41 @@ class OrderKDiagram {
   std::vector<std::vector<int>> adjacency_;
   std::vector<std::vector<int>> cells_of_;
   std::vector<std::vector<int>> neighbors_;
-  std::shared_ptr<const detail::BuildStructure> structure_;  // OrderKOptions::keep_structure
+};
+
+/// Builds order-k diagrams one after another, each handing the next what it found: its
+/// triangulations (a level whose candidates are the same first tries the last build's
+/// triangulation, and takes it only where the certificates of a fresh build prove it is this
+/// input's) and, through `recycle`, the storage of diagrams no longer needed. Any sequence of
+/// inputs is fine (a different n, k or Q just builds afresh); it pays when the sites moved
+/// little, as between the steps of a simulation. Every diagram is bitwise equal to a fresh
+/// OrderKDiagram(sites, region, order, options). Not for two threads at once.
+class OrderKBuilder {
+ public:
+  /// @param[in] options  threads and tuning of every build.
+  /// @throws InvalidInput  as OrderKDiagram for bad options.
+  explicit OrderKBuilder(const OrderKOptions& options = {});
+  ~OrderKBuilder();
+  OrderKBuilder(OrderKBuilder&&) noexcept;
+  OrderKBuilder& operator=(OrderKBuilder&&) noexcept;
+  OrderKBuilder(const OrderKBuilder&) = delete;
+  OrderKBuilder& operator=(const OrderKBuilder&) = delete;
+
+  /// The diagram of `sites` in `region` (arguments and errors as OrderKDiagram's constructor).
+  OrderKDiagram build(Points sites, ConvexPolygon region, int order);
+  /// Hands back a diagram no longer needed: the next build takes its storage.
+  void recycle(OrderKDiagram&& spent);
+  /// How the last build's levels were decided (empty before the first build).
+  const OrderKBuildStats& last_stats() const;
+  /// Forgets the last build's triangulations and any recycled storage.
+  void clear();
+  /// @return the options every build uses.
+  const OrderKOptions& options() const { return options_; }
+
+ private:
+  struct State;  // the last build's structure, storage, stats (order_k_builder.cpp)
+  OrderKOptions options_;
+  std::unique_ptr<State> state_;
 };
 
 }  // namespace hovcov

@@ -7,7 +7,7 @@
 //               repetitions (every level certifies the kept triangulation: the best case of a
 //               simulation step), keeping its own structure as a simulation does
 //        sim    warm, and built in the storage of the previous repetition's diagram
-//               (OrderKOptions::recycle), as a simulation step is
+//               (OrderKBuilder::recycle), as a simulation step is
 //        brute  all k-subsets in one regular triangulation (BM_BruteForceOrderK)
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -37,11 +37,9 @@ int main(int argc, char** argv) {
   for (const auto& p : sites) points.emplace_back(p.x(), p.y());
   const auto brute = std::strcmp(mode, "brute") == 0 ? hovcov::bench::all_k_subsets(sites, k)
                                                      : hovcov::bench::BruteForceInput{};
-  hovcov::OrderKOptions keep;
-  keep.threads = threads;
-  keep.keep_structure = true;
+  hovcov::OrderKBuilder builder({threads});
   const bool warm = std::strcmp(mode, "warm") == 0 || std::strcmp(mode, "sim") == 0;
-  const auto start = warm ? std::optional<hovcov::OrderKDiagram>(std::in_place, sites, square, k, keep) : std::nullopt;
+  if (warm) (void)builder.build(sites, square, k);  // every later build starts from this one's triangulations
   std::optional<hovcov::OrderKDiagram> spare;  // sim: the previous repetition's diagram
   std::size_t out = 0;
   for (int r = 0; r < reps; ++r) {
@@ -51,16 +49,12 @@ int main(int argc, char** argv) {
     } else if (std::strcmp(mode, "ok") == 0) {
       out = hovcov::OrderKDiagram(sites, square, k, {threads}).cells().size();
     } else if (std::strcmp(mode, "warm") == 0) {
-      hovcov::OrderKOptions o = keep;
-      o.warm_start = &*start;
-      out = hovcov::OrderKDiagram(sites, square, k, o).cells().size();
+      out = builder.build(sites, square, k).cells().size();
     } else if (std::strcmp(mode, "sim") == 0) {
-      hovcov::OrderKOptions o = keep;
-      o.warm_start = &*start;
-      o.recycle = spare ? &*spare : nullptr;
-      hovcov::OrderKDiagram d(sites, square, k, o);
+      if (spare) builder.recycle(std::move(*spare));
+      hovcov::OrderKDiagram d = builder.build(sites, square, k);
       out = d.cells().size();
-      spare.emplace(std::move(d));  // (only after the build: emplace destroys the recycled one first)
+      spare.emplace(std::move(d));
     } else if (std::strcmp(mode, "brute") == 0) {
       out = hovcov::bench::brute_force_cells(brute, square);
     } else {
@@ -73,8 +67,10 @@ int main(int argc, char** argv) {
   // arithmetic is not conservative under it and a certificate can fail that does not fail
   // natively (from order 3 at 10^4 sites): the level then takes the exact path, and the count is
   // not the native build's. Said here so that the script can refuse the figure.
-  const auto& stats = hovcov::detail::last_build_stats();
+  // (The "ok" mode's stats come from one more build, in every run, so the counts subtract it.)
   const bool diagram_mode = std::strcmp(mode, "dt") != 0 && std::strcmp(mode, "brute") != 0;
+  if (diagram_mode && !warm) (void)builder.build(sites, square, k);
+  const auto& stats = builder.last_stats();
   if (reps > 0 && diagram_mode && stats.exact_levels > 0)
     std::printf("exact levels: %d (%s)\n", stats.exact_levels, stats.fallback_reason);
   return 0;

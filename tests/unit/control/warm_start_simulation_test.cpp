@@ -1,10 +1,10 @@
-// simulate warm-starts every diagram from the previous right-hand side's (OrderKOptions::
-// warm_start): over the whole paper run, the diagram of every step is bitwise the one a fresh
-// build gives, and the warm start is really taken at most steps.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// simulate builds every diagram with one OrderKBuilder, which starts from the previous right-hand
+// side's triangulations: over the whole paper run, the diagram of every step is bitwise the one a
+// fresh build gives; and a builder fed the run's steps takes the warm start at most of them.
 #include <gtest/gtest.h>
 
 
-#include "../../../src/voronoi/k_set_construction.hpp"
 #include "control_test_helpers.hpp"
 #include "hovcov/control/simulation.hpp"
 #include "support/bit_identical_diagrams.hpp"
@@ -18,17 +18,17 @@ TEST(WarmStartSimulation, EveryStepsDiagramIsTheFreshBuildsBits) {
   auto integrator = paper_integrator();
   integrator.t_end = full_or_sanitized(integrator.t_end, 5.0);
   control::SimulationOptions options;
-  options.threads = 1;  // the observer runs on the thread of the builds: their stats are its own
+  options.threads = 1;
   long steps = 0, warm_steps = 0;
+  OrderKBuilder builder({1});  // one build per step (simulate's builds also include rk4 stages)
   const auto res = control::simulate(
       problem, paper_agents(), integrator, options, [&](const control::StepState& s) {
-        // The step's diagram was the last build on this thread (all of its levels warm or not).
-        const int warm_levels = detail::last_build_stats().warm_levels;
-        EXPECT_TRUE(s.diagram->has_structure());
         const OrderKDiagram fresh(s.positions, problem.region, problem.order, {1});
         EXPECT_TRUE(bit_identical(fresh, *s.diagram)) << "step " << s.step;
+        const OrderKDiagram again = builder.build(s.positions, problem.region, problem.order);
+        EXPECT_TRUE(bit_identical(fresh, again)) << "step " << s.step;
         ++steps;
-        if (warm_levels == problem.order) ++warm_steps;
+        if (builder.last_stats().warm_levels == problem.order) ++warm_steps;
         return true;
       });
   EXPECT_EQ(steps, res.steps + 1);

@@ -29,11 +29,12 @@ TEST(CertifiedVsExact, SameCellsPolygonsAndAdjacency) {
     const int k = trial < 40 ? 1 + trial % 5 : 4 + trial % 2;
     if (k >= n) continue;
     const Points sites = random_sites(n, 1000 + trial);
-    const auto fast = detail::build_order_k(sites, square.vertices(), k);
-    const auto stats = detail::last_build_stats();
-    EXPECT_EQ(stats.exact_levels, 0) << "n=" << n << " k=" << k << ": " << stats.fallback_reason;
-    const auto exact = detail::build_order_k(sites, square.vertices(), k, /*force_exact=*/true);
-    EXPECT_EQ(detail::last_build_stats().certified_levels, 0);
+    const auto fast = detail::build_order_k(sites, square.vertices(), k, detail::BuildSettings{});
+    EXPECT_EQ(fast.stats.exact_levels, 0) << "n=" << n << " k=" << k << ": " << fast.stats.fallback_reason;
+    detail::BuildSettings force_exact;
+    force_exact.force_exact = true;
+    const auto exact = detail::build_order_k(sites, square.vertices(), k, force_exact);
+    EXPECT_EQ(exact.stats.certified_levels, 0);
     ASSERT_EQ(fast.cells.size(), exact.cells.size()) << "n=" << n << " k=" << k;
     for (std::size_t c = 0; c < fast.cells.size(); ++c) {
       ASSERT_EQ(fast.cells[c].sites, exact.cells[c].sites);
@@ -56,8 +57,7 @@ TEST(CertifiedVsExact, DegenerateGridFallsBackToExact) {
   Points grid;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) grid.emplace_back(0.125 + 0.25 * i, 0.125 + 0.25 * j);
-  detail::build_order_k(grid, square.vertices(), 2);
-  EXPECT_GT(detail::last_build_stats().exact_levels, 0);
+  EXPECT_GT(detail::build_order_k(grid, square.vertices(), 2, detail::BuildSettings{}).stats.exact_levels, 0);
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
-// Warm start (OrderKOptions::warm_start): a level takes an earlier diagram's triangulation only
-// when it certifies, and the diagram is bitwise the same as a fresh build's, along drifting
-// paths whose triangulations flip edges, for degenerate input (not kept, so never warm) and for
-// warm starts from unrelated diagrams. The certificate rejects crafted wrong triangulations: a
-// flipped edge, a clockwise face, and a hull that winds around twice (every face
-// counter-clockwise, every turn left, every edge locally Delaunay: only the winding test
+// SPDX-License-Identifier: GPL-3.0-or-later
+// OrderKBuilder: every build bitwise equal to a fresh one, whatever came before it (drifting
+// paths whose triangulations flip edges, degenerate input whose levels are not kept, other
+// sites, n, k and regions, recycled storage, a moved-from builder); a level takes the last
+// build's triangulation only when it certifies. The certificate rejects crafted wrong
+// triangulations: a flipped edge, a clockwise face, and a hull that winds around twice (every
+// face counter-clockwise, every turn left, every edge locally Delaunay: only the winding test
 // catches it).
 #include <gtest/gtest.h>
 
@@ -12,8 +13,8 @@
 #include <numeric>
 #include <random>
 
-#include "../../../src/voronoi/k_set_construction.hpp"
 #include "../../../src/voronoi/level.hpp"
+#include "hovcov/error.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
 #include "support/bit_identical_diagrams.hpp"
@@ -40,29 +41,28 @@ std::vector<Points> drifting_path(int n, int steps, std::uint64_t seed) {
   return path;
 }
 
-TEST(WarmStart, SameBitsAsFreshBuildsAlongDriftingPaths) {
+TEST(OrderKBuilder, SameBitsAsFreshBuildsAlongDriftingPaths) {
   const ConvexPolygon square(region_outline(RegionKind::square));
   for (int k : {1, 2, 3}) {
     SCOPED_TRACE("k = " + std::to_string(k));
     const auto path = drifting_path(50, 60, 11 + k);
+    OrderKBuilder builder({1});
     std::optional<OrderKDiagram> previous;
     int warm = 0, rejected = 0, kept = 0, rederived = 0;
     for (std::size_t s = 0; s < path.size(); ++s) {
       const OrderKDiagram fresh(path[s], square, k, {1});
-      OrderKOptions o;
-      o.threads = 1;
-      o.keep_structure = true;
-      o.warm_start = previous ? &*previous : nullptr;
-      OrderKDiagram next(path[s], square, k, o);
-      const detail::BuildStats stats = detail::last_build_stats();
+      if (previous) builder.recycle(std::move(*previous));  // as simulate does
+      OrderKDiagram next = builder.build(path[s], square, k);
+      const OrderKBuildStats& stats = builder.last_stats();
       ASSERT_TRUE(bit_identical(fresh, next)) << "step " << s;
-      ASSERT_TRUE(next.has_structure());
       EXPECT_EQ(stats.exact_levels, 0);
       if (s > 0) {
         warm += stats.warm_levels;
         rejected += k - stats.warm_levels;
         kept += stats.kept_candidates;
         rederived += stats.rederived_candidates;
+      } else {
+        EXPECT_EQ(stats.warm_levels, 0);
       }
       previous.emplace(std::move(next));
     }
@@ -70,7 +70,7 @@ TEST(WarmStart, SameBitsAsFreshBuildsAlongDriftingPaths) {
     // level 2 between levels when it has hidden candidates: such a level is not kept).
     EXPECT_GT(rejected, 0);
     EXPECT_GT(warm, rejected);
-    // After warm levels the next level's candidates are the warm start's (the flags stayed).
+    // After warm levels the next level's candidates are the last build's (the flags stayed).
     if (k > 1) {
       EXPECT_GT(kept, 0);
     }
@@ -79,101 +79,122 @@ TEST(WarmStart, SameBitsAsFreshBuildsAlongDriftingPaths) {
   }
 }
 
-// A warm start from the same sites in another region: the same triangulations, but other cells
-// have their power cell inside Q, so the next level's candidates must be derived again (kept
-// ones would be wrong: an interior cell takes fewer candidates). The same region keeps them.
-TEST(WarmStart, NextCandidatesKeptOnlyWithTheSameFlags) {
+// After the same sites in another region: the same triangulations, but other cells have their
+// power cell inside Q, so the next level's candidates must be derived again (kept ones would be
+// wrong: an interior cell takes fewer candidates). The same region keeps them.
+TEST(OrderKBuilder, NextCandidatesKeptOnlyWithTheSameFlags) {
   const ConvexPolygon square(region_outline(RegionKind::square));
   const ConvexPolygon large(Points{{-1, -1}, {2, -1}, {2, 2}, {-1, 2}});
   const Points sites = random_sites_in(region_outline(RegionKind::square), 40, 5);
   for (int k : {2, 3}) {
     SCOPED_TRACE("k = " + std::to_string(k));
-    OrderKOptions keep;
-    keep.threads = 1;
-    keep.keep_structure = true;
-    const OrderKDiagram in_square(sites, square, k, keep), in_large(sites, large, k, keep);
     const OrderKDiagram fresh_square(sites, square, k, {1}), fresh_large(sites, large, k, {1});
-    OrderKOptions o = keep;
-    o.warm_start = &in_large;
-    EXPECT_TRUE(bit_identical(OrderKDiagram(sites, square, k, o), fresh_square));
-    EXPECT_GE(detail::last_build_stats().warm_levels, 1);
-    EXPECT_EQ(detail::last_build_stats().kept_candidates, 0);
-    EXPECT_GE(detail::last_build_stats().rederived_candidates, 1);
-    o.warm_start = &in_square;
-    EXPECT_TRUE(bit_identical(OrderKDiagram(sites, large, k, o), fresh_large));
-    EXPECT_EQ(detail::last_build_stats().kept_candidates, 0);
-    EXPECT_GE(detail::last_build_stats().rederived_candidates, 1);
-    EXPECT_TRUE(bit_identical(OrderKDiagram(sites, square, k, o), fresh_square));
-    EXPECT_GE(detail::last_build_stats().kept_candidates, 1);  // (k = 3: level 2 has hidden candidates, not kept)
-    EXPECT_EQ(detail::last_build_stats().rederived_candidates, 0);
+    OrderKBuilder b({1});
+    EXPECT_TRUE(bit_identical(b.build(sites, large, k), fresh_large));
+    EXPECT_TRUE(bit_identical(b.build(sites, square, k), fresh_square));
+    EXPECT_GE(b.last_stats().warm_levels, 1);
+    EXPECT_EQ(b.last_stats().kept_candidates, 0);
+    EXPECT_GE(b.last_stats().rederived_candidates, 1);
+    EXPECT_TRUE(bit_identical(b.build(sites, large, k), fresh_large));
+    EXPECT_EQ(b.last_stats().kept_candidates, 0);
+    EXPECT_GE(b.last_stats().rederived_candidates, 1);
+    EXPECT_TRUE(bit_identical(b.build(sites, large, k), fresh_large));
+    EXPECT_GE(b.last_stats().kept_candidates, 1);  // (k = 3: level 2 has hidden candidates, not kept)
+    EXPECT_EQ(b.last_stats().rederived_candidates, 0);
   }
 }
 
-// OrderKOptions::recycle: a diagram's storage reused by a later construction, from diagrams with
-// more and fewer cells, sites and orders (stale entries in a reused list would show), never
-// the warm start's; the recycled diagram is left without cells.
-TEST(WarmStart, RecycledStorageGivesTheSameBits) {
+// Recycled storage from diagrams with more and fewer cells, sites and orders (stale entries in
+// a reused list would show); and builds after other n, k and regions.
+TEST(OrderKBuilder, SameBitsAfterOtherSitesOrdersRegionsAndRecycledStorage) {
   const ConvexPolygon square(region_outline(RegionKind::square));
+  const ConvexPolygon hexagon(region_outline(RegionKind::hexagon));
   const Points sites = random_sites_in(region_outline(RegionKind::square), 30, 21);
   for (int k : {1, 2, 3}) {
     SCOPED_TRACE("k = " + std::to_string(k));
     const OrderKDiagram fresh(sites, square, k, {1});
     for (int other_n : {12, 30, 80})
-      for (int other_k : {1, 2, 4}) {
-        OrderKDiagram old(random_sites_in(region_outline(RegionKind::square), other_n, 7 + other_n), square, other_k, {1});
-        OrderKOptions o;
-        o.threads = 1;
-        o.recycle = &old;
-        EXPECT_TRUE(bit_identical(OrderKDiagram(sites, square, k, o), fresh)) << other_n << " " << other_k;
-        EXPECT_TRUE(old.cells().empty());
-      }
-    // The warm start is never recycled.
-    OrderKOptions keep;
-    keep.threads = 1;
-    keep.keep_structure = true;
-    OrderKDiagram start(sites, square, k, keep);
-    OrderKOptions o = keep;
-    o.warm_start = &start;
-    o.recycle = &start;
-    EXPECT_TRUE(bit_identical(OrderKDiagram(sites, square, k, o), fresh));
-    EXPECT_TRUE(bit_identical(start, fresh));
+      for (int other_k : {1, 2, 4})
+        for (bool recycle : {false, true}) {
+          OrderKBuilder b({1});
+          OrderKDiagram old = b.build(random_sites_in(region_outline(RegionKind::square), other_n, 7 + other_n),
+                                      other_n == 30 ? hexagon : square, other_k);
+          if (recycle) b.recycle(std::move(old));
+          EXPECT_TRUE(bit_identical(b.build(sites, square, k), fresh)) << other_n << " " << other_k;
+        }
   }
 }
 
-TEST(WarmStart, SameBitsForDegenerateAndUnrelatedWarmStarts) {
+TEST(OrderKBuilder, SameBitsForDegenerateAndUnrelatedLastBuilds) {
   const Points square_outline = region_outline(RegionKind::square);
   const ConvexPolygon square(square_outline);
   const Points random = random_sites_in(square_outline, 50, 5);
   const Points grid = grid_sites(square_outline, 7);
   Points copies(random.begin(), random.end());
   copies.push_back(copies[3]);  // coincident agents
-  OrderKOptions keep;
-  keep.threads = 1;
-  keep.keep_structure = true;
-  const OrderKDiagram from_random(random, square, 2, keep), from_grid(grid, square, 2, keep),
-      from_copies(copies, square, 3, keep);
-  const OrderKDiagram from_other_order(random, square, 4, keep);
-  for (const OrderKDiagram* start : {&from_random, &from_grid, &from_copies, &from_other_order}) {
+  struct Start {
+    const Points* sites;
+    int k;
+  };
+  for (const Start start : {Start{&random, 2}, Start{&grid, 2}, Start{&copies, 3}, Start{&random, 4}}) {
     for (const Points* sites : {&random, &grid, static_cast<const Points*>(&copies)}) {
       for (int k : {1, 2, 3}) {
-        OrderKOptions o;
-        o.threads = 1;
-        o.warm_start = start;
-        const OrderKDiagram warm(*sites, square, k, o);
-        EXPECT_TRUE(bit_identical(OrderKDiagram(*sites, square, k, {1}), warm));
+        OrderKBuilder b({1});
+        (void)b.build(*start.sites, square, start.k);
+        EXPECT_TRUE(bit_identical(OrderKDiagram(*sites, square, k, {1}), b.build(*sites, square, k)));
       }
     }
   }
   // A grid's levels are degenerate (co-circular sites): not kept, so a grid never starts warm.
-  OrderKOptions o = keep;
-  o.warm_start = &from_grid;
-  const OrderKDiagram again(grid, square, 2, o);
-  EXPECT_EQ(detail::last_build_stats().warm_levels, 0);
-  // The same random sites start warm at every level, also from a build of a higher order.
-  o.warm_start = &from_other_order;
-  const OrderKDiagram same(random, square, 2, o);
-  EXPECT_EQ(detail::last_build_stats().warm_levels, 2);
-  EXPECT_TRUE(bit_identical(same, from_random));
+  OrderKBuilder b({1});
+  (void)b.build(grid, square, 2);
+  (void)b.build(grid, square, 2);
+  EXPECT_EQ(b.last_stats().warm_levels, 0);
+  // The same random sites start warm at every level, also after a build of a higher order.
+  (void)b.build(random, square, 4);
+  const OrderKDiagram same = b.build(random, square, 2);
+  EXPECT_EQ(b.last_stats().warm_levels, 2);
+  EXPECT_TRUE(bit_identical(same, OrderKDiagram(random, square, 2, {1})));
+}
+
+// A moved-from builder starts afresh; the one it moved to keeps the structure.
+TEST(OrderKBuilder, MovedFromBuilderStartsAfresh) {
+  const ConvexPolygon square(region_outline(RegionKind::square));
+  const Points sites = random_sites_in(region_outline(RegionKind::square), 40, 8);
+  const OrderKDiagram fresh(sites, square, 2, {1});
+  OrderKBuilder a({1});
+  (void)a.build(sites, square, 2);
+  OrderKBuilder b = std::move(a);
+  EXPECT_TRUE(bit_identical(b.build(sites, square, 2), fresh));
+  EXPECT_EQ(b.last_stats().warm_levels, 2);
+  EXPECT_EQ(a.last_stats().warm_levels, 0);  // NOLINT(bugprone-use-after-move): valid, empty
+  EXPECT_TRUE(bit_identical(a.build(sites, square, 2), fresh));  // NOLINT(bugprone-use-after-move)
+  EXPECT_EQ(a.last_stats().warm_levels, 0);
+  a = std::move(b);
+  EXPECT_TRUE(bit_identical(a.build(sites, square, 2), fresh));
+  EXPECT_EQ(a.last_stats().warm_levels, 2);
+  a.clear();
+  EXPECT_TRUE(bit_identical(a.build(sites, square, 2), fresh));
+  EXPECT_EQ(a.last_stats().warm_levels, 0);
+}
+
+TEST(OrderKBuilder, BadOptionsAndInputAreRefused) {
+  const ConvexPolygon square(region_outline(RegionKind::square));
+  OrderKOptions bad;
+  bad.threads = -1;
+  EXPECT_THROW(OrderKBuilder{bad}, InvalidInput);
+  bad = {};
+  bad.tuning.split_min_sites = 1;
+  EXPECT_THROW(OrderKBuilder{bad}, InvalidInput);
+  bad = {};
+  bad.tuning.parallel_grain = -3;
+  EXPECT_THROW(OrderKDiagram(random_sites_in(region_outline(RegionKind::square), 5, 1), square, 1, bad), InvalidInput);
+  OrderKBuilder b;
+  EXPECT_THROW((void)b.build({Vec2(0.5, 0.5)}, square, 1), InvalidInput);
+  EXPECT_THROW((void)b.build(random_sites_in(region_outline(RegionKind::square), 5, 1), square, 5), InvalidInput);
+  // After refused input the builder still works.
+  const Points sites = random_sites_in(region_outline(RegionKind::square), 9, 3);
+  EXPECT_TRUE(bit_identical(b.build(sites, square, 2), OrderKDiagram(sites, square, 2)));
 }
 
 // Level 1 of sites in general position, decided directly (detail::certified_level), fresh or
@@ -189,25 +210,24 @@ struct LevelOne {
     std::iota(cand.flat.begin(), cand.flat.end(), 0);
   }
   // final_level false: CGAL's Delaunay path (first_level); true: the regular triangulation path.
-  std::optional<detail::LevelCells> run(bool final_level, const std::vector<int>* hint, bool record = false) const {
+  detail::Certified<detail::LevelCells> run(bool final_level, const std::vector<int>* hint, bool record = false) const {
     detail::LevelInput in{loc, cand, region, final_level};
     in.hint_faces = hint;
     in.record = record;
-    const char* reason = "";
-    return detail::certified_level(in, reason);
+    return detail::certified_level(in);
   }
 };
 
-TEST(WarmStart, CertificateRejectsWrongTriangulations) {
+TEST(OrderKBuilderCertificate, CertificateRejectsWrongTriangulations) {
   const Points sites = random_sites_in(region_outline(RegionKind::square), 30, 9);
   const LevelOne level(sites);
   for (bool final_level : {false, true}) {
     SCOPED_TRACE(final_level ? "regular triangulation path" : "Delaunay path");
-    const auto fresh = level.run(final_level, nullptr, true);
+    auto fresh = level.run(final_level, nullptr, true);
     ASSERT_TRUE(fresh);
     const std::vector<int> faces = fresh->faces;
     ASSERT_FALSE(faces.empty());
-    const auto warm = level.run(final_level, &faces);
+    auto warm = level.run(final_level, &faces);
     ASSERT_TRUE(warm);
     EXPECT_EQ(warm->has_cell, fresh->has_cell);
     EXPECT_EQ(warm->interior, fresh->interior);
@@ -250,7 +270,7 @@ TEST(WarmStart, CertificateRejectsWrongTriangulations) {
   }
 }
 
-TEST(WarmStart, CertificateRejectsAHullThatWindsTwice) {
+TEST(OrderKBuilderCertificate, CertificateRejectsAHullThatWindsTwice) {
   // A centre and a ring of ten sites going twice around it in steps of 72 degrees (radius 1
   // on the first lap, 1.1 on the second). The ten faces (centre, ring i, ring i+1) are all
   // counter-clockwise, every hull turn is a left turn, every interior edge is locally Delaunay;
@@ -276,7 +296,7 @@ TEST(WarmStart, CertificateRejectsAHullThatWindsTwice) {
   EXPECT_FALSE(level.run(false, &faces));
   EXPECT_FALSE(level.run(true, &faces));
   // The true triangulation of these sites is accepted as a warm start.
-  const auto fresh = level.run(false, nullptr, true);
+  auto fresh = level.run(false, nullptr, true);
   ASSERT_TRUE(fresh);
   EXPECT_TRUE(level.run(false, &fresh->faces));
 }

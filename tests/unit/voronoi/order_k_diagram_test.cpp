@@ -12,7 +12,7 @@
 
 #include "../../../src/voronoi/k_set_construction.hpp"
 #include "diagram_vs_oracle.hpp"
-#include "support/split_scope.hpp"
+#include "support/built_diagram.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
 #include "support/brute_force_oracle.hpp"
 #include "support/configurations.hpp"
@@ -43,10 +43,9 @@ bool check_against_oracle(const Points& sites, const Points& region, int k, cons
   bool ok = want.exact_areas_tile_region;
   for (const bool split : {false, true}) {
     SCOPED_TRACE(split ? "split build" : "whole build");
-    const SplitScope scope(split ? 2 : std::numeric_limits<int>::max());
-    const OrderKDiagram got(sites, ConvexPolygon(region), k);
+    const auto [got, stats] = build_with_stats(sites, ConvexPolygon(region), k, split_options(split ? 2 : kNeverSplit));
     if (split) {
-      if (detail::last_build_stats().split_parts != 2) break;
+      if (stats.split_parts != 2) break;
       ++split_builds_checked;
     }
     const ValidityReport report = got.check();

@@ -1,30 +1,30 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The multithreaded build: bitwise the same diagram for every thread count (1, 2 and oneTBB's
 // default), and both the parallel and the serial path equal to the brute-force oracle. Small
-// inputs are split into chunks of a few items (detail::parallel_grain_override) so that they
+// inputs are split into chunks of a few items (OrderKTuning::parallel_grain) so that they
 // really run in parallel.
 #include <gtest/gtest.h>
 
 #include <set>
 
-#include "../../../src/voronoi/k_set_construction.hpp"
 #include "diagram_vs_oracle.hpp"
 #include "hovcov/error.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
 #include "support/bit_identical_diagrams.hpp"
+#include "support/built_diagram.hpp"
 #include "support/brute_force_oracle.hpp"
 #include "support/configurations.hpp"
 
 namespace hovcov::test {
 namespace {
 
-// Sets the chunk size of the parallel loops for one scope.
-struct GrainScope {
-  explicit GrainScope(int grain) { detail::parallel_grain_override() = grain; }
-  ~GrainScope() { detail::parallel_grain_override() = 0; }
-  GrainScope(const GrainScope&) = delete;
-  GrainScope& operator=(const GrainScope&) = delete;
-};
+OrderKOptions with_grain(int threads, int grain) {
+  OrderKOptions o;
+  o.threads = threads;
+  o.tuning.parallel_grain = grain;
+  return o;
+}
 
 struct Case {
   std::string name;
@@ -50,15 +50,12 @@ TEST(ParallelBuild, EveryThreadCountGivesTheSameBits) {
   const ConvexPolygon square(region_outline(RegionKind::square));
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.name + ", k = " + std::to_string(c.k));
-    const OrderKDiagram serial(c.sites, square, c.k, {1});
-    const detail::BuildStats serial_stats = detail::last_build_stats();
+    const auto [serial, serial_stats] = build_with_stats(c.sites, square, c.k, {1});
     for (int grain : {0, 5}) {
-      GrainScope scope(grain);
       for (int threads : {2, 0}) {
         SCOPED_TRACE("grain " + std::to_string(grain) + ", threads " + std::to_string(threads));
-        const OrderKDiagram parallel(c.sites, square, c.k, {threads});
+        const auto [parallel, stats] = build_with_stats(c.sites, square, c.k, with_grain(threads, grain));
         EXPECT_TRUE(bit_identical(serial, parallel));
-        const detail::BuildStats& stats = detail::last_build_stats();
         EXPECT_EQ(stats.certified_levels, serial_stats.certified_levels);
         EXPECT_EQ(stats.exact_levels, serial_stats.exact_levels);
         EXPECT_STREQ(stats.fallback_reason, serial_stats.fallback_reason);
@@ -70,7 +67,6 @@ TEST(ParallelBuild, EveryThreadCountGivesTheSameBits) {
 
 // Both paths against the oracle, on random and on every degenerate layout, in every region.
 TEST(ParallelBuild, ParallelAndSerialPathsMatchTheOracle) {
-  GrainScope scope(3);
   int compared = 0;
   for (RegionKind kind : all_region_kinds()) {
     const Points region = region_outline(kind);
@@ -84,7 +80,7 @@ TEST(ParallelBuild, ParallelAndSerialPathsMatchTheOracle) {
       SCOPED_TRACE(to_string(kind) + " " + c.name + ", k = " + std::to_string(c.k));
       const OracleDiagram want = brute_force_order_k(c.sites, region, c.k);
       for (int threads : {1, 2}) {
-        const OrderKDiagram got(c.sites, ConvexPolygon(region), c.k, {threads});
+        const OrderKDiagram got(c.sites, ConvexPolygon(region), c.k, with_grain(threads, 3));
         EXPECT_TRUE(got.is_valid());
         EXPECT_TRUE(matches_oracle(got, want, region)) << "threads " << threads;
         ++compared;

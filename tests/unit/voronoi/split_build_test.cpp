@@ -10,11 +10,11 @@
 #include <limits>
 #include <random>
 
-#include "../../../src/voronoi/k_set_construction.hpp"
+#include "../../../src/voronoi/region_split.hpp"
 #include "diagram_vs_oracle.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
-#include "support/split_scope.hpp"
+#include "support/built_diagram.hpp"
 #include "support/bit_identical_diagrams.hpp"
 #include "support/brute_force_oracle.hpp"
 #include "support/configurations.hpp"
@@ -24,14 +24,20 @@
 namespace hovcov::test {
 namespace {
 
-constexpr int kNever = std::numeric_limits<int>::max();
+constexpr int kNever = kNeverSplit;
 
 OrderKDiagram build(const Points& sites, const Points& region, int k, int split_min_sites,
                     std::optional<double> at = std::nullopt, OrderKOptions options = {}) {
-  const SplitScope scope(split_min_sites, at);
-  OrderKDiagram d(sites, ConvexPolygon(region), k, options);
-  EXPECT_EQ(detail::last_build_stats().split_parts, split_min_sites == kNever ? 0 : 2);
-  return d;
+  auto [d, stats] = build_with_stats(sites, ConvexPolygon(region), k, split_options(split_min_sites, at, options));
+  EXPECT_EQ(stats.split_parts, split_min_sites == kNever ? 0 : 2);
+  return std::move(d);
+}
+
+// Settings that split builds of any size.
+detail::BuildSettings split_settings() {
+  detail::BuildSettings s;
+  s.split_min_sites = 2;
+  return s;
 }
 
 // The split diagram against the whole one: the same combinatorics exactly, and the geometry
@@ -85,8 +91,7 @@ TEST(PlanSplit, PartsOverlapAndTheirCornersLieExactlyOnQ) {
   int planned = 0;
   for (const Points& q : regions) {
     SCOPED_TRACE(points_string(q));
-    const SplitScope scope(2);
-    const auto split = detail::plan_split(random_sites_in(q, 50, 3), q);
+    const auto split = detail::plan_split(random_sites_in(q, 50, 3), q, split_settings());
     if (!split) continue;
     ++planned;
     const int axis = split->axis;
@@ -109,20 +114,19 @@ TEST(PlanSplit, PartsOverlapAndTheirCornersLieExactlyOnQ) {
   EXPECT_GE(planned, 3);  // the square, the sliver and the tall rectangle at least
   // Below the threshold: whole.
   const Points square = region_outline(RegionKind::square);
-  EXPECT_FALSE(detail::plan_split(random_sites_in(square, 50, 3), square));
+  EXPECT_FALSE(detail::plan_split(random_sites_in(square, 50, 3), square, detail::BuildSettings{}));
 }
 
 // A part's build keeps every site that is among the k nearest of a point of the part (checked
 // at random points by brute force), and leaves out most of the others.
 TEST(PartSites, KeepTheKNearestOfEveryPointOfThePart) {
   std::mt19937_64 rng(77);
-  const SplitScope scope(2);
   for (const Points& q : {region_outline(RegionKind::square), Points{{0, 0}, {0.4, 0}, {0.4, 1.6}, {0, 1.6}}}) {
     for (const bool clustered : {false, true}) {
       Points sites = random_sites_in(q, 4000, rng());
       if (clustered)  // a quarter of the sites in a small clump near a corner, some outside Q
         for (int i = 0; i < 1000; ++i) sites[i] = 0.05 * sites[i] + Vec2(-0.01, -0.01);
-      const auto split = detail::plan_split(sites, q);
+      const auto split = detail::plan_split(sites, q, split_settings());
       ASSERT_TRUE(split);
       for (const int k : {1, 2, 5, 12}) {
         for (const bool lower : {true, false}) {
@@ -217,23 +221,19 @@ TEST(SplitBuild, EveryThreadCountAndWarmStartGiveTheSameBits) {
     SCOPED_TRACE("threads " + std::to_string(threads));
     EXPECT_TRUE(bit_identical(serial, build(sites, square, 2, 2, std::nullopt, {threads})));
   }
-  // Warm-started from a kept split diagram of the same sites: each part certifies its own.
-  OrderKOptions keep;
-  keep.keep_structure = true;
-  const OrderKDiagram kept = build(sites, square, 2, 2, std::nullopt, keep);
-  OrderKOptions warm = keep;
-  warm.warm_start = &kept;
-  const SplitScope scope(2);
-  const OrderKDiagram again(sites, ConvexPolygon(square), 2, warm);
+  // A builder's second split build of the same sites: each part certifies its own.
+  OrderKBuilder builder(split_options(2));
+  (void)builder.build(sites, ConvexPolygon(square), 2);
+  const OrderKDiagram again = builder.build(sites, ConvexPolygon(square), 2);
   // The parts' recordable levels (those without hidden or degenerate points) certify.
-  EXPECT_GE(detail::last_build_stats().warm_levels, 2);
+  EXPECT_GE(builder.last_stats().warm_levels, 2);
   EXPECT_TRUE(bit_identical(serial, again));
-  // A whole diagram's structure is no warm start for a split build (nor the reverse).
-  const OrderKDiagram whole = build(sites, square, 2, kNever, std::nullopt, keep);
-  warm.warm_start = &whole;
-  const OrderKDiagram from_whole(sites, ConvexPolygon(square), 2, warm);
-  EXPECT_EQ(detail::last_build_stats().warm_levels, 0);
-  EXPECT_TRUE(bit_identical(serial, from_whole));
+  // After other sites (other locations), no level is warm, and the bits are the same.
+  OrderKBuilder other(split_options(2));
+  (void)other.build(random_sites_in(square, 2500, 22), ConvexPolygon(square), 2);
+  const OrderKDiagram from_other = other.build(sites, ConvexPolygon(square), 2);
+  EXPECT_EQ(other.last_stats().warm_levels, 0);
+  EXPECT_TRUE(bit_identical(serial, from_other));
 }
 
 }  // namespace
