@@ -1,6 +1,8 @@
 // The figures: scenes built from the plain data, rasterised by gl_canvas, labelled by text.
 #include "hovcov/render/figures.hpp"
 
+#include "hovcov/geometry/clip_convex.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -64,27 +66,13 @@ Points to_pixels(const Points& world, const WorldFrame& frame) {
   return out;
 }
 
-// Sutherland-Hodgman step: `next` becomes the part of convex `poly` where side(p) >= 0 (side
-// affine). `next` is the caller's, reused, so that clipping many cells allocates next to nothing.
-template <class Side>
-void clip_half_plane(const Points& poly, const Side& side, Points& next) {
-  next.clear();
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Vec2& p = poly[i];
-    const Vec2& q = poly[(i + 1) % poly.size()];
-    const double sp = side(p), sq = side(q);
-    if (sp >= 0) next.push_back(p);
-    if ((sp >= 0) != (sq >= 0)) next.push_back(p + (q - p) * (sp / (sp - sq)));
-  }
-}
-
 // `out` becomes `poly` clipped to the convex ccw `region`; `scratch` is working space.
 void clip_to(const Points& poly, const Points& region, Points& out, Points& scratch) {
   out = poly;
   for (std::size_t e = 0; e < region.size() && !out.empty(); ++e) {
     const Vec2& a = region[e];
     const Vec2 d = region[(e + 1) % region.size()] - a;
-    clip_half_plane(out, [&](const Vec2& p) { return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()); },
+    clip_convex(out, [&](const Vec2& p) { return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()); },
                     scratch);
     out.swap(scratch);
   }
@@ -100,7 +88,7 @@ void inset(const Points& poly, double d, Points& out, Points& scratch) {
     const double len = dir.norm();
     if (!(len > 0.0)) continue;
     const Vec2 n(-dir.y() / len, dir.x() / len);  // inward for ccw
-    clip_half_plane(out, [&](const Vec2& p) { return n.dot(p - a) - d; }, scratch);
+    clip_convex(out, [&](const Vec2& p) { return n.dot(p - a) - d; }, scratch);
     out.swap(scratch);
   }
 }
@@ -118,7 +106,7 @@ void outside_region(Scene& scene, const ConvexPolygon& region, const WorldFrame&
     const Vec2& a = r[e];
     const Vec2 d = r[(e + 1) % r.size()] - a;
     // > 0 beyond the edge: the world's ccw order is clockwise in y-down pixel coordinates.
-    clip_half_plane(canvas, [&](const Vec2& p) { return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()); },
+    clip_convex(canvas, [&](const Vec2& p) { return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()); },
                     piece);
     if (piece.size() < 3) continue;
     if (painted) {

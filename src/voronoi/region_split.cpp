@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "hovcov/config.hpp"
+#include "hovcov/geometry/clip_convex.hpp"
 #include "for_chunks.hpp"
 
 namespace hovcov::detail {
@@ -42,20 +43,14 @@ std::optional<Vec2> exact_crossing(const Vec2& a, const Vec2& b, double c, int a
   return std::nullopt;
 }
 
-// Q's part with coordinate <= c (keep_below) or >= c, counter-clockwise like Q.
+// Q's part with coordinate <= c (keep_below) or >= c, counter-clockwise like Q; nullopt when a
+// chord's end is no double point of Q's edge.
 std::optional<Points> part_of(const Points& q, double c, int axis, bool keep_below) {
   Points out;
-  const std::size_t m = q.size();
-  for (std::size_t i = 0; i < m; ++i) {
-    const Vec2 &a = q[i], &b = q[(i + 1) % m];
-    const double ca = coord(a, axis), cb = coord(b, axis);
-    if (keep_below ? ca <= c : ca >= c) out.push_back(a);
-    if ((ca < c && c < cb) || (cb < c && c < ca)) {
-      const auto p = exact_crossing(a, b, c, axis);
-      if (!p) return std::nullopt;
-      out.push_back(*p);
-    }
-  }
+  // (The sign of a difference of doubles is exact.)
+  auto side = [&](const Vec2& p) { return keep_below ? c - coord(p, axis) : coord(p, axis) - c; };
+  auto cross = [&](const Vec2& a, const Vec2& b, double, double) { return exact_crossing(a, b, c, axis); };
+  if (!clip_convex(q, side, out, cross)) return std::nullopt;
   if (out.size() < 3) return std::nullopt;
   return out;
 }
