@@ -29,12 +29,6 @@ using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, Traits, CGAL::Regula
 using Fb = CGAL::Triangulation_face_base_with_info_2<int, Traits, CGAL::Regular_triangulation_face_base_2<Traits>>;
 using RT = CGAL::Regular_triangulation_2<Traits, CGAL::Triangulation_data_structure_2<Vb, Fb>>;
 
-// Q scaled by j, in intervals, with its edge vectors d (Q's edge i runs from (x, y)[i] along
-// (dx, dy)[i]).
-struct ScaledRegion {
-  std::vector<I> x, y, dx, dy;
-};
-
 // The per-level arrays of a certified level, leased (scratch_pool.hpp) so that a small level
 // reuses the capacity of the last one on its thread; each is reset before it is read.
 struct CertifiedScratch {

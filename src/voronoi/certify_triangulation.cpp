@@ -110,17 +110,10 @@ Certified<> certify_faces(const LevelInput& in, LevelTriangulation& lt) {
   auto& rt = lt.rt;
   auto& work = lt.work;
   const auto& pos = in.locations.position;
-  const auto &qx = work.q.x, &qy = work.q.y, &qdx = work.q.dx, &qdy = work.q.dy;
   const auto& exact = work.exact;
   const bool warm = lt.warm;
   auto& faces = work.faces;
-  faces.clear();
-  faces.reserve(rt.number_of_faces());
-  for (auto f : rt.all_face_handles()) f->info() = -1;
-  for (auto f : rt.finite_face_handles()) {
-    f->info() = static_cast<int>(faces.size());
-    faces.push_back(f);
-  }
+  number_faces(rt, faces);
   const int face_count = static_cast<int>(faces.size());
   auto &cx = work.cx, &cy = work.cy;
   reset(cx, face_count), reset(cy, face_count);
@@ -143,30 +136,16 @@ Certified<> certify_faces(const LevelInput& in, LevelTriangulation& lt) {
   for_chunks(in.parallel, face_count, 1024, [&](int begin, int end) {
     CGAL::Protect_FPU_rounding<true> upward;
     for (int fi = begin; fi < end; ++fi) {
-      const auto [a, b, c] = canonical_face(faces[fi]);
       I orientation, x, y;
-      local_power_center(in.candidates, pos, exact, a, b, c, orientation, x, y);
+      face_power_center(in.candidates, pos, exact, faces[fi], orientation, x, y);
       oriented[fi] = certain_sign(orientation) == 1;
       if (!oriented[fi]) continue;
-      x += exact[a].x;
-      y += exact[a].y;
       cx[fi] = x;
       cy[fi] = y;
-      // One orientation per edge of Q decides both inside and outside.
-      bool in_q = true, out_q = false;
-      std::uint64_t mask = 0;
-      for (std::size_t i = 0; i < qx.size(); ++i) {
-        const int side = edge_sign(qdx[i], qdy[i], qx[i], qy[i], x, y);
-        in_q &= side == 1;
-        if (side == -1) {
-          out_q = true;
-          if (i < 64) mask |= std::uint64_t{1} << i;
-        }
-        if (!in_q && out_q && i >= 63) break;
-      }
-      inside[fi] = in_q;
-      outside[fi] = out_q;
-      outside_edges[fi] = mask;
+      const CentreSide where = centre_side(work.q, x, y);
+      inside[fi] = where.inside;
+      outside[fi] = where.outside;
+      outside_edges[fi] = where.outside_edges;
     }
   });
   if (std::find(oriented.begin(), oriented.end(), 0) != oriented.end()) return Fallback{"face orientation"};

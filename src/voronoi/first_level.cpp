@@ -18,7 +18,6 @@ namespace hovcov::detail {
 // only the absence of ties, checked exactly: no four co-circular sites, no three collinear
 // consecutive hull sites. nullopt otherwise (and for collinear input): the general path decides.
 std::optional<LevelCells> first_level(const LevelInput& in, const ScaledRegion& q) {
-  const auto &qx = q.x, &qy = q.y, &qdx = q.dx, &qdy = q.dy;
   using K = CGAL::Epick;
   using Vb1 = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
   using Fb1 = CGAL::Triangulation_face_base_with_info_2<int, K>;
@@ -79,12 +78,7 @@ std::optional<LevelCells> first_level(const LevelInput& in, const ScaledRegion& 
   std::vector<IWeighted> exact(m);
   for (int c = 0; c < m; ++c) exact[c] = {I(pos[c].x()), I(pos[c].y()), I(0)};
   std::vector<DT::Face_handle> faces;
-  faces.reserve(dt.number_of_faces());
-  for (auto f : dt.all_face_handles()) f->info() = -1;
-  for (auto f : dt.finite_face_handles()) {
-    f->info() = static_cast<int>(faces.size());
-    faces.push_back(f);
-  }
+  number_faces(dt, faces);
   const int face_count = static_cast<int>(faces.size());
   std::vector<char> inside(face_count, 0);
   // Bit e (e < 64): the circumcentre is certainly strictly outside Q's edge e (as in
@@ -93,21 +87,12 @@ std::optional<LevelCells> first_level(const LevelInput& in, const ScaledRegion& 
   for_chunks(in.parallel, face_count, 1024, [&](int begin, int end) {
     CGAL::Protect_FPU_rounding<true> upward;
     for (int fi = begin; fi < end; ++fi) {
-      const auto [a, b, c] = canonical_face(faces[fi]);
       I orientation, x, y;
-      local_power_center(in.candidates, pos, exact, a, b, c, orientation, x, y);
-      x += exact[a].x;
-      y += exact[a].y;
-      const bool oriented = certain_sign(orientation) == 1;
-      bool in_q = oriented;
-      std::uint64_t mask = 0;
-      for (std::size_t i = 0; i < qx.size() && oriented; ++i) {
-        const int side = edge_sign(qdx[i], qdy[i], qx[i], qy[i], x, y);
-        in_q &= side == 1;
-        if (side == -1 && i < 64) mask |= std::uint64_t{1} << i;
-      }
-      inside[fi] = in_q;
-      outside_edges[fi] = mask;
+      face_power_center(in.candidates, pos, exact, faces[fi], orientation, x, y);
+      if (certain_sign(orientation) != 1) continue;  // neither inside nor outside
+      const CentreSide where = centre_side(q, x, y);
+      inside[fi] = where.inside;
+      outside_edges[fi] = where.outside_edges;
     }
   });
   LevelCells out;

@@ -8,6 +8,8 @@
 #include <CGAL/Interval_nt.h>
 
 #include <array>
+#include <cstdint>
+#include <vector>
 
 #include "level.hpp"
 #include "power_side_filter.hpp"
@@ -122,6 +124,58 @@ inline I power_side(const IWeighted& p, const IWeighted& q, const IWeighted& r, 
   const I den = 2 * orientation;
   x = (da * ry - db * qy) / den;
   y = (db * qx - da * rx) / den;
+}
+
+// Q scaled by j, in intervals, with its edge vectors d (Q's edge i runs from (x, y)[i] along
+// (dx, dy)[i]).
+struct ScaledRegion {
+  std::vector<I> x, y, dx, dy;
+};
+
+// The power centre (x, y) of a triangulation face, scaled by j, and the orientation of its three
+// candidates, computed from the canonical first corner.
+template <class FaceHandle>
+void face_power_center(const Candidates& cand, const Points& pos, const std::vector<IWeighted>& w,
+                       const FaceHandle& f, I& orientation, I& x, I& y) {
+  const auto [a, b, c] = canonical_face(f);
+  local_power_center(cand, pos, w, a, b, c, orientation, x, y);
+  x += w[a].x;
+  y += w[a].y;
+}
+
+// Where a power centre (x, y), scaled by j like Q, lies against Q: certainly strictly inside,
+// certainly outside the closed Q, and bit e (e < 64) set when certainly strictly outside edge
+// e. A bounded power cell whose centres all share a bit lies outside Q, with no clipping.
+struct CentreSide {
+  bool inside = true, outside = false;
+  std::uint64_t outside_edges = 0;
+};
+inline CentreSide centre_side(const ScaledRegion& q, const I& x, const I& y) {
+  CentreSide c;
+  for (std::size_t i = 0; i < q.x.size(); ++i) {
+    // One orientation per edge of Q decides both inside and outside.
+    const int side = edge_sign(q.dx[i], q.dy[i], q.x[i], q.y[i], x, y);
+    c.inside &= side == 1;
+    if (side == -1) {
+      c.outside = true;
+      if (i < 64) c.outside_edges |= std::uint64_t{1} << i;
+    }
+    if (!c.inside && c.outside && i >= 63) break;
+  }
+  return c;
+}
+
+// The triangulation's finite faces in `faces`, each face's info() its index there (-1 for the
+// infinite ones).
+template <class Tr>
+void number_faces(Tr& tr, std::vector<typename Tr::Face_handle>& faces) {
+  faces.clear();
+  faces.reserve(tr.number_of_faces());
+  for (auto f : tr.all_face_handles()) f->info() = -1;
+  for (auto f : tr.finite_face_handles()) {
+    f->info() = static_cast<int>(faces.size());
+    faces.push_back(f);
+  }
 }
 
 }  // namespace hovcov::detail
