@@ -5,8 +5,13 @@
 /// exceptions to exit statuses).
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "hovcov/io/scenario.hpp"
 
 namespace hovcov::cli {
 
@@ -16,8 +21,29 @@ class NotAvailable : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Exit statuses (main.cpp, `--help`).
+inline constexpr int exit_ok = 0;
+inline constexpr int exit_failure = 1;
+inline constexpr int exit_usage = 2;
+inline constexpr int exit_io = 3;
+inline constexpr int exit_interrupted = 130;
+
+/// The scenario and its overrides, as every command takes them.
+struct ScenarioArgs {
+  std::string scenario;             ///< the scenario file
+  std::vector<std::string> sets;    ///< `--set KEY=VALUE`, in order
+  std::optional<std::uint64_t> seed;  ///< `--seed N`
+};
+/// Registers SCENARIO (required unless `optional_scenario`), --set and --seed on `cmd`.
+void add_scenario_args(CLI::App* cmd, ScenarioArgs& args, bool optional_scenario = false);
+/// The overrides of `args`: --seed first (as `agents.random.seed`), then every --set in order.
+/// @throws io::ScenarioError  a --set without '=' (located at the --set)
+std::vector<io::Override> overrides_of(const ScenarioArgs& args);
+/// load_scenario(args.scenario, overrides_of(args)).
+io::Scenario load(const ScenarioArgs& args);
+
 struct PartitionOptions {
-  std::string scenario;
+  ScenarioArgs in;
   std::string json;  ///< empty: not given
   std::string png;   ///< empty: not given
 };
@@ -25,20 +51,35 @@ CLI::App* add_partition(CLI::App& app, PartitionOptions& options);
 int run_partition(const PartitionOptions& options);
 
 struct EvaluateOptions {
-  std::string scenario;
+  ScenarioArgs in;
   std::string json;
 };
 CLI::App* add_evaluate(CLI::App& app, EvaluateOptions& options);
 int run_evaluate(const EvaluateOptions& options);
 
 struct RunOptions {
-  std::string scenario;
+  ScenarioArgs in;
   std::string out;
+  std::string resume;  ///< --resume DIR; empty: a new run
   int threads = 0;  ///< 0: not given (all cores)
   bool force = false;
   bool quiet = false;
+  std::vector<std::string> command;  ///< the whole command line, for summary.json
 };
 CLI::App* add_run(CLI::App& app, RunOptions& options);
 int run_run(const RunOptions& options);
+
+struct SweepOptions {
+  ScenarioArgs in;
+  std::vector<std::string> grid;  ///< `--grid KEY=V1,V2,...`, in order
+  std::string out;
+  int jobs = 1;
+  int threads = 0;  ///< per run; 0: the cores shared among the jobs
+  bool list = false;
+  bool quiet = false;
+  std::string exe;  ///< this program, to start the runs
+};
+CLI::App* add_sweep(CLI::App& app, SweepOptions& options);
+int run_sweep(const SweepOptions& options);
 
 }  // namespace hovcov::cli

@@ -18,22 +18,25 @@ namespace hovcov::cli {
 CLI::App* add_evaluate(CLI::App& app, EvaluateOptions& options) {
   CLI::App* cmd = app.add_subcommand(
       "evaluate", "Write the cost H and its gradient at the agents' initial positions");
-  cmd->add_option("scenario", options.scenario, "Scenario file")
-      ->required()
-      ->type_name("SCENARIO.yaml");
+  add_scenario_args(cmd, options.in);
   cmd->add_option("--json", options.json, "Write the result as JSON to FILE (- for stdout, the default)")
       ->type_name("FILE|-");
   return cmd;
 }
 
 int run_evaluate(const EvaluateOptions& options) {
-  const io::Scenario scenario = io::load_scenario(options.scenario);
+  const io::Scenario scenario = load(options.in);
   // Density and cost first: a bad one is reported (exit 2/3) before any work.
   const std::unique_ptr<Density> density = io::make_density(scenario);
   const std::unique_ptr<CostFunction> cost = io::make_cost(scenario);
   const OrderKDiagram diagram(scenario.agents.positions, scenario.region_polygon(), scenario.order);
   // Default options: all cores; the result is bitwise the same for any thread count.
-  const coverage::Evaluation evaluation = coverage::evaluate(diagram, *density, *cost);
+  coverage::EvaluateOptions evaluate_options;
+  evaluate_options.rel_tol = scenario.quadrature.tolerance;
+  const coverage::Evaluation evaluation = coverage::evaluate(diagram, *density, *cost, evaluate_options);
+  double mass = 0.0;
+  for (double m : evaluation.cell_mass) mass += m;
+  io::check_density_mass(scenario, mass);
   std::string document;
   try {
     document = io::evaluate_json(diagram, evaluation);

@@ -1,14 +1,17 @@
 // hovcov-sim: parses the command line, runs one subcommand, and turns every failure into one
 // line on stderr and an exit status (the README's "Command line"): 0 ok, 2 bad usage or scenario, 3 input/output
-// failure, 1 anything else. Nothing escapes main, and SIGPIPE and SIGXFSZ are ignored so that a
+// failure, 130 interrupted (SIGINT, SIGTERM), 1 anything else. Nothing escapes main, and SIGPIPE and SIGXFSZ are ignored so that a
 // closed stdout or a file-size limit (ulimit -f) is an I/O error (3: EPIPE, EFBIG) instead of a
 // signal that kills the process with a file half written.
 #include <csignal>
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <filesystem>
 #include <new>
 #include <string>
+#include <system_error>
+#include <vector>
 
 #include "commands.hpp"
 #include "hovcov/config.hpp"
@@ -17,10 +20,17 @@
 
 namespace {
 
-constexpr int exit_ok = 0;
-constexpr int exit_failure = 1;
-constexpr int exit_usage = 2;
-constexpr int exit_io = 3;
+using hovcov::cli::exit_failure;
+using hovcov::cli::exit_io;
+using hovcov::cli::exit_ok;
+using hovcov::cli::exit_usage;
+
+// This program, to start a sweep's runs (the same build, wherever it was started from).
+std::string self_path(const char* argv0) {
+  std::error_code ec;
+  const std::filesystem::path p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string(argv0) : p.string();
+}
 
 int report(const std::string& message, int status) {
   std::string line = message;
@@ -37,14 +47,23 @@ int run(int argc, char** argv) {
                        "Print the version and exit");
   app.require_subcommand(1);
   app.footer(
-      "Exit status: 0 success, 2 bad usage or scenario, 3 input/output failure, 1 other failure.");
+      "Exit status: 0 success; 2 bad usage or bad scenario (the message names the file, line and "
+      "column, or the --set/--grid option, and the key); 3 input/output failure (unreadable input, "
+      "unwritable output, an existing output directory without --force); 130 interrupted by "
+      "SIGINT or SIGTERM (a run writes the steps done and can be continued with --resume); "
+      "1 any other failure.");
 
   hovcov::cli::PartitionOptions partition;
   hovcov::cli::EvaluateOptions evaluate;
   hovcov::cli::RunOptions run_options;
+  hovcov::cli::SweepOptions sweep;
   CLI::App* partition_cmd = hovcov::cli::add_partition(app, partition);
   CLI::App* evaluate_cmd = hovcov::cli::add_evaluate(app, evaluate);
   CLI::App* run_cmd = hovcov::cli::add_run(app, run_options);
+  CLI::App* sweep_cmd = hovcov::cli::add_sweep(app, sweep);
+  for (CLI::App* cmd : {partition_cmd, evaluate_cmd, run_cmd, sweep_cmd}) cmd->footer(app.get_footer());
+  run_options.command.assign(argv, argv + argc);
+  sweep.exe = self_path(argv[0]);
 
   try {
     app.parse(argc, argv);
@@ -55,11 +74,11 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    const bool no_command =
-        !partition_cmd->parsed() && !evaluate_cmd->parsed() && !run_cmd->parsed();
+    const bool no_command = !partition_cmd->parsed() && !evaluate_cmd->parsed() &&
+                            !run_cmd->parsed() && !sweep_cmd->parsed();
     if (no_command && argc > 1 && argv[1][0] != '-') {
       return report(std::string("unknown command '") + argv[1] +
-                        "' (expected partition, evaluate or run; see hovcov-sim --help)",
+                        "' (expected partition, evaluate, run or sweep; see hovcov-sim --help)",
                     exit_usage);
     }
     return report(std::string(e.what()) + " (see hovcov-sim --help)", exit_usage);
@@ -69,6 +88,7 @@ int run(int argc, char** argv) {
     if (partition_cmd->parsed()) return hovcov::cli::run_partition(partition);
     if (evaluate_cmd->parsed()) return hovcov::cli::run_evaluate(evaluate);
     if (run_cmd->parsed()) return hovcov::cli::run_run(run_options);
+    if (sweep_cmd->parsed()) return hovcov::cli::run_sweep(sweep);
     return report("no command given (see hovcov-sim --help)", exit_usage);
   } catch (const hovcov::io::ScenarioError& e) {
     return report(e.what(), exit_usage);

@@ -1,11 +1,15 @@
-// hovcov-sim run: simulate the scenario and write its output directory (docs/output-formats.md, "`run`
-// output directory"): trajectory.csv, cost.csv, summary.json, partition_initial/final.json, and
-// the paper's four figures (output.png) and frames (output.frames). Every file is written whole.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// hovcov-sim run: simulate the scenario and write its output directory (docs/output-formats.md,
+// "`run` output directory"): scenario.yaml, trajectory.csv, cost.csv, summary.json,
+// partition_initial/final.json, the paper's four figures (output.png) and frames (output.frames).
+// Every file is written whole; checkpoints let `--resume` continue a killed run bit for bit
+// (run_directory.hpp); --force writes into a pending sibling that takes the name at the end.
+#include <tbb/task_arena.h>
+
 #include <atomic>
 #include <charconv>
 #include <chrono>
 #include <csignal>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -14,17 +18,20 @@
 #include <system_error>
 #include <vector>
 
-#include <unistd.h>
-
 #include "commands.hpp"
-#include "hovcov/config.hpp"
+#include "progress.hpp"
+#include "run_directory.hpp"
 #include "hovcov/control/simulation.hpp"
 #include "hovcov/coverage/evaluate.hpp"
 #include "hovcov/io/error.hpp"
 #include "hovcov/io/output_file.hpp"
 #include "hovcov/io/partition_json.hpp"
+#include "hovcov/io/run_checkpoint.hpp"
 #include "hovcov/io/scenario_loader.hpp"
 #include "hovcov/io/scenario_objects.hpp"
+#include "hovcov/io/scenario_yaml.hpp"
+#include "hovcov/io/simulation_setup.hpp"
+#include "hovcov/io/summary_json.hpp"
 #include "hovcov/render/figures.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
 
@@ -35,50 +42,14 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
 
+const char* const trajectory_header = "t,agent,x,y\n";
+const char* const cost_header = "t,H,grad_norm,min_separation\n";
+
 // Shortest round-trip form of a double.
 std::string num(double v) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", c);
-      out += b;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-control::ControllerOptions controller_of(const io::ControllerSpec& s) {
-  control::ControllerOptions c;
-  c.law = s.type == io::ControllerType::gradient ? control::Law::gradient : control::Law::centroid;
-  c.gain = s.gain;
-  c.max_speed = s.max_speed;
-  if (s.separation) c.separation = control::Separation{s.separation->radius, s.separation->gain};
-  return c;
-}
-
-control::IntegratorOptions integrator_of(const io::IntegratorSpec& s) {
-  control::IntegratorOptions in;
-  switch (s.method) {
-    case io::IntegratorMethod::euler: in.method = control::Method::euler; break;
-    case io::IntegratorMethod::rk4: in.method = control::Method::rk4; break;
-    case io::IntegratorMethod::dopri5: in.method = control::Method::dopri5; break;
-  }
-  in.dt = s.dt;
-  in.t_end = s.t_end;
-  in.tolerance = s.tolerance;
-  return in;
 }
 
 std::vector<io::CellMass> cell_masses(const coverage::Evaluation& e) {
@@ -87,173 +58,375 @@ std::vector<io::CellMass> cell_masses(const coverage::Evaluation& e) {
   return m;
 }
 
+// Where the run writes and what it continues from.
+struct Setup {
+  io::Scenario scenario;
+  fs::path dir;         // the name the run takes
+  fs::path work;        // where it writes now (dir, or its pending sibling)
+  std::optional<io::RunCheckpoint> checkpoint;  // set: a resumed run
+  std::string scenario_arg;                     // for summary.json
+  std::vector<std::string> command;             // for summary.json
+};
+
+[[noreturn]] void cannot_create(const fs::path& dir, const std::error_code& ec) {
+  throw io::IoError(dir.string(), "cannot create the output directory: " + ec.message());
+}
+
+// A new run: the scenario with its overrides, checked, and a fresh pending sibling to write in.
+Setup setup_new(const RunOptions& o) {
+  Setup s;
+  s.scenario = load(o.in);
+  s.scenario_arg = o.in.scenario;
+  s.command = o.command;
+  s.dir = directory_name(o.out.empty() ? s.scenario.output.dir : fs::path(o.out));
+  if (s.dir.empty()) s.dir = fs::path("out") / fs::path(o.in.scenario).stem();
+  std::error_code ec;
+  if (fs::exists(s.dir, ec)) {
+    if (!o.force) {
+      throw io::IoError(s.dir.string(), "output directory exists (use --force to replace it, or "
+                                        "--resume to continue an unfinished run)");
+    }
+    if (!fs::is_directory(s.dir, ec)) throw io::IoError(s.dir.string(), "exists and is not a directory");
+  }
+  s.scenario.output.dir = s.dir;
+  s.work = pending_sibling(s.dir);
+  return s;
+}
+
+// The pending sibling of a new run, made afresh (a stale one is an abandoned start or --force).
+void create_work(const Setup& s) {
+  std::error_code ec;
+  fs::create_directories(s.work.parent_path(), ec);
+  if (ec) cannot_create(s.dir, ec);
+  fs::remove_all(s.work, ec);
+  fs::create_directory(s.work, ec);
+  if (ec) cannot_create(s.dir, ec);
+}
+
+// A resumed run: the directory's own scenario.yaml and checkpoint, or a finished --force run
+// that had not yet taken its name. nullopt: the run is complete, nothing to do.
+std::optional<Setup> setup_resume(const RunOptions& o) {
+  Setup s;
+  s.dir = directory_name(o.resume);
+  const fs::path pending = pending_sibling(s.dir);
+  std::error_code ec;
+  if (fs::exists(pending / "checkpoint.json", ec)) {
+    s.work = pending;
+  } else if (run_complete(pending)) {
+    take_name(pending, s.dir);
+    return std::nullopt;
+  } else if (fs::exists(s.dir / "checkpoint.json", ec)) {
+    s.work = s.dir;
+  } else if (run_complete(s.dir)) {
+    fs::remove_all(old_sibling(s.dir), ec);
+    return std::nullopt;
+  } else {
+    throw io::IoError(s.dir.string(), "nothing to resume: no checkpoint.json (a run killed before its "
+                                      "first checkpoint left none: start it again)");
+  }
+  s.scenario = io::load_scenario(s.work / "scenario.yaml");
+  s.checkpoint = io::parse_checkpoint(read_text(s.work / "checkpoint.json"),
+                                      (s.work / "checkpoint.json").string());
+  s.scenario_arg = s.checkpoint->scenario;
+  s.command = s.checkpoint->command;
+  return s;
+}
+
+// The rows so far as the figures need them, read back from the logs (exact: shortest round-trip).
+void rebuild_series(const std::string& trajectory, const std::string& cost, int n,
+                    render::Trajectories& paths, render::CostSeries& series) {
+  auto fields = [](std::string_view line, double* out, int count) {
+    for (int f = 0; f < count; ++f) {
+      const auto comma = line.find(',');
+      const std::string_view field = line.substr(0, comma);
+      std::from_chars(field.data(), field.data() + field.size(), out[f]);
+      line = comma == std::string_view::npos ? std::string_view() : line.substr(comma + 1);
+    }
+  };
+  std::string_view rest(cost);
+  rest.remove_prefix(rest.find('\n') + 1);
+  while (!rest.empty()) {
+    const auto end = rest.find('\n');
+    double v[2] = {0, 0};
+    fields(rest.substr(0, end), v, 2);
+    series.t.push_back(v[0]);
+    series.H.push_back(v[1]);
+    rest.remove_prefix(end + 1);
+  }
+  rest = trajectory;
+  rest.remove_prefix(rest.find('\n') + 1);
+  for (std::size_t step = 0; step < series.t.size(); ++step) {
+    Points p(static_cast<std::size_t>(n));
+    for (int i = 0; i < n && !rest.empty(); ++i) {
+      const auto end = rest.find('\n');
+      double v[4] = {0, 0, 0, 0};
+      fields(rest.substr(0, end), v, 4);
+      p[static_cast<std::size_t>(i)] = Vec2(v[2], v[3]);
+      rest.remove_prefix(end + 1);
+    }
+    paths.times.push_back(series.t[step]);
+    paths.positions.push_back(std::move(p));
+  }
+}
+
+// The run in progress: rows, figures' series, frames, checkpoints.
+class Recorder {
+ public:
+  Recorder(const Setup& setup, const control::Problem& problem, const Density& density)
+      : setup_(setup), problem_(problem), density_(density),
+        trajectory_(setup.checkpoint ? RowLog(setup.work / "trajectory.csv.partial", setup.checkpoint->trajectory_bytes)
+                                     : RowLog(setup.work / "trajectory.csv.partial", trajectory_header)),
+        cost_(setup.checkpoint ? RowLog(setup.work / "cost.csv.partial", setup.checkpoint->cost_bytes)
+                               : RowLog(setup.work / "cost.csv.partial", cost_header)),
+        every_(std::max(1, setup.scenario.output.every)),
+        last_checkpoint_(std::chrono::steady_clock::now()) {
+    if (setup.checkpoint) {
+      frames_ = setup.checkpoint->frames;
+      start_step_ = setup.checkpoint->state.step;
+      last_checkpoint_step_ = start_step_;
+      rebuild_series(trajectory_.text(), cost_.text(), setup.scenario.num_agents(), paths_, series_);
+    }
+  }
+
+  // The observer's work for one step; false: stop (a signal came).
+  bool observe(const control::StepState& s, Progress& progress) {
+    const bool repeated = setup_.checkpoint && s.step == start_step_;  // its rows are in the logs
+    const bool written = s.step % every_ == 0;
+    if (written && !repeated) write_row(s.t, s.H, s.gradient_norm, s.min_separation, s.positions, s.diagram);
+    if (!written) pending_ = Pending{s.step, s.t, s.H, s.gradient_norm, s.min_separation, s.positions};
+    if (written) pending_.step = -1;
+    if (s.diagram != nullptr) {
+      final_.emplace(*s.diagram);
+      final_masses_ = cell_masses(*s.evaluation);
+    }
+    progress.step(s.t, s.H, s.max_speed);
+    const bool stop = g_stop.load();
+    const auto now = std::chrono::steady_clock::now();
+    const io::OutputSpec& out = setup_.scenario.output;
+    if (!repeated && s.state != nullptr &&
+        (stop || s.step - last_checkpoint_step_ >= out.checkpoint_every ||
+         std::chrono::duration<double>(now - last_checkpoint_).count() >= out.checkpoint_seconds)) {
+      checkpoint(*s.state);
+      last_checkpoint_step_ = s.step;
+      last_checkpoint_ = now;
+    }
+    return !stop;
+  }
+
+  // The first checkpoint, before any step: "start from t = 0".
+  void checkpoint_start() {
+    control::RunState start;
+    start.positions = setup_.scenario.agents.positions;
+    checkpoint(start);
+  }
+
+  // The last step when it is not a multiple of `every` (always written).
+  void write_pending() {
+    if (pending_.step < 0) return;
+    write_row(pending_.t, pending_.H, pending_.g, pending_.sep, pending_.positions,
+              final_ ? &*final_ : nullptr);
+  }
+
+  void write_files(const control::SimulationResult& result, const OrderKDiagram& initial,
+                   const std::vector<io::CellMass>& initial_masses, const io::RunRecord& record);
+  void remove_logs() {
+    trajectory_.remove();
+    cost_.remove();
+  }
+  void moved_to(const fs::path& dir) {
+    trajectory_.moved_to(dir);
+    cost_.moved_to(dir);
+  }
+
+ private:
+  struct Pending {
+    long step = -1;
+    double t = 0, H = 0, g = 0, sep = 0;
+    Points positions;
+  };
+
+  void write_row(double t, double H, double g, double sep, const Points& p, const OrderKDiagram* diagram) {
+    const std::string ts = num(t);
+    std::string rows;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      rows += ts + "," + std::to_string(i) + "," + num(p[i].x()) + "," + num(p[i].y()) + "\n";
+    }
+    trajectory_.append(rows);
+    cost_.append(ts + "," + num(H) + "," + num(g) + "," + num(sep) + "\n");
+    paths_.times.push_back(t);
+    paths_.positions.push_back(p);
+    series_.t.push_back(t);
+    series_.H.push_back(H);
+    if (setup_.scenario.output.frames) {
+      render::PartitionPicture pic;
+      pic.trail = &paths_;
+      pic.density = density_.is_uniform() ? nullptr : &density_;
+      // Decentralised mode has no global diagram per step: the frame draws one.
+      const OrderKDiagram drawn = diagram ? *diagram : OrderKDiagram(p, problem_.region, problem_.order);
+      render::write_frame(setup_.work.string(), static_cast<int>(frames_++), drawn, {}, pic);
+    }
+  }
+
+  void checkpoint(const control::RunState& state) {
+    trajectory_.sync();
+    cost_.sync();
+    io::RunCheckpoint c;
+    c.state = state;
+    c.frames = frames_;
+    c.trajectory_bytes = trajectory_.text().size();
+    c.cost_bytes = cost_.text().size();
+    c.scenario = setup_.scenario_arg;
+    c.command = setup_.command;
+    io::write_output((setup_.work / "checkpoint.json").string(), io::checkpoint_json(c));
+  }
+
+  const Setup& setup_;
+  const control::Problem& problem_;
+  const Density& density_;
+  RowLog trajectory_, cost_;
+  int every_;
+  render::Trajectories paths_;
+  render::CostSeries series_;
+  std::optional<OrderKDiagram> final_;
+  std::vector<io::CellMass> final_masses_;
+  Pending pending_;
+  long frames_ = 0;
+  long start_step_ = 0;
+  long last_checkpoint_step_ = 0;
+  std::chrono::steady_clock::time_point last_checkpoint_;
+};
+
+void Recorder::write_files(const control::SimulationResult& result, const OrderKDiagram& initial,
+                           const std::vector<io::CellMass>& initial_masses, const io::RunRecord& record) {
+  const bool uniform = density_.is_uniform();
+  if (!final_) {  // decentralised mode: the global diagram at the final positions
+    const control::Dynamics d = control::evaluate_dynamics(problem_, result.final_positions);
+    final_.emplace(d.diagram);
+    final_masses_ = cell_masses(d.evaluation);
+  }
+  const fs::path& dir = setup_.work;
+  io::write_output((dir / "trajectory.csv").string(), trajectory_.text());
+  io::write_output((dir / "cost.csv").string(), cost_.text());
+  io::write_output((dir / "partition_initial.json").string(),
+                   io::partition_json(initial, uniform ? std::vector<io::CellMass>{} : initial_masses));
+  io::write_output((dir / "partition_final.json").string(),
+                   io::partition_json(*final_, uniform ? std::vector<io::CellMass>{} : final_masses_));
+  if (setup_.scenario.output.png) {
+    render::RunFigures fig;
+    fig.initial = &initial;
+    fig.final = &*final_;
+    fig.trajectories = paths_;
+    fig.cost = series_;
+    fig.density = uniform ? nullptr : &density_;
+    render::write_run_figures(dir.string(), fig);
+  }
+  io::write_output((dir / "summary.json").string(), io::summary_json(setup_.scenario, result, record));
+}
+
+int real_threads(int requested) {
+  return requested > 0 ? requested : tbb::this_task_arena::max_concurrency();
+}
+
+void report_end(const RunOptions& o, const Setup& setup, const control::SimulationResult& r, double wall) {
+  if (r.interrupted) {
+    const bool pending = setup.work != setup.dir;
+    std::cerr << "hovcov-sim: interrupted at step " << r.steps << ", t = " << r.t_final << ": wrote the steps done to "
+              << setup.work.string()
+              << (pending ? " (" + setup.dir.string() + " keeps the earlier run until this one ends)" : std::string())
+              << "; continue with: hovcov-sim run --resume " << setup.dir.string() << std::endl;
+    return;
+  }
+  if (o.quiet) return;
+  std::cerr << "hovcov-sim: " << r.steps << " steps, t = " << r.t_final << ", H " << r.H_initial << " -> "
+            << r.H_final << (r.converged ? " (converged: " + std::string(control::to_string(r.stop_reason)) + ")" : "")
+            << ", " << wall << " s, wrote " << setup.dir.string() << std::endl;
+}
+
+int simulate_and_write(const RunOptions& o, Setup& setup) {
+  const io::Scenario& scenario = setup.scenario;
+  const std::unique_ptr<Density> density = io::make_density(scenario);
+  const std::unique_ptr<CostFunction> cost = io::make_cost(scenario);
+  const control::Problem problem = io::make_problem(scenario, *density, *cost);
+  io::SimulationSetup sim = io::simulation_setup(scenario);
+  sim.simulation.threads = o.threads;
+  // The initial partition (and the check that phi is not zero on Q) before any file is written.
+  const control::Dynamics initial = control::evaluate_dynamics(problem, scenario.agents.positions, sim.simulation.evaluate);
+  double mass = 0.0;
+  for (double m : initial.evaluation.cell_mass) mass += m;
+  io::check_density_mass(scenario, mass);
+
+  if (!setup.checkpoint) create_work(setup);
+  Recorder recorder(setup, problem, *density);
+  if (!setup.checkpoint) {
+    io::write_output((setup.work / "scenario.yaml").string(), io::scenario_yaml(scenario));
+    recorder.checkpoint_start();
+    if (!fs::exists(setup.dir)) {  // a new directory: the run takes its name now
+      take_name(setup.work, setup.dir);
+      setup.work = setup.dir;
+      recorder.moved_to(setup.dir);
+    }
+  }
+  if (setup.checkpoint && setup.checkpoint->state.step > 0) sim.simulation.resume = &setup.checkpoint->state;
+  Progress progress(o.quiet, setup.checkpoint ? setup.checkpoint->state.t : 0.0, sim.integrator.t_end);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const auto start = std::chrono::steady_clock::now();
+  const control::SimulationResult result =
+      control::simulate(problem, scenario.agents.positions, sim.integrator, sim.simulation,
+                        [&](const control::StepState& s) { return recorder.observe(s, progress); });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  progress.finish();
+  recorder.write_pending();
+  recorder.write_files(result, initial.diagram, cell_masses(initial.evaluation),
+                       io::RunRecord{setup.scenario_arg, setup.command, real_threads(o.threads), wall});
+  if (!result.interrupted) {
+    std::error_code ec;
+    fs::remove(setup.work / "checkpoint.json", ec);  // the commit point: the run is complete
+    recorder.remove_logs();
+    if (setup.work != setup.dir) take_name(setup.work, setup.dir);
+  }
+  report_end(o, setup, result, wall);
+  return result.interrupted ? exit_interrupted : exit_ok;
+}
+
 }  // namespace
 
 CLI::App* add_run(CLI::App& app, RunOptions& options) {
   CLI::App* cmd = app.add_subcommand("run", "Simulate the scenario and write its output directory");
-  cmd->add_option("scenario", options.scenario, "Scenario file")
-      ->required()
-      ->type_name("SCENARIO.yaml");
+  add_scenario_args(cmd, options.in, true);
   cmd->add_option("--out", options.out, "Output directory (default: the scenario's output.dir)")
+      ->type_name("DIR");
+  cmd->add_option("--resume", options.resume,
+                  "Continue the unfinished run in DIR (killed or interrupted) from its last checkpoint")
       ->type_name("DIR");
   cmd->add_option("--threads", options.threads, "Worker threads (speed only; output is identical)")
       ->type_name("N")
       ->check(CLI::Range(1, 4096));
-  cmd->add_flag("--force", options.force, "Overwrite an existing output directory");
+  cmd->add_flag("--force", options.force,
+                "Replace an existing output directory (as a whole, when the new run ends)");
   cmd->add_flag("--quiet", options.quiet, "No progress on stderr");
   return cmd;
 }
 
 int run_run(const RunOptions& options) {
-  const io::Scenario scenario = io::load_scenario(options.scenario);
-  const std::unique_ptr<Density> density = io::make_density(scenario);
-  const std::unique_ptr<CostFunction> cost = io::make_cost(scenario);
-  namespace fs = std::filesystem;
-  fs::path dir = options.out.empty() ? scenario.output.dir : fs::path(options.out);
-  if (dir.empty()) dir = fs::path("out") / fs::path(options.scenario).stem();
-  std::error_code ec;
-  if (fs::exists(dir, ec)) {
-    if (!options.force) {
-      throw io::IoError(dir.string(), "output directory exists (use --force to overwrite)");
+  if (!options.resume.empty()) {
+    if (!options.in.scenario.empty() || !options.in.sets.empty() || options.in.seed || !options.out.empty() ||
+        options.force) {
+      throw io::ScenarioError("--resume", "takes no SCENARIO, --set, --seed, --out or --force: the run "
+                                          "continues as it began (its scenario.yaml)");
     }
-    if (!fs::is_directory(dir, ec)) throw io::IoError(dir.string(), "exists and is not a directory");
+    std::optional<Setup> setup = setup_resume(options);
+    if (!setup) {
+      if (!options.quiet) std::cerr << "hovcov-sim: " << options.resume << ": the run is complete, nothing to resume" << std::endl;
+      return exit_ok;
+    }
+    return simulate_and_write(options, *setup);
   }
-  fs::create_directories(dir, ec);
-  if (ec) throw io::IoError(dir.string(), "cannot create the output directory: " + ec.message());
-  const std::string d = dir.string();
-
-  control::Problem problem{scenario.region_polygon(), scenario.order, density.get(), cost.get(),
-                           controller_of(scenario.controller)};
-  const control::IntegratorOptions integrator = integrator_of(scenario.integrator);
-  control::SimulationOptions sim;
-  sim.threads = options.threads;
-
-  const int every = std::max(1, scenario.output.every);
-  std::string trajectory = "t,agent,x,y\n", cost_csv = "t,H,grad_norm,min_separation\n";
-  render::Trajectories paths;
-  render::CostSeries series;
-  std::optional<OrderKDiagram> initial_diagram, final_diagram;
-  std::vector<io::CellMass> initial_masses, final_masses;
-  int frame = 0;
-  const bool uniform = density->is_uniform();
-  const bool terminal = isatty(STDERR_FILENO) != 0;
-  const double report_every = integrator.t_end / (terminal ? 100.0 : 10.0);
-  double next_report = report_every;
-
-  // A step is written when it is a multiple of `every`, and always the last one (written on
-  // the next call or after the run; `pending` keeps it).
-  struct Pending {
-    long step = -1;
-    double t = 0, H = 0, g = 0, sep = 0;
-    Points positions;
-  } pending;
-  auto write_row = [&](long step, double t, double H, double g, double sep, const Points& p) {
-    (void)step;
-    const std::string ts = num(t);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      trajectory += ts + "," + std::to_string(i) + "," + num(p[i].x()) + "," + num(p[i].y()) + "\n";
-    }
-    cost_csv += ts + "," + num(H) + "," + num(g) + "," + num(sep) + "\n";
-    paths.times.push_back(t);
-    paths.positions.push_back(p);
-    series.t.push_back(t);
-    series.H.push_back(H);
-  };
-
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  const auto start = std::chrono::steady_clock::now();
-  const control::Observer observer = [&](const control::StepState& s) {
-    const bool written = s.step % every == 0;
-    if (written) {
-      write_row(s.step, s.t, s.H, s.gradient_norm, s.min_separation, s.positions);
-      if (scenario.output.frames && s.diagram != nullptr) {
-        render::PartitionPicture pic;
-        pic.trail = &paths;
-        pic.density = uniform ? nullptr : density.get();
-        render::write_frame(d, frame++, *s.diagram, {}, pic);
-      }
-      pending.step = -1;
-    } else {
-      pending = {s.step, s.t, s.H, s.gradient_norm, s.min_separation, s.positions};
-    }
-    if (s.step == 0 && s.diagram != nullptr) {
-      initial_diagram.emplace(*s.diagram);
-      initial_masses = cell_masses(*s.evaluation);
-    }
-    if (s.diagram != nullptr) {
-      final_diagram.emplace(*s.diagram);
-      final_masses = cell_masses(*s.evaluation);
-    }
-    if (!options.quiet && s.t >= next_report) {
-      if (terminal) {
-        // A bar redrawn in place on a terminal; plain lines when stderr is a file or pipe.
-        const double done = integrator.t_end > 0 ? std::min(1.0, s.t / integrator.t_end) : 1.0;
-        const int filled = static_cast<int>(done * 30.0);
-        std::cerr << "\rhovcov-sim: [" << std::string(filled, '#') << std::string(30 - filled, '.') << "] "
-                  << static_cast<int>(done * 100.0) << "%  t = " << s.t << "  H = " << s.H << "   "
-                  << std::flush;
-      } else {
-        std::cerr << "hovcov-sim: t = " << s.t << "  H = " << s.H << "  max speed = " << s.max_speed
-                  << std::endl;
-      }
-      while (next_report <= s.t) next_report += report_every;
-    }
-    return !g_stop.load();
-  };
-  const control::SimulationResult result =
-      control::simulate(problem, scenario.agents.positions, integrator, sim, observer);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  if (pending.step >= 0) {
-    write_row(pending.step, pending.t, pending.H, pending.g, pending.sep, pending.positions);
-    if (scenario.output.frames && final_diagram) {
-      render::PartitionPicture pic;
-      pic.trail = &paths;
-      pic.density = uniform ? nullptr : density.get();
-      render::write_frame(d, frame++, *final_diagram, {}, pic);
-    }
-  }
-
-  io::write_output((dir / "trajectory.csv").string(), trajectory);
-  io::write_output((dir / "cost.csv").string(), cost_csv);
-  io::write_output((dir / "partition_initial.json").string(),
-                   io::partition_json(*initial_diagram, uniform ? std::vector<io::CellMass>{} : initial_masses));
-  io::write_output((dir / "partition_final.json").string(),
-                   io::partition_json(*final_diagram, uniform ? std::vector<io::CellMass>{} : final_masses));
-  if (scenario.output.png) {
-    render::RunFigures fig;
-    fig.initial = &*initial_diagram;
-    fig.final = &*final_diagram;
-    fig.trajectories = paths;
-    fig.cost = series;
-    fig.density = uniform ? nullptr : density.get();
-    render::write_run_figures(d, fig);
-  }
-  std::string summary = "{\n";
-  summary += "  \"scenario\": " + json_string(scenario.source.string()) + ",\n";
-  summary += "  \"H_initial\": " + num(result.H_initial) + ",\n";
-  summary += "  \"H_final\": " + num(result.H_final) + ",\n";
-  summary += "  \"t_final\": " + num(result.t_final) + ",\n";
-  summary += "  \"steps\": " + std::to_string(result.steps) + ",\n";
-  summary += "  \"rejected_steps\": " + std::to_string(result.rejected_steps) + ",\n";
-  summary += std::string("  \"converged\": ") + (result.converged ? "true" : "false") + ",\n";
-  summary += "  \"max_speed_final\": " + num(result.max_speed_final) + ",\n";
-  summary += "  \"min_separation\": " + num(result.min_separation) + ",\n";
-  summary += std::string("  \"interrupted\": ") + (result.interrupted ? "true" : "false") + ",\n";
-  summary += "  \"wall_seconds\": " + num(wall) + ",\n";
-  summary += "  \"threads\": " + std::to_string(options.threads) + ",\n";
-  summary += std::string("  \"version\": ") + json_string(config::version) + "\n}\n";
-  io::write_output((dir / "summary.json").string(), summary);
-  if (!options.quiet) {
-    if (terminal) std::cerr << "\n";
-    std::cerr << "hovcov-sim: " << result.steps << " steps, t = " << result.t_final
-              << ", H " << result.H_initial << " -> " << result.H_final
-              << (result.converged ? " (converged)" : "") << ", " << wall << " s, wrote " << d
-              << std::endl;
-  }
-  return result.interrupted ? 130 : 0;
+  if (options.in.scenario.empty()) throw io::ScenarioError("run", "a SCENARIO file (or --resume DIR) is required");
+  Setup setup = setup_new(options);
+  return simulate_and_write(options, setup);
 }
 
 }  // namespace hovcov::cli

@@ -9,8 +9,11 @@
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/external/eigen/eigen.hpp>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "hovcov/control/control_config.hpp"
 #include "hovcov/control/decentralised.hpp"
@@ -77,7 +80,31 @@ void validate(const Problem& problem, const Points& initial, const IntegratorOpt
     throw InvalidInput("integrator: tolerance must be finite and > 0");
   }
   if (in.max_steps < 1) throw InvalidInput("integrator: max_steps must be >= 1");
+  if (in.stall_window < 0) throw InvalidInput("integrator: stall_window must be >= 0");
+  if (!(in.stall_rel_change >= 0.0) || !std::isfinite(in.stall_rel_change)) {
+    throw InvalidInput("integrator: stall_rel_change must be finite and >= 0");
+  }
   if (o.threads < 0) throw InvalidInput("simulate: threads must be >= 0");
+  if (const RunState* r = o.resume) {
+    const bool decentralised = o.mode == Mode::decentralised;
+    if (r->positions.size() != initial.size() || r->step < 0 || !(r->dt > 0.0) ||
+        !std::isfinite(r->t) || r->t > in.t_end ||
+        (decentralised && r->neighbour_sets.size() != initial.size()) ||
+        (!decentralised && !r->neighbour_sets.empty()) ||
+        r->H_window.size() > static_cast<std::size_t>(in.stall_window)) {
+      throw InvalidInput("simulate: the resume state does not belong to this problem");
+    }
+    for (const auto& p : r->positions) {
+      if (!p.allFinite()) throw InvalidInput("simulate: the resume state has a non-finite position");
+    }
+    for (const auto& set : r->neighbour_sets) {
+      for (int j : set) {
+        if (j < 0 || j >= static_cast<int>(initial.size())) {
+          throw InvalidInput("simulate: the resume state has a neighbour index out of range");
+        }
+      }
+    }
+  }
 }
 
 // evaluate_dynamics with the diagram warm-started from `previous` (may be null) and, when
@@ -121,7 +148,9 @@ class ClosedLoop {
       : problem_(problem), options_(options) {
     eval_options_ = options.evaluate;
     eval_options_.threads = options.threads;
-    if (options.mode == Mode::decentralised) {
+    if (options.mode == Mode::decentralised && options.resume != nullptr) {
+      sets_ = options.resume->neighbour_sets;  // the sets of the resumed step (RunState)
+    } else if (options.mode == Mode::decentralised) {
       // Initial discovery: N_i of one global diagram at t = 0.
       const OrderKDiagram global(initial, problem.region, problem.order);
       std::vector<std::vector<int>> N(initial.size());
@@ -222,6 +251,29 @@ double max_speed(const Points& v) {
   return m;
 }
 
+// The H-change stop rule: the last `stall_window` values of H, oldest first.
+class StallWindow {
+ public:
+  StallWindow(const IntegratorOptions& in, std::vector<double> values)
+      : window_(static_cast<std::size_t>(in.stall_window)), bound_(in.stall_rel_change),
+        values_(std::move(values)) {}
+  // Adds H of this step; true when it is within the bound of H `window` steps before.
+  bool push(double H) {
+    if (window_ == 0) return false;
+    const bool full = values_.size() == window_;
+    const bool stalled = full && std::abs(values_.front() - H) <= bound_ * std::abs(values_.front());
+    if (full) values_.erase(values_.begin());
+    values_.push_back(H);
+    return stalled;
+  }
+  const std::vector<double>& values() const { return values_; }
+
+ private:
+  std::size_t window_;
+  double bound_;
+  std::vector<double> values_;
+};
+
 SimulationResult run(const Problem& problem, const Points& initial, const IntegratorOptions& in,
                      const SimulationOptions& options, const Observer& observer) {
   using Algebra = odeint::vector_space_algebra;
@@ -232,43 +284,63 @@ SimulationResult run(const Problem& problem, const Points& initial, const Integr
 
   ClosedLoop loop(problem, options, initial);
   SimulationResult result;
-  State x = to_state(initial);
-  double t = 0.0, dt = in.dt;
+  // The carried state (RunState): from t = 0, or from the resumed step.
+  RunState carried;
+  carried.dt = in.dt;
+  carried.positions = initial;
+  carried.min_separation = std::numeric_limits<double>::infinity();
+  if (options.resume != nullptr) carried = *options.resume;
+  State x = to_state(carried.positions);
+  double t = carried.t, dt = carried.dt;
+  result.rejected_steps = carried.rejected_steps;
+  StallWindow stall(in, carried.H_window);
   // Ends within a relative rounding of t_end are t_end (fixed steps that do not divide it exactly).
   const double t_eps = 1e-12 * std::max(1.0, in.t_end);
-  for (long step = 0;; ++step) {
+  for (long step = carried.step;; ++step) {
     const Record* r = &loop.at(x);
     loop.adopt_neighbours(*r);
     if (options.mode == Mode::decentralised) r = &loop.kept();
     const double speed = max_speed(r->velocities);
     const double sep = min_separation(r->positions);
-    if (step == 0) {
-      result.H_initial = r->H;
-      result.min_separation = sep;
-    }
-    result.min_separation = std::min(result.min_separation, sep);
+    if (step == 0) carried.H_initial = r->H;
+    result.H_initial = carried.H_initial;
+    result.min_separation = std::min(carried.min_separation, sep);
     result.H_final = r->H;
     result.max_speed_final = speed;
     result.t_final = t;
     result.steps = step;
     bool keep_going = true;
     if (observer) {
+      carried.step = step;
+      carried.t = t;
+      carried.dt = dt;
+      carried.positions = r->positions;
+      if (options.mode == Mode::decentralised) carried.neighbour_sets = r->used_sets;
+      carried.rejected_steps = result.rejected_steps;
+      carried.H_window = stall.values();
       const StepState s{step, t, r->positions, r->velocities, r->H, r->gradient_norm, sep, speed,
                         r->dynamics ? &r->dynamics->diagram : nullptr,
                         r->dynamics ? &r->dynamics->evaluation : nullptr,
-                        options.mode == Mode::decentralised ? &r->used_sets : nullptr};
+                        options.mode == Mode::decentralised ? &r->used_sets : nullptr, &carried};
       keep_going = observer(s);
     }
-    if (speed < in.tolerance) {
+    carried.min_separation = result.min_separation;
+    const bool stalled = stall.push(r->H);
+    if (speed < in.tolerance || stalled) {
       result.converged = true;
+      result.stop_reason = speed < in.tolerance ? StopReason::speed : StopReason::stall;
       break;
     }
     if (t >= in.t_end - t_eps) break;
     if (!keep_going) {
       result.interrupted = true;
+      result.stop_reason = StopReason::interrupted;
       break;
     }
-    if (step >= in.max_steps) break;
+    if (step >= in.max_steps) {
+      result.stop_reason = StopReason::max_steps;
+      break;
+    }
 
     const State dxdt = to_state(r->velocities);
     const double h = std::min(dt, in.t_end - t);
@@ -313,6 +385,17 @@ SimulationResult run(const Problem& problem, const Points& initial, const Integr
 }
 
 }  // namespace
+
+std::string_view to_string(StopReason reason) {
+  switch (reason) {
+    case StopReason::speed: return "speed";
+    case StopReason::stall: return "stall";
+    case StopReason::t_end: return "t_end";
+    case StopReason::interrupted: return "interrupted";
+    case StopReason::max_steps: return "max_steps";
+  }
+  return "?";
+}
 
 Dynamics evaluate_dynamics(const Problem& problem, const Points& positions,
                            const coverage::EvaluateOptions& options) {

@@ -47,4 +47,20 @@ std::string_view to_string(IntegratorMethod v) {
   return "?";
 }
 
+std::string_view to_string(ControlMode v) {
+  switch (v) {
+    case ControlMode::centralised: return "centralised";
+    case ControlMode::decentralised: return "decentralised";
+  }
+  return "?";
+}
+
+std::string_view to_string(NeighbourSet v) {
+  switch (v) {
+    case NeighbourSet::two_hop: return "two_hop";
+    case NeighbourSet::paper: return "paper";
+  }
+  return "?";
+}
+
 }  // namespace hovcov::io

@@ -85,16 +85,19 @@ std::string describe(const YAML::Node& node) {
 
 bool mark_known(const YAML::Mark& m) { return m.line >= 0 && m.column >= 0; }
 
-SourceMark source_mark(const YAML::Mark& m) {
-  return mark_known(m) ? SourceMark{m.line + 1, m.column + 1} : SourceMark{};
-}
-
 // A value together with its key path and the place to report it at.
 struct Value {
   YAML::Node node;
   std::string path;
   YAML::Mark mark;  // the value's own position, or its key's when it has none (null)
+  const std::string* origin = nullptr;  // the override it came from (Override::origin); null: the file
 };
+
+SourceMark source_mark(const Value& v) {
+  SourceMark m = mark_known(v.mark) ? SourceMark{v.mark.line + 1, v.mark.column + 1, {}} : SourceMark{};
+  if (v.origin != nullptr) m = SourceMark{0, 0, *v.origin};
+  return m;
+}
 
 class Reader;
 
@@ -106,17 +109,23 @@ class Mapping {
   Value require(std::string_view key) const;
   bool has(std::string_view key) const { return find(key).has_value(); }
   const YAML::Mark& mark() const { return mark_; }
+  const std::string* origin() const { return origin_; }
   const std::string& path() const { return path_; }
+  // The mapping itself as a Value (for messages about the whole mapping).
+  Value self() const { return Value{node_, path_, mark_, origin_}; }
 
  private:
   struct Entry {
     std::string key;
     YAML::Node value;
     YAML::Mark key_mark;
+    const std::string* origin;
   };
   const Reader& reader_;
+  YAML::Node node_;
   std::string path_;
   YAML::Mark mark_;
+  const std::string* origin_;
   std::vector<Entry> entries_;
 };
 
@@ -129,12 +138,30 @@ class Reader {
   Reader(std::string file, std::filesystem::path base_dir)
       : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
 
-  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& message) const {
+  // An override's value node and its origin (the nodes that came from --set), see origin_of.
+  void add_override(const YAML::Node& node, const std::string* origin) {
+    overrides_.emplace_back(node, origin);
+  }
+  // The origin of `node` if it is an override's value, else `parent` (a child of an override's
+  // value belongs to it too).
+  const std::string* origin_of(const YAML::Node& node, const std::string* parent) const {
+    for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it) {
+      if (it->first.is(node)) return it->second;
+    }
+    return parent;
+  }
+
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string* origin,
+                         const std::string& message) const {
+    if (origin != nullptr) throw ScenarioError(*origin, message);
     if (mark_known(mark)) throw ScenarioError(file_, mark.line + 1, mark.column + 1, message);
     throw ScenarioError(file_, 1, 1, message);
   }
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& message) const {
+    fail(mark, nullptr, message);
+  }
   [[noreturn]] void fail(const Value& v, const std::string& what) const {
-    fail(v.mark, v.path + ": " + what);
+    fail(v.mark, v.origin, v.path + ": " + what);
   }
   [[noreturn]] void fail_got(const Value& v, const std::string& expected) const {
     fail(v, "must be " + expected + " (got " + describe(v.node) + ")");
@@ -255,10 +282,10 @@ class Reader {
     return items;
   }
 
-  static Value element(const Value& parent, const YAML::Node& item, std::size_t index) {
+  Value element(const Value& parent, const YAML::Node& item, std::size_t index) const {
     const YAML::Mark mark =
         (item.IsNull() || !mark_known(item.Mark())) ? parent.mark : item.Mark();
-    return Value{item, parent.path + "[" + std::to_string(index) + "]", mark};
+    return Value{item, parent.path + "[" + std::to_string(index) + "]", mark, parent.origin};
   }
 
   Vec2 point(const Value& v) const {
@@ -276,28 +303,30 @@ class Reader {
  private:
   std::string file_;
   std::filesystem::path base_dir_;
+  std::vector<std::pair<YAML::Node, const std::string*>> overrides_;
 };
 
 Mapping::Mapping(const Reader& reader, const Value& value, std::vector<std::string_view> allowed)
-    : reader_(reader), path_(value.path), mark_(value.mark) {
+    : reader_(reader), node_(value.node), path_(value.path), mark_(value.mark), origin_(value.origin) {
   if (!value.node.IsMap()) {
     if (path_.empty()) {
-      reader.fail(value.mark, "the scenario must be a mapping with keys region, order, agents (got " +
+      reader.fail(value.mark, value.origin, "the scenario must be a mapping with keys region, order, agents (got " +
                                   describe(value.node) + ")");
     }
     reader.fail_got(value, "a mapping");
   }
   for (auto it = value.node.begin(); it != value.node.end(); ++it) {
     const YAML::Node key = it->first;  // a copy: `it->` returns a temporary proxy
+    const std::string* origin = reader.origin_of(it->second, origin_);
     if (!key.IsScalar()) {
-      reader.fail(key.Mark(), (path_.empty() ? std::string() : path_ + ": ") +
+      reader.fail(key.Mark(), origin, (path_.empty() ? std::string() : path_ + ": ") +
                                   "keys must be names (got " + describe(key) + " as a key)");
     }
     const std::string& name = key.Scalar();
     const std::string full = child_path(path_, name);
     for (const Entry& e : entries_) {
       if (e.key == name) {
-        reader.fail(key.Mark(), full + ": duplicated key (first given at line " +
+        reader.fail(key.Mark(), origin, full + ": duplicated key (first given at line " +
                                     std::to_string(e.key_mark.line + 1) + ", column " +
                                     std::to_string(e.key_mark.column + 1) + ")");
       }
@@ -309,9 +338,9 @@ Mapping::Mapping(const Reader& reader, const Value& value, std::vector<std::stri
       } else {
         message += " (valid keys here: " + join(allowed) + ")";
       }
-      reader.fail(key.Mark(), message);
+      reader.fail(key.Mark(), origin, message);
     }
-    entries_.push_back(Entry{name, it->second, key.Mark()});
+    entries_.push_back(Entry{name, it->second, key.Mark(), origin});
   }
 }
 
@@ -319,7 +348,7 @@ std::optional<Value> Mapping::find(std::string_view key) const {
   for (const Entry& e : entries_) {
     if (e.key == key) {
       const bool own_mark = !e.value.IsNull() && mark_known(e.value.Mark());
-      return Value{e.value, child_path(path_, key), own_mark ? e.value.Mark() : e.key_mark};
+      return Value{e.value, child_path(path_, key), own_mark ? e.value.Mark() : e.key_mark, e.origin};
     }
   }
   return std::nullopt;
@@ -327,7 +356,7 @@ std::optional<Value> Mapping::find(std::string_view key) const {
 
 Value Mapping::require(std::string_view key) const {
   if (auto v = find(key)) return *v;
-  reader_.fail(mark_, child_path(path_, key) + ": required key is missing");
+  reader_.fail(mark_, origin_, child_path(path_, key) + ": required key is missing");
 }
 
 // ---- sections ---------------------------------------------------------------------------------
@@ -344,6 +373,20 @@ Bounds bounding_box(const Points& pts) {
     b.hi = b.hi.cwiseMax(p);
   }
   return b;
+}
+
+// A key the chosen type does not use is a mistake, not something to ignore: `key` of `section`
+// is used only when `type_key` is `user`; it is an error when the value (`chosen`, `defaulted`
+// when the file left the type out) is another.
+void only_for(const Reader& r, const Mapping& section, std::string_view key, std::string_view type_key,
+              std::string_view user, std::string_view chosen, bool defaulted) {
+  if (chosen == user) return;
+  const std::optional<Value> v = section.find(key);
+  if (!v) return;
+  r.fail(v->mark, v->origin,
+         v->path + ": only " + section.path() + "." + std::string(type_key) + " " + std::string(user) +
+             " uses " + std::string(key) + " (" + section.path() + "." + std::string(type_key) + " is " +
+             std::string(chosen) + (defaulted ? ", the default)" : ")"));
 }
 
 Points read_region(const Reader& r, const Mapping& root) {
@@ -386,10 +429,10 @@ AgentsSpec read_agents(const Reader& r, const Mapping& root, const ConvexPolygon
   const std::optional<Value> positions = agents.find("positions");
   const std::optional<Value> random = agents.find("random");
   if (positions && random) {
-    r.fail(random->mark, "agents: give either positions or random, not both");
+    r.fail(random->mark, random->origin, "agents: give either positions or random, not both");
   }
   if (!positions && !random) {
-    r.fail(agents.mark(), "agents: required key is missing: positions or random");
+    r.fail(agents.mark(), agents.origin(), "agents: required key is missing: positions or random");
   }
   AgentsSpec spec;
   if (positions) {
@@ -409,7 +452,7 @@ AgentsSpec read_agents(const Reader& r, const Mapping& root, const ConvexPolygon
       r.fail(*positions, "need at least 2 agents (got " + std::to_string(spec.positions.size()) + ")");
     }
     if (!outside.empty()) {
-      r.fail(first_outside->mark,
+      r.fail(first_outside->mark, first_outside->origin,
              positions->path + ": " + (outside.size() == 1 ? "agent " : "agents ") +
                  list_indices(outside) + (outside.size() == 1 ? " lies" : " lie") +
                  " outside the region");
@@ -440,31 +483,35 @@ DensitySpec read_density(const Reader& r, const Mapping& root, const Points& reg
   const std::optional<Value> value = root.find("density");
   if (!value) return spec;
   const Mapping density(r, *value, {"type", "components", "file", "bounds"});
-  spec.mark = source_mark(value->mark);
+  spec.mark = source_mark(*value);
   spec.type_mark = spec.components_mark = spec.file_mark = spec.bounds_mark = spec.mark;
   std::optional<Value> type_value = density.find("type");
   if (type_value) {
-    spec.type_mark = source_mark(type_value->mark);
+    spec.type_mark = source_mark(*type_value);
     spec.type = static_cast<DensityType>(
         r.choice(*type_value, {"uniform", "gaussian_mixture", "raster"}));
   }
+  const std::string_view chosen = to_string(spec.type);
+  only_for(r, density, "components", "type", "gaussian_mixture", chosen, !type_value);
+  only_for(r, density, "file", "type", "raster", chosen, !type_value);
+  only_for(r, density, "bounds", "type", "raster", chosen, !type_value);
 
   if (const auto components = density.find("components")) {
-    spec.components_mark = source_mark(components->mark);
+    spec.components_mark = source_mark(*components);
     const std::vector<Value> items = r.sequence(*components, "a list of {weight, mean, cov}");
     for (const Value& item : items) {
       const Mapping c(r, item, {"weight", "mean", "cov"});
       GaussianComponent g;
-      g.mark = g.weight_mark = source_mark(item.mark);
+      g.mark = g.weight_mark = source_mark(item);
       if (const auto w = c.find("weight")) {
-        g.weight_mark = source_mark(w->mark);
+        g.weight_mark = source_mark(*w);
         g.weight = r.positive(*w);
       }
       const Value mean = c.require("mean");
-      g.mean_mark = source_mark(mean.mark);
+      g.mean_mark = source_mark(mean);
       g.mean = r.point(mean);
       const Value cov = c.require("cov");
-      g.cov_mark = source_mark(cov.mark);
+      g.cov_mark = source_mark(cov);
       const std::string expected = "a 2x2 matrix [[a, b], [b, c]]";
       if (!cov.node.IsSequence() || cov.node.size() != 2) r.fail_got(cov, expected);
       const std::vector<Value> rows = r.sequence(cov, expected);
@@ -485,12 +532,12 @@ DensitySpec read_density(const Reader& r, const Mapping& root, const Points& reg
     if (spec.components.empty()) r.fail(*components, "needs at least one component");
   }
   if (const auto file = density.find("file")) {
-    spec.file_mark = source_mark(file->mark);
+    spec.file_mark = source_mark(*file);
     const std::filesystem::path path(r.string(*file));
     spec.file = path.is_absolute() ? path : (r.base_dir() / path).lexically_normal();
   }
   if (const auto bounds = density.find("bounds")) {
-    spec.bounds_mark = source_mark(bounds->mark);
+    spec.bounds_mark = source_mark(*bounds);
     const std::string expected = "[[xmin, ymin], [xmax, ymax]]";
     if (!bounds->node.IsSequence() || bounds->node.size() != 2) r.fail_got(*bounds, expected);
     const Points corners = r.points(*bounds, expected);
@@ -502,10 +549,10 @@ DensitySpec read_density(const Reader& r, const Mapping& root, const Points& reg
   }
 
   if (spec.type == DensityType::gaussian_mixture && spec.components.empty()) {
-    r.fail(density.mark(), density.path() + ".components: required key is missing (type gaussian_mixture)");
+    r.fail(density.mark(), density.origin(), density.path() + ".components: required key is missing (type gaussian_mixture)");
   }
   if (spec.type == DensityType::raster && spec.file.empty()) {
-    r.fail(density.mark(), density.path() + ".file: required key is missing (type raster)");
+    r.fail(density.mark(), density.origin(), density.path() + ".file: required key is missing (type raster)");
   }
   return spec;
 }
@@ -515,27 +562,32 @@ CostSpec read_cost(const Reader& r, const Mapping& root, int order) {
   const std::optional<Value> value = root.find("cost");
   if (!value) return spec;
   const Mapping cost(r, *value, {"type", "p", "K", "pfa"});
-  spec.mark = source_mark(value->mark);
+  spec.mark = source_mark(*value);
   spec.type_mark = spec.p_mark = spec.K_mark = spec.pfa_mark = spec.mark;
-  if (const auto type = cost.find("type")) {
-    spec.type_mark = source_mark(type->mark);
+  const std::optional<Value> type = cost.find("type");
+  if (type) {
+    spec.type_mark = source_mark(*type);
     spec.type = static_cast<CostType>(
         r.choice(*type, {"sum_sq", "sum", "pnorm", "max", "bistatic_radar"}));
     if (spec.type == CostType::bistatic_radar && order != 2) {
       r.fail(*type, "bistatic_radar needs order 2 (got order " + std::to_string(order) + ")");
     }
   }
+  const std::string_view chosen = to_string(spec.type);
+  only_for(r, cost, "p", "type", "pnorm", chosen, !type);
+  only_for(r, cost, "K", "type", "bistatic_radar", chosen, !type);
+  only_for(r, cost, "pfa", "type", "bistatic_radar", chosen, !type);
   if (const auto p = cost.find("p")) {
-    spec.p_mark = source_mark(p->mark);
+    spec.p_mark = source_mark(*p);
     spec.p = r.number(*p);
     if (!(spec.p >= 1.0)) r.fail_got(*p, "a number >= 1");
   }
   if (const auto K = cost.find("K")) {
-    spec.K_mark = source_mark(K->mark);
+    spec.K_mark = source_mark(*K);
     spec.K = r.positive(*K);
   }
   if (const auto pfa = cost.find("pfa")) {
-    spec.pfa_mark = source_mark(pfa->mark);
+    spec.pfa_mark = source_mark(*pfa);
     spec.pfa = r.number(*pfa);
     if (!(spec.pfa > 0.0 && spec.pfa < 1.0)) r.fail_got(*pfa, "a probability in (0, 1)");
   }
@@ -546,9 +598,16 @@ ControllerSpec read_controller(const Reader& r, const Mapping& root) {
   ControllerSpec spec;
   const std::optional<Value> value = root.find("controller");
   if (!value) return spec;
-  const Mapping controller(r, *value, {"type", "gain", "max_speed", "separation"});
+  const Mapping controller(r, *value,
+                           {"type", "gain", "max_speed", "separation", "mode", "neighbours"});
   if (const auto type = controller.find("type")) {
     spec.type = static_cast<ControllerType>(r.choice(*type, {"gradient", "centroid"}));
+  }
+  const std::optional<Value> mode = controller.find("mode");
+  if (mode) spec.mode = static_cast<ControlMode>(r.choice(*mode, {"centralised", "decentralised"}));
+  only_for(r, controller, "neighbours", "mode", "decentralised", to_string(spec.mode), !mode);
+  if (const auto rule = controller.find("neighbours")) {
+    spec.neighbours = static_cast<NeighbourSet>(r.choice(*rule, {"two_hop", "paper"}));
   }
   if (const auto gain = controller.find("gain")) spec.gain = r.positive(*gain);
   if (const auto speed = controller.find("max_speed")) spec.max_speed = r.positive(*speed);
@@ -566,13 +625,28 @@ IntegratorSpec read_integrator(const Reader& r, const Mapping& root) {
   IntegratorSpec spec;
   const std::optional<Value> value = root.find("integrator");
   if (!value) return spec;
-  const Mapping integrator(r, *value, {"method", "dt", "t_end", "tolerance"});
+  const Mapping integrator(r, *value, {"method", "dt", "t_end", "tolerance", "stall"});
   if (const auto method = integrator.find("method")) {
     spec.method = static_cast<IntegratorMethod>(r.choice(*method, {"euler", "rk4", "dopri5"}));
   }
   if (const auto dt = integrator.find("dt")) spec.dt = r.positive(*dt);
   if (const auto t_end = integrator.find("t_end")) spec.t_end = r.positive(*t_end);
   if (const auto tol = integrator.find("tolerance")) spec.tolerance = r.positive(*tol);
+  if (const auto stall = integrator.find("stall")) {
+    const Mapping rule(r, *stall, {"window", "rel_change"});
+    spec.stall_window = static_cast<long>(
+        r.integer(rule.require("window"), 1, 1'000'000'000, "an integer in 1..1000000000"));
+    spec.stall_rel_change = r.non_negative(rule.require("rel_change"));
+  }
+  return spec;
+}
+
+QuadratureSpec read_quadrature(const Reader& r, const Mapping& root) {
+  QuadratureSpec spec;
+  const std::optional<Value> value = root.find("quadrature");
+  if (!value) return spec;
+  const Mapping quadrature(r, *value, {"tolerance"});
+  if (const auto tol = quadrature.find("tolerance")) spec.tolerance = r.positive(*tol);
   return spec;
 }
 
@@ -581,7 +655,7 @@ OutputSpec read_output(const Reader& r, const Mapping& root, const std::filesyst
   spec.dir = std::filesystem::path("out") / source.stem();
   const std::optional<Value> value = root.find("output");
   if (!value) return spec;
-  const Mapping output(r, *value, {"dir", "every", "png", "frames"});
+  const Mapping output(r, *value, {"dir", "every", "png", "frames", "checkpoint"});
   if (const auto dir = output.find("dir")) spec.dir = r.string(*dir);
   if (const auto every = output.find("every")) {
     spec.every = static_cast<int>(r.integer(*every, 1, std::numeric_limits<int>::max(),
@@ -589,6 +663,14 @@ OutputSpec read_output(const Reader& r, const Mapping& root, const std::filesyst
   }
   if (const auto png = output.find("png")) spec.png = r.boolean(*png);
   if (const auto frames = output.find("frames")) spec.frames = r.boolean(*frames);
+  if (const auto checkpoint = output.find("checkpoint")) {
+    const Mapping c(r, *checkpoint, {"every", "seconds"});
+    if (const auto every = c.find("every")) {
+      spec.checkpoint_every = static_cast<long>(r.integer(*every, 1, std::numeric_limits<long>::max(),
+                                                          "an integer >= 1"));
+    }
+    if (const auto seconds = c.find("seconds")) spec.checkpoint_seconds = r.positive(*seconds);
+  }
   return spec;
 }
 
@@ -648,10 +730,65 @@ std::vector<YAML::Mark> document_roots(const Reader& r, const std::string& text)
   return handler.nodes;
 }
 
+// The dotted key's parts; empty if it is not a dotted path of names.
+std::vector<std::string> key_parts(std::string_view key) {
+  std::vector<std::string> parts(1);
+  for (char c : key) {
+    if (c == '.') {
+      if (parts.back().empty()) return {};
+      parts.emplace_back();
+    } else if (std::isalnum(static_cast<unsigned char>(c)) || c == '_') {
+      parts.back() += c;
+    } else {
+      return {};
+    }
+  }
+  if (parts.back().empty()) return {};
+  return parts;
+}
+
+// Puts the override's value at its key in `document`, making the mappings on the way.
+void apply_override(Reader& r, YAML::Node& document, const Override& o) {
+  const std::vector<std::string> parts = key_parts(o.key);
+  if (parts.empty()) {
+    throw ScenarioError(o.origin, "the key must be a dotted path of names such as controller.gain (got '" +
+                                      o.key + "')");
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(o.origin, o.key + ": invalid YAML value: " + e.msg);
+  }
+  YAML::Node node;
+  node.reset(document);  // reset, not =: assigning a Node would overwrite the node it refers to
+  std::string path;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    path = child_path(path, parts[i]);
+    if (!node.IsMap()) {
+      throw ScenarioError(o.origin, o.key + ": " + (i == 0 ? std::string("the scenario") : path) +
+                                        " is not a mapping, so it has no key " + parts[i]);
+    }
+    if (!node[parts[i]] || node[parts[i]].IsNull()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node next = node[parts[i]];
+    if (!next.IsMap()) {
+      throw ScenarioError(o.origin, o.key + ": " + path + " is not a mapping (got " + describe(next) + ")");
+    }
+    node.reset(next);
+  }
+  node[parts.back()] = value;
+  r.add_override(value, &o.origin);
+}
+
 }  // namespace
 
 Scenario parse_scenario(std::string_view yaml, const std::filesystem::path& file) {
-  const Reader r(file.string(), file.parent_path());
+  return parse_scenario(yaml, file, {});
+}
+
+Scenario parse_scenario(std::string_view yaml, const std::filesystem::path& file,
+                        const std::vector<Override>& overrides) {
+  Reader r(file.string(), file.parent_path());
   const std::string text(yaml);
   YAML::Node document;
   try {
@@ -667,9 +804,10 @@ Scenario parse_scenario(std::string_view yaml, const std::filesystem::path& file
     r.fail(YAML::Mark::null_mark(),
            "empty scenario (expected a mapping with keys region, order, agents)");
   }
+  for (const Override& o : overrides) apply_override(r, document, o);
   const Mapping root(r, Value{document, "", document.Mark()},
                      {"region", "order", "agents", "density", "cost", "controller", "integrator",
-                      "output"});
+                      "quadrature", "output"});
 
   Scenario s;
   s.source = file;
@@ -683,11 +821,15 @@ Scenario parse_scenario(std::string_view yaml, const std::filesystem::path& file
   s.cost = read_cost(r, root, s.order);
   s.controller = read_controller(r, root);
   s.integrator = read_integrator(r, root);
+  s.quadrature = read_quadrature(r, root);
   s.output = read_output(r, root, file);
+  s.overrides = overrides;
   return s;
 }
 
-Scenario load_scenario(const std::filesystem::path& file) {
+Scenario load_scenario(const std::filesystem::path& file) { return load_scenario(file, {}); }
+
+Scenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides) {
   const std::string name = file.string();
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) throw IoError(name, "cannot read: is a directory");
@@ -698,7 +840,7 @@ Scenario load_scenario(const std::filesystem::path& file) {
   std::size_t got = 0;
   while ((got = std::fread(buffer, 1, sizeof buffer, in.get())) > 0) content.append(buffer, got);
   if (std::ferror(in.get())) throw IoError(name, std::string("cannot read: ") + std::strerror(errno));
-  return parse_scenario(content, file);
+  return parse_scenario(content, file, overrides);
 }
 
 }  // namespace hovcov::io

@@ -17,6 +17,7 @@ namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& file, const SourceMark& mark,
                        const std::string& message) {
+  if (!mark.origin.empty()) throw ScenarioError(mark.origin, message);  // from an override
   throw ScenarioError(file.string(), mark.line, mark.column, message);
 }
 
@@ -75,8 +76,10 @@ std::unique_ptr<Density> make_raster(const DensitySpec& spec, const std::filesys
   try {
     return std::make_unique<RasterDensity>(RasterDensity::from_file(spec.file, lo, hi));
   } catch (const FileReadError& e) {
-    throw ScenarioInputError(spec.file.string(), file.string(), spec.file_mark.line,
-                             spec.file_mark.column, std::string("density.file: ") + e.what());
+    const SourceMark& m = spec.file_mark;
+    throw ScenarioInputError(spec.file.string(), m.origin.empty() ? file.string() : m.origin,
+                             m.origin.empty() ? m.line : 0, m.origin.empty() ? m.column : 0,
+                             std::string("density.file: ") + e.what());
   } catch (const InvalidInput& e) {
     fail(file, spec.file_mark, std::string("density.file: ") + e.what());
   }
@@ -135,6 +138,18 @@ std::unique_ptr<CostFunction> make_cost(const CostSpec& spec, int order,
     fail(scenario_file, spec.type_mark, "cost.type: " + std::string(e.what()));
   }
   return cost;
+}
+
+void check_density_mass(const Scenario& scenario, double mass) {
+  if (mass > 0.0) return;
+  const DensitySpec& d = scenario.density;
+  if (d.type == DensityType::raster) {
+    fail(scenario.source, d.bounds_mark,
+         "density.bounds: phi is zero over all of the region (the image spans [" + text(d.bounds_min.x()) +
+             ", " + text(d.bounds_max.x()) + "] x [" + text(d.bounds_min.y()) + ", " + text(d.bounds_max.y()) +
+             "]; phi = 0 outside it and on its black pixels)");
+  }
+  fail(scenario.source, d.mark, "density: phi is zero over all of the region");
 }
 
 std::unique_ptr<Density> make_density(const Scenario& scenario) {

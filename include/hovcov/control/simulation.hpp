@@ -17,8 +17,14 @@
 ///
 /// Stop rule: at every step (t = 0 included) the right-hand side is evaluated at the current state
 /// (it is also the first Runge-Kutta stage of the next step, so it costs nothing extra); the run
-/// stops as `converged` when the largest agent speed max_i |dp_i/dt| is below `tolerance`, else at
-/// t_end, else when the observer returns false (`interrupted`), else after `max_steps`.
+/// stops as `converged` when the largest agent speed max_i |dp_i/dt| is below `tolerance`, or
+/// (when `stall_window` > 0) when H changed by at most `stall_rel_change` |H| over the last
+/// `stall_window` steps, |H(s - w) - H(s)| <= stall_rel_change |H(s - w)|; else at t_end, else when
+/// the observer returns false (`interrupted`), else after `max_steps`.
+///
+/// Resume: the observer sees, with every step, the `RunState` the step starts from; passing it
+/// back as `SimulationOptions::resume` continues the run from that step bit for bit (the same
+/// later steps, H and positions as the uninterrupted run): a checkpoint needs nothing else.
 ///
 /// Observer: called once per step, step 0 being the initial state, with t, positions, H, the
 /// gradient norm (Euclidean norm of all 2n entries of dH/dp), the minimum separation, the largest
@@ -41,6 +47,7 @@
 /// trajectory is bit for bit the same for any `threads`.
 #include <functional>
 #include <limits>
+#include <string_view>
 #include <vector>
 
 #include "hovcov/control/controller.hpp"
@@ -66,6 +73,35 @@ struct IntegratorOptions {
   double t_end = 50.0;       ///< end time, > 0
   double tolerance = 1e-8;   ///< dopri5 error tolerance; stop when max speed < it; > 0
   long max_steps = std::numeric_limits<long>::max();  ///< safety limit, >= 1
+  long stall_window = 0;          ///< steps w of the H-change rule; 0 = rule off
+  double stall_rel_change = 0.0;  ///< the rule's bound on |H(s - w) - H(s)| / |H(s - w)|, >= 0
+};
+
+/// Why a run stopped.
+enum class StopReason {
+  speed,        ///< max_i |dp_i/dt| < tolerance (converged)
+  stall,        ///< H changed by at most stall_rel_change over stall_window steps (converged)
+  t_end,        ///< reached t_end
+  interrupted,  ///< the observer returned false
+  max_steps,    ///< reached max_steps
+};
+
+/// "speed", "stall", "t_end", "interrupted", "max_steps" (as summary.json writes them).
+std::string_view to_string(StopReason reason);
+
+/// Where a run stands at the start of a step: everything `simulate` carries from one step to the
+/// next, so that a run continued from it is the uninterrupted run bit for bit (file comment).
+struct RunState {
+  long step = 0;        ///< the step about to be observed (0 = the initial state)
+  double t = 0.0;       ///< its time
+  double dt = 0.0;      ///< the step the integrator tries next (dopri5's proposal; dt otherwise)
+  Points positions;     ///< \#n by 2, exactly the state
+  /// Decentralised mode: the neighbour set S_i each agent uses at this state; centralised: empty.
+  std::vector<std::vector<int>> neighbour_sets;
+  double H_initial = 0.0;       ///< H at t = 0
+  double min_separation = 0.0;  ///< smallest over the steps before this one (+inf at step 0)
+  long rejected_steps = 0;      ///< dopri5 trials rejected so far
+  std::vector<double> H_window; ///< H of the last stall_window steps before this one, oldest first
 };
 
 /// Who computes the velocities.
@@ -87,6 +123,9 @@ struct SimulationOptions {
   NeighbourRule neighbours = NeighbourRule::two_hop;   ///< decentralised mode's S_i
   /// Options of coverage::evaluate (its `threads` is overridden by `threads` above).
   coverage::EvaluateOptions evaluate;
+  /// Continue from this state (an observer's `StepState::state` of an earlier run of the same
+  /// problem, initial positions and options) instead of t = 0; borrowed for the call. null: start.
+  const RunState* resume = nullptr;
 };
 
 /// What the closed loop is: Q, k, phi, f and the controller. phi and f are borrowed.
@@ -115,6 +154,9 @@ struct StepState {
   /// Decentralised mode: the neighbour set each agent used for this state (global indices,
   /// ascending, without the agent); centralised: nullptr.
   const std::vector<std::vector<int>>* neighbour_sets = nullptr;
+  /// The state this step starts from: SimulationOptions::resume with it repeats this call and
+  /// continues (file comment, "Resume").
+  const RunState* state = nullptr;
 };
 
 /// Return false to stop the run (reported as interrupted). Called on the thread that called
@@ -130,6 +172,7 @@ struct SimulationResult {
   long rhs_evaluations = 0;   ///< diagram builds + evaluations (centralised) / rounds (decentralised)
   bool converged = false;     ///< stopped because max speed < tolerance
   bool interrupted = false;   ///< stopped because the observer returned false
+  StopReason stop_reason = StopReason::t_end;  ///< why it stopped (converged: speed or stall)
   double H_initial = 0.0;     ///< H at t = 0
   double H_final = 0.0;       ///< H at t_final
   double max_speed_final = 0.0; ///< max_i |dp_i/dt| at t_final
@@ -144,7 +187,8 @@ struct SimulationResult {
 /// @param[in] observer    called once per step (may be empty)
 /// @return the final state and counts
 /// @throws InvalidInput  bad options, null density/cost, a cost rejecting k, fewer than 2 agents,
-///                       an initial agent outside Q; whatever the observer throws is passed on.
+///                       an initial agent outside Q, a resume state of another size or mode;
+///                       whatever the observer throws is passed on.
 /// Thread-safety: may be called concurrently (it only reads `problem`; phi and f must allow
 /// concurrent calls, as their concepts require).
 SimulationResult simulate(const Problem& problem, const Points& initial,

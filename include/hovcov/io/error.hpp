@@ -20,10 +20,15 @@ class ScenarioError : public std::runtime_error {
   /// @param[in] column   1-based column
   /// @param[in] message  starting with the dotted key path
   ScenarioError(std::string file, int line, int column, std::string message);
+  /// A mistake in a value given outside the file (a `--set KEY=VALUE` override): `what()` is
+  /// `ORIGIN: message`, line() and column() are 0.
+  /// @param[in] origin   where the value came from, e.g. `--set controller.gain=-1`
+  /// @param[in] message  starting with the dotted key path
+  ScenarioError(std::string origin, std::string message);
 
-  /// The scenario file.
+  /// The scenario file (or the override's origin when line() is 0).
   const std::string& file() const { return file_; }
-  /// 1-based line.
+  /// 1-based line (0: not in the file, see the two-argument constructor).
   int line() const { return line_; }
   /// 1-based column.
   int column() const { return column_; }
@@ -66,7 +71,8 @@ class ScenarioInputError : public IoError {
  public:
   /// @param[in] path           the unreadable file
   /// @param[in] scenario_file  the scenario naming it
-  /// @param[in] line, column   1-based place of the key in the scenario
+  /// @param[in] line, column   1-based place of the key in the scenario (0, 0: `scenario_file`
+  ///                           is an override's origin, and `what()` is `ORIGIN: message`)
   /// @param[in] message        starting with the key path
   ScenarioInputError(std::string path, std::string scenario_file, int line, int column,
                      std::string message);

@@ -24,6 +24,9 @@ namespace hovcov::io {
 struct SourceMark {
   int line = 1;    ///< 1-based
   int column = 1;  ///< 1-based
+  /// Non-empty when the value came from an override (Override::origin, e.g. `--set cost.p=0.5`):
+  /// messages are then located there instead of in the file.
+  std::string origin;
 };
 
 /// How the initial agent positions were given.
@@ -93,12 +96,20 @@ struct SeparationSpec {
   double gain = 1.0;     ///< >= 0
 };
 
+/// `controller.mode`: who computes the velocities (control/simulation.hpp, "Decentralised mode").
+enum class ControlMode { centralised, decentralised };
+
+/// `controller.neighbours`: the neighbour set of an agent in decentralised mode.
+enum class NeighbourSet { two_hop, paper };
+
 /// `controller:` (docs/mathematics.md, "Control laws").
 struct ControllerSpec {
   ControllerType type = ControllerType::gradient;  ///< `controller.type`
   double gain = 1.0;                        ///< kappa or K, > 0
   std::optional<double> max_speed;          ///< saturation, > 0; none = unsaturated
   std::optional<SeparationSpec> separation; ///< none = no separation term
+  ControlMode mode = ControlMode::centralised;     ///< `controller.mode`
+  NeighbourSet neighbours = NeighbourSet::two_hop; ///< `controller.neighbours` (decentralised)
 };
 
 /// `integrator.method`.
@@ -110,6 +121,15 @@ struct IntegratorSpec {
   double dt = 0.05;          ///< step (initial step for dopri5), > 0
   double t_end = 50.0;       ///< > 0
   double tolerance = 1.0e-8; ///< dopri5 error tolerance; stop when max |dp/dt| < it; > 0
+  /// `integrator.stall: {window, rel_change}`: also stop when H changed by at most
+  /// rel_change |H| over `window` steps; window 0 (the default) = rule off.
+  long stall_window = 0;
+  double stall_rel_change = 0.0;  ///< >= 0
+};
+
+/// `quadrature:` the coverage integrals' accuracy.
+struct QuadratureSpec {
+  double tolerance = 1.0e-10;  ///< relative accuracy of the adaptive quadrature, > 0
 };
 
 /// `output:` of `hovcov-sim run`.
@@ -120,6 +140,16 @@ struct OutputSpec {
   int every = 1;        ///< write every N-th step, >= 1
   bool png = true;      ///< write the four Fig. 4 pictures
   bool frames = false;  ///< write frames/frame_NNNNN.png every written step
+  long checkpoint_every = 100;      ///< steps between checkpoints, >= 1
+  double checkpoint_seconds = 5.0;  ///< and at most this much wall time between them, > 0
+};
+
+/// One `--set KEY=VALUE` (or `--grid`, `--seed`) override, applied to the file before validation.
+struct Override {
+  std::string key;    ///< dotted key path, e.g. `controller.gain`
+  std::string value;  ///< YAML text of the value, e.g. `2.5` or `{radius: 0.1}`
+  /// Where it came from, for messages: e.g. `--set controller.gain=2.5`.
+  std::string origin;
 };
 
 /// A whole scenario file, loaded and validated (see the file comment).
@@ -134,7 +164,9 @@ struct Scenario {
   CostSpec cost;              ///< `cost:`
   ControllerSpec controller;  ///< `controller:`
   IntegratorSpec integrator;  ///< `integrator:`
+  QuadratureSpec quadrature;  ///< `quadrature:`
   OutputSpec output;          ///< `output:`
+  std::vector<Override> overrides;  ///< the overrides applied (in order), for provenance
 
   /// n, the number of agents.
   int num_agents() const { return static_cast<int>(agents.positions.size()); }
@@ -152,5 +184,9 @@ std::string_view to_string(CostType v);
 std::string_view to_string(ControllerType v);
 /// The scenario file's name of the value.
 std::string_view to_string(IntegratorMethod v);
+/// The scenario file's name of the value.
+std::string_view to_string(ControlMode v);
+/// The scenario file's name of the value.
+std::string_view to_string(NeighbourSet v);
 
 }  // namespace hovcov::io

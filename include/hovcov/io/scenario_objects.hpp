@@ -48,6 +48,14 @@ std::unique_ptr<Density> make_density(const DensitySpec& spec,
 std::unique_ptr<CostFunction> make_cost(const CostSpec& spec, int order,
                                         const std::filesystem::path& scenario_file);
 
+/// A density that is zero over all of the region is a mistake (H = 0 everywhere: every layout
+/// is "optimal" and a run would converge at t = 0): ScenarioError at `density.bounds` for a
+/// raster (whose bounds most likely miss Q), else at `density`.
+/// @param[in] scenario  the scenario
+/// @param[in] mass      the integral of phi over Q (e.g. the sum of an evaluation's cell masses)
+/// @throws ScenarioError  mass is not > 0
+void check_density_mass(const Scenario& scenario, double mass);
+
 /// make_density(scenario.density, scenario.source).
 std::unique_ptr<Density> make_density(const Scenario& scenario);
 /// make_cost(scenario.cost, scenario.order, scenario.source).
