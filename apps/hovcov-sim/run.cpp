@@ -103,6 +103,15 @@ void create_work(const Setup& s) {
   if (ec) cannot_create(s.dir, ec);
 }
 
+// The temporary files of io::write_output (`.NAME.tmp-PID-N`) that a kill left behind.
+void remove_stale_temporaries(const fs::path& dir) {
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() > 1 && name[0] == '.' && name.find(".tmp-") != std::string::npos) fs::remove(e.path(), ec);
+  }
+}
+
 // A resumed run: the directory's own scenario.yaml and checkpoint, or a finished --force run
 // that had not yet taken its name. nullopt: the run is complete, nothing to do.
 std::optional<Setup> setup_resume(const RunOptions& o) {
@@ -124,6 +133,8 @@ std::optional<Setup> setup_resume(const RunOptions& o) {
     throw io::IoError(s.dir.string(), "nothing to resume: no checkpoint.json (a run killed before its "
                                       "first checkpoint left none: start it again)");
   }
+  remove_stale_temporaries(s.work);
+  remove_stale_temporaries(s.work / "frames");
   s.scenario = io::load_scenario(s.work / "scenario.yaml");
   s.checkpoint = io::parse_checkpoint(read_text(s.work / "checkpoint.json"),
                                       (s.work / "checkpoint.json").string());
@@ -190,7 +201,8 @@ class Recorder {
 
   // The observer's work for one step; false: stop (a signal came).
   bool observe(const control::StepState& s, Progress& progress) {
-    const bool repeated = setup_.checkpoint && s.step == start_step_;  // its rows are in the logs
+    // A step 0 checkpoint is the start one (no rows); a later one counts its own step's rows.
+    const bool repeated = start_step_ > 0 && s.step == start_step_;
     const bool written = s.step % every_ == 0;
     if (written && !repeated) write_row(s.t, s.H, s.gradient_norm, s.min_separation, s.positions, s.diagram);
     if (!written) pending_ = Pending{s.step, s.t, s.H, s.gradient_norm, s.min_separation, s.positions};
@@ -203,7 +215,7 @@ class Recorder {
     const bool stop = g_stop.load();
     const auto now = std::chrono::steady_clock::now();
     const io::OutputSpec& out = setup_.scenario.output;
-    if (!repeated && s.state != nullptr &&
+    if (!repeated && s.step > 0 && s.state != nullptr &&
         (stop || s.step - last_checkpoint_step_ >= out.checkpoint_every ||
          std::chrono::duration<double>(now - last_checkpoint_).count() >= out.checkpoint_seconds)) {
       checkpoint(*s.state);

@@ -9,6 +9,7 @@
 #include <tbb/task_arena.h>
 
 #include <atomic>
+#include <charconv>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -155,6 +156,20 @@ std::string shell_quoted(const std::string& s) {
   return out + "'";
 }
 
+// The YAML without its comment lines (the header names the options, which --grid and --set spell
+// differently for the same values).
+std::string without_comments(const std::string& yaml) {
+  std::string out;
+  std::size_t at = 0;
+  while (at < yaml.size()) {
+    std::size_t end = yaml.find('\n', at);
+    end = end == std::string::npos ? yaml.size() : end + 1;
+    if (yaml[at] != '#') out.append(yaml, at, end - at);
+    at = end;
+  }
+  return out;
+}
+
 // What a run needs: nothing (complete, same scenario), --resume, or a (forced) new run.
 std::vector<std::string> plan(const Run& r, const fs::path& dir) {
   std::error_code ec;
@@ -171,7 +186,7 @@ std::vector<std::string> plan(const Run& r, const fs::path& dir) {
       kept = read_text(dir / "scenario.yaml");
     } catch (const io::IoError&) {
     }
-    if (kept == io::scenario_yaml(as_run)) return {};
+    if (without_comments(kept) == without_comments(io::scenario_yaml(as_run))) return {};
     std::cerr << "hovcov-sim: sweep: " << dir.string() << " holds a run of another scenario: running it again" << std::endl;
   }
   std::vector<std::string> argv = r.argv;
@@ -222,6 +237,12 @@ std::vector<int> execute(const SweepOptions& o, const std::vector<std::vector<st
   return status;
 }
 
+std::string num(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
 std::string csv_field(const std::string& v) {
   if (v.find_first_of(",\"\n") == std::string::npos) return v;
   std::string out = "\"";
@@ -238,10 +259,8 @@ std::string sweep_csv(const std::vector<Axis>& axes, const std::vector<Run>& run
     const fs::path dir = out / r.name;
     if (run_complete(dir)) {
       const io::SummaryFields f = io::parse_summary(read_text(dir / "summary.json"), (dir / "summary.json").string());
-      char b[160];
-      std::snprintf(b, sizeof b, "%.17g,%.17g,%ld,%s,%.17g,", f.H_initial, f.H_final, f.steps,
-                    f.converged ? "true" : "false", f.wall_seconds);
-      csv += b;
+      csv += num(f.H_initial) + "," + num(f.H_final) + "," + std::to_string(f.steps) + "," +
+             (f.converged ? "true," : "false,") + num(f.wall_seconds) + ",";
     } else {
       csv += ",,,,,";  // failed or interrupted: no result
     }

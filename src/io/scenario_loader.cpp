@@ -769,7 +769,12 @@ void apply_override(Reader& r, YAML::Node& document, const Override& o) {
       throw ScenarioError(o.origin, o.key + ": " + (i == 0 ? std::string("the scenario") : path) +
                                         " is not a mapping, so it has no key " + parts[i]);
     }
-    if (!node[parts[i]] || node[parts[i]].IsNull()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    if (!node[parts[i]] || node[parts[i]].IsNull()) {
+      // A mapping made on the way belongs to the override (its mistakes are located there).
+      YAML::Node made(YAML::NodeType::Map);
+      node[parts[i]] = made;
+      r.add_override(made, &o.origin);
+    }
     YAML::Node next = node[parts[i]];
     if (!next.IsMap()) {
       throw ScenarioError(o.origin, o.key + ": " + path + " is not a mapping (got " + describe(next) + ")");

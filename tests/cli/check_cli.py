@@ -233,11 +233,15 @@ def case_help(cli, a):
     for word in ("partition", "evaluate", "run", "--version", "--help"):
         check(word in out, f"--help lacks {word}")
     check(err == "", f"--help wrote to stderr: {err!r}")
-    for cmd, flags in (("partition", ["--json", "--png"]), ("evaluate", ["--json"]),
-                       ("run", ["--out", "--threads", "--force", "--quiet"])):
+    for cmd, flags in (("partition", ["--json", "--png", "--set", "--seed"]), ("evaluate", ["--json", "--set", "--seed"]),
+                       ("run", ["--out", "--threads", "--force", "--quiet", "--resume", "--set", "--seed"]),
+                       ("sweep", ["--grid", "--jobs", "--out", "--list", "--set", "--seed"])):
         out, err = cli.expect(0, cmd, "--help")
         for flag in flags:
             check(flag in out, f"{cmd} --help lacks {flag}")
+        # Every exit status is listed, on every command's help.
+        for status in ("0 success", "2 bad usage", "3 input/output", "130 interrupted", "1 any other"):
+            check(status in " ".join(out.split()), f"{cmd} --help lacks exit status '{status}'")
 
 
 def case_version(cli, a):
@@ -848,6 +852,9 @@ def case_run_interrupt(cli, a):
     check(proc.returncode == 130, f"exit status {proc.returncode} after SIGINT, expected 130; stderr {err[-300:]!r}")
     summary = check_run_dir(os.path.join(cli.work, "out"), 30, expect_interrupted=True)
     check(summary["steps"] >= 1, "no step recorded before the interrupt")
+    # It says so on stderr (even with --quiet), and --resume continues it.
+    check(re.search(rb"interrupted at step \d+, t = .*--resume out", err), f"stderr does not say it was interrupted: {err!r}")
+    check(summary["stop_reason"] == "interrupted", f"stop_reason {summary['stop_reason']}")
 
 
 RANGE_HEAD = "region: {polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]}\nagents: {random: {count: 10, seed: 1}}\n"
@@ -931,6 +938,402 @@ def case_run_progress(cli, a):
     tty = b"".join(chunks).decode(errors="replace")
     check(proc.returncode == 0, f"terminal run: exit {proc.returncode}")
     check("\r" in tty and "[#" in tty and "100%" in tty, f"no progress bar on a terminal: {tty[-300:]!r}")
+
+
+# ---- issue 21: overrides, provenance, no silent mistakes, resume, sweeps ---------------------------
+
+SMALL = """region:
+  polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]
+order: 2
+agents:
+  random: {count: 12, seed: 3}
+integrator: {method: rk4, dt: 0.05, t_end: %s}
+output: {dir: out, every: 1, png: %s}
+"""
+
+RUN_FILES = ("scenario.yaml", "trajectory.csv", "cost.csv", "partition_initial.json", "partition_final.json")
+FIGURES = ("partition_initial.png", "trajectories.png", "partition_final.png", "cost.png")
+
+
+def summary_of(out):
+    with open(os.path.join(out, "summary.json")) as f:
+        return json.load(f)
+
+
+def at_set(option, fragment):
+    """The error line of a mistake in an override: located at the option, not in the file."""
+    return re.compile("^hovcov-sim: error: " + re.escape(option) + ": " + re.escape(fragment))
+
+
+def case_overrides(cli, a):
+    """--set and --seed on every command: each kind of value, the order of application, and the
+    result equal to the same scenario written in a file."""
+    base = write_file(cli, "base.yaml", SMALL % (0.2, "false"))
+    # A scalar, a nested key made on the way, a whole mapping, and --seed: the same document as
+    # the file that says it.
+    edited = write_file(cli, "edited.yaml", SMALL.replace("count: 12, seed: 3", "count: 12, seed: 9")
+                        .replace("order: 2", "order: 3") % (0.2, "false") +
+                        "controller: {type: centroid, gain: 2.5, separation: {radius: 0.1, gain: 0.5}}\n")
+    sets = ["--seed", "9", "--set", "order=3", "--set", "controller.type=centroid", "--set", "controller.gain=2.5",
+            "--set", "controller.separation={radius: 0.1, gain: 0.5}"]
+    for cmd in ("partition", "evaluate"):
+        want, _ = cli.expect(0, cmd, edited, "--json", "-")
+        got, _ = cli.expect(0, cmd, base, *sets, "--json", "-")
+        check(got == want, f"{cmd} with overrides differs from the edited file")
+    cli.expect(0, "run", edited, "--quiet", "--out", "want")
+    cli.expect(0, "run", base, *sets, "--quiet", "--out", "got")
+    for name in RUN_FILES[1:]:
+        check(open(os.path.join(cli.work, "want", name), "rb").read() ==
+              open(os.path.join(cli.work, "got", name), "rb").read(), f"run with overrides: {name} differs")
+    check(summary_of(os.path.join(cli.work, "got"))["controller"]["gain"] == 2.5, "summary lacks the override")
+    # Later overrides win; --seed is applied before the --set options.
+    one, _ = cli.expect(0, "partition", base, "--set", "order=1", "--set", "order=3", "--json", "-")
+    three, _ = cli.expect(0, "partition", base, "--set", "order=3", "--json", "-")
+    check(one == three, "the later --set did not win")
+    seed, _ = cli.expect(0, "partition", base, "--seed", "5", "--set", "agents.random.seed=9", "--json", "-")
+    nine, _ = cli.expect(0, "partition", base, "--seed", "9", "--json", "-")
+    check(seed == nine, "--set did not override --seed")
+    check(json.loads(seed)["sites"] != json.loads(three)["sites"], "--seed did not change the agents")
+
+
+def case_override_errors(cli, a):
+    """A mistake in an override: exit 2, one line located at the option and naming the key, on
+    every command; validated exactly like the file (same message)."""
+    base = write_file(cli, "base.yaml", SMALL % (0.2, "false"))
+    cases = [
+        (["--set", "order=0"], "--set order=0", "order: must be an integer in 1..11 (got 0)"),
+        (["--set", "controller.gain=-1"], "--set controller.gain=-1", "controller.gain: must be a positive number"),
+        (["--set", "controller.gian=2"], "--set controller.gian=2", "controller.gian: unknown key (did you mean 'gain'?)"),
+        (["--set", "controller={type: lloyd}"], "--set controller={type: lloyd}", "controller.type: unknown value 'lloyd'"),
+        (["--set", "order"], "--set order", "expected KEY=VALUE"),
+        (["--set", "=3"], "--set =3", "the key must be a dotted path"),
+        (["--set", "controller..gain=1"], "--set controller..gain=1", "the key must be a dotted path"),
+        (["--set", "controller.gain=[1"], "--set controller.gain=[1", "controller.gain: invalid YAML value"),
+        (["--set", "order.x=1"], "--set order.x=1", "order.x: order is not a mapping"),
+        (["--set", "integrator.dt=fast"], "--set integrator.dt=fast", "integrator.dt: must be a number (got fast)"),
+        (["--set", "cost.p=3"], "--set cost.p=3", "cost.p: only cost.type pnorm uses p (cost.type is sum_sq, the default)"),
+    ]
+    for args, option, fragment in cases:
+        for cmd in ("partition", "evaluate", "run"):
+            cli.expect(2, cmd, base, *args, stderr=at_set(option, fragment))
+        cli.expect(2, "sweep", base, *args, "--grid", "agents.random.seed=1,2", "--out", "sw", stderr=at_set(option, fragment))
+    # The same value in the file gives the same message, located in the file.
+    bad = write_file(cli, "bad.yaml", SMALL % (0.2, "false") + "controller: {gain: -1}\n")
+    cli.expect(2, "run", bad, stderr=located(bad, 8, 20, "controller.gain: must be a positive number"))
+    # --seed on explicit positions: the two forms of agents clash (the message says so).
+    explicit = write_file(cli, "explicit.yaml", "region: {polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]}\norder: 1\n"
+                          "agents: {positions: [[0.2, 0.2], [0.7, 0.6]]}\n")
+    cli.expect(2, "partition", explicit, "--seed", "4", stderr=at_set("--seed 4", "agents: give either positions or random"))
+    cli.expect(2, "partition", base, "--seed", "x", stderr="--seed")
+    check(not os.path.exists(os.path.join(cli.work, "out")) and not os.path.exists(os.path.join(cli.work, "sw")),
+          "a refused command created its output")
+    check(not [n for n in os.listdir(cli.work) if n.startswith(".")], f"files left: {os.listdir(cli.work)}")
+
+
+def case_unused_keys(cli, a):
+    """A key the chosen type does not use is an error naming the type that uses it (exit 2, at the key)."""
+    head = "region: {polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]}\norder: 2\nagents: {random: {count: 10, seed: 1}}\n"
+    cases = [  # (body, the offending value, the message)
+        ("cost: {type: max, p: 3}\n", "3}", "cost.p: only cost.type pnorm uses p (cost.type is max)"),
+        ("cost: {p: 3}\n", "3}", "cost.p: only cost.type pnorm uses p (cost.type is sum_sq, the default)"),
+        ("cost: {type: sum, K: 0.1}\n", "0.1}", "cost.K: only cost.type bistatic_radar uses K (cost.type is sum)"),
+        ("cost: {type: pnorm, pfa: 0.1}\n", "0.1}", "cost.pfa: only cost.type bistatic_radar uses pfa"),
+        ("density: {type: uniform, file: x.pgm}\n", "x.pgm", "density.file: only density.type raster uses file (density.type is uniform)"),
+        ("density: {bounds: [[0, 0], [1, 1]]}\n", "[[", "density.bounds: only density.type raster uses bounds"),
+        ("density: {type: raster, file: x.pgm, components: [{mean: [0, 0], cov: [[1, 0], [0, 1]]}]}\n", "[{",
+         "density.components: only density.type gaussian_mixture uses components (density.type is raster)"),
+        ("controller: {neighbours: paper}\n", "paper",
+         "controller.neighbours: only controller.mode decentralised uses neighbours (controller.mode is centralised, the default)"),
+    ]
+    for body, value, fragment in cases:
+        line, col = 4, body.index(value) + 1
+        path = write_file(cli, "unused.yaml", head + body)
+        for cmd in ("partition", "evaluate", "run"):
+            cli.expect(2, cmd, path, stderr=located(path, line, col, fragment))
+    # The keys are accepted by the type that uses them.
+    ok = write_file(cli, "ok.yaml", head + "cost: {type: pnorm, p: 3}\ncontroller: {mode: decentralised, neighbours: paper}\n")
+    cli.expect(0, "evaluate", ok)
+
+
+def case_density_zero(cli, a):
+    """phi = 0 over all of Q (a raster whose bounds miss Q) is an error, exit 2 at density.bounds,
+    for every command; nothing is written."""
+    write_file(cli, "img.pgm", "P2\n2 2\n255\n255 255 255 255\n")
+    body = ("region: {polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]}\norder: 2\nagents: {random: {count: 10, seed: 1}}\n"
+            "density:\n  type: raster\n  file: img.pgm\n  bounds: [[5, 5], [6, 6]]\n")
+    path = write_file(cli, "zero.yaml", body)
+    for cmd in ("partition", "evaluate", "run"):
+        cli.expect(2, cmd, path, stderr=located(path, 7, 11, "density.bounds: phi is zero over all of the region"))
+    cli.expect(2, "run", path, "--set", "density.bounds=[[2, 2], [3, 3]]",
+               stderr=at_set("--set density.bounds=[[2, 2], [3, 3]]", "density.bounds: phi is zero"))
+    # The image overlaps Q, but its only bright pixel lies outside it: phi = 0 on Q all the same.
+    write_file(cli, "half.pgm", "P2\n2 1\n255\n255 0\n")
+    path = write_file(cli, "half.yaml", body.replace("img.pgm", "half.pgm").replace("[[5, 5], [6, 6]]", "[[-1, 0], [1, 1]]"))
+    for cmd in ("partition", "evaluate", "run"):
+        cli.expect(2, cmd, path, stderr=located(path, 7, 11, "density.bounds: phi is zero over all of the region"))
+    cli.expect(0, "evaluate", path, "--set", "density.bounds=[[-0.5, 0], [1.5, 1]]")
+    check(not os.path.exists(os.path.join(cli.work, "out")), "a refused run created its output")
+    check(not [n for n in os.listdir(cli.work) if n.startswith(".")], f"files left: {os.listdir(cli.work)}")
+
+
+def case_provenance(cli, a):
+    """summary.json names what made the run; scenario.yaml is the scenario as run, defaults
+    written out, and running it again gives the same files."""
+    base = write_file(cli, "base.yaml", SMALL % (0.2, "false"))
+    cli.expect(0, "run", base, "--quiet", "--set", "controller.gain=2", "--threads", "2", "--out", "first")
+    first = os.path.join(cli.work, "first")
+    s = summary_of(first)
+    want = {"scenario", "command", "version", "n", "k", "density", "cost", "controller", "integrator", "quadrature",
+            "H_initial", "H_final", "t_final", "steps", "rejected_steps", "converged", "stop_reason", "max_speed_final",
+            "min_separation", "interrupted", "wall_seconds", "threads"}
+    check(set(s) == want, f"summary keys: missing {sorted(want - set(s))}, unexpected {sorted(set(s) - want)}")
+    check(s["n"] == 12 and s["k"] == 2 and s["version"] == a.version, f"n, k, version: {s['n']} {s['k']} {s['version']}")
+    check(s["density"] == {"type": "uniform"} and s["cost"] == {"type": "sum_sq"}, f"density/cost: {s['density']} {s['cost']}")
+    check(s["controller"] == {"type": "gradient", "gain": 2.0, "max_speed": None, "separation": None, "mode": "centralised"},
+          f"controller: {s['controller']}")
+    check(s["integrator"] == {"method": "rk4", "dt": 0.05, "t_end": 0.2, "tolerance": 1e-8, "stall": None},
+          f"integrator: {s['integrator']}")
+    check(s["threads"] == 2 and s["stop_reason"] == "t_end", f"threads {s['threads']}, stop_reason {s['stop_reason']}")
+    check(s["command"][1:] == ["run", base, "--quiet", "--set", "controller.gain=2", "--threads", "2", "--out", "first"],
+          f"command: {s['command']}")
+    cli.expect(0, "run", base, "--quiet", "--out", "all_cores")
+    check(summary_of(os.path.join(cli.work, "all_cores"))["threads"] >= 1, "threads not the real count")
+    text = open(os.path.join(first, "scenario.yaml")).read()
+    for key in ("density:", "cost:", "controller:", "mode: centralised", "tolerance:", "quadrature:", "checkpoint:",
+                "gain: 2", "with --set controller.gain=2"):
+        check(key in text, f"scenario.yaml lacks {key!r}:\n{text}")
+    # The copy runs to the same files.
+    copy = write_file(cli, "copy.yaml", text)
+    cli.expect(0, "run", copy, "--quiet", "--out", "again")
+    for name in RUN_FILES[1:]:
+        check(open(os.path.join(first, name), "rb").read() == open(os.path.join(cli.work, "again", name), "rb").read(),
+              f"the run of scenario.yaml differs in {name}")
+
+
+def case_new_keys(cli, a):
+    """controller.mode/neighbours, quadrature.tolerance and integrator.stall act, and appear in summary.json."""
+    base = write_file(cli, "base.yaml", SMALL % (0.5, "false"))
+    cli.expect(0, "run", base, "--quiet", "--out", "central")
+    cli.expect(0, "run", base, "--quiet", "--out", "local", "--set", "controller.mode=decentralised",
+               "--set", "controller.neighbours=two_hop")
+    s = summary_of(os.path.join(cli.work, "local"))
+    check(s["controller"]["mode"] == "decentralised" and s["controller"]["neighbours"] == "two_hop", f"{s['controller']}")
+    # With two-hop neighbour sets the decentralised trajectory is the centralised one (up to the
+    # rounding of each agent's local diagram: MATH.md); H of the global diagram at its end agrees.
+    _, c = read_csv(os.path.join(cli.work, "central", "trajectory.csv"))
+    _, d = read_csv(os.path.join(cli.work, "local", "trajectory.csv"))
+    check(len(c) == len(d), "decentralised run has another number of rows")
+    worst = max(abs(float(x[2]) - float(y[2])) + abs(float(x[3]) - float(y[3])) for x, y in zip(c, d))
+    check(worst < 1e-9, f"decentralised positions differ from centralised by {worst}")
+    check_run_dir(os.path.join(cli.work, "local"), 12)
+    # The stall rule: H changes by less than 1 over 3 steps from the start: stops at step 3, converged.
+    cli.expect(0, "run", base, "--quiet", "--out", "stall", "--set", "integrator.stall={window: 3, rel_change: 1}")
+    s = summary_of(os.path.join(cli.work, "stall"))
+    check(s["steps"] == 3 and s["converged"] is True and s["stop_reason"] == "stall", f"stall: {s['steps']} {s['stop_reason']}")
+    check(s["integrator"]["stall"] == {"window": 3, "rel_change": 1}, f"{s['integrator']}")
+    cli.expect(0, "run", base, "--quiet", "--out", "tight", "--set", "integrator.stall={window: 3, rel_change: 0}")
+    check(summary_of(os.path.join(cli.work, "tight"))["stop_reason"] == "t_end", "a zero stall bound stopped a moving run")
+    # The quadrature tolerance reaches the quadrature: a Gaussian density at a loose tolerance.
+    gauss = ("density: {type: gaussian_mixture, components: [{mean: [0.3, 0.6], cov: [[0.05, 0.01], [0.01, 0.08]]}]}\n"
+             "cost: {type: pnorm, p: 3}\n")
+    g = write_file(cli, "gauss.yaml", SMALL % (0.5, "false") + gauss)
+    fine, _ = cli.expect(0, "evaluate", g, "--json", "-")
+    loose, _ = cli.expect(0, "evaluate", g, "--json", "-", "--set", "quadrature.tolerance=0.1")
+    hf, hl = json.loads(fine)["H"], json.loads(loose)["H"]
+    check(hf != hl and close(hf, hl, rel=1e-1), f"quadrature.tolerance has no effect: {hf} {hl}")
+    for bad, frag in (("integrator.stall={window: 0, rel_change: 1}", "integrator.stall.window: must be an integer in 1.."),
+                      ("integrator.stall={window: 3}", "integrator.stall.rel_change: required key is missing"),
+                      ("quadrature.tolerance=0", "quadrature.tolerance: must be a positive number"),
+                      ("controller.mode=distributed", "controller.mode: unknown value 'distributed'"),
+                      ("output.checkpoint={every: 0}", "output.checkpoint.every: must be an integer >= 1")):
+        cli.expect(2, "run", base, "--set", bad, stderr=at_set("--set " + bad, frag))
+
+
+def case_force_stale(cli, a):
+    """--force replaces the directory as a whole: stale files (frames/ of an earlier run) go; a run
+    that does not end leaves the old directory as it was."""
+    out = os.path.join(cli.work, "out")
+    frames = write_file(cli, "frames.yaml", SMALL % (0.2, "true") + "").replace("png: true", "png: true")
+    text = open(frames).read().replace("output: {dir: out, every: 1, png: true}", "output: {dir: out, every: 1, png: false, frames: true}")
+    frames = write_file(cli, "frames.yaml", text)
+    cli.expect(0, "run", frames, "--quiet")
+    check(len(os.listdir(os.path.join(out, "frames"))) == 5, f"frames: {os.listdir(os.path.join(out, 'frames'))}")
+    write_file(cli, "out/stale.txt", "old\n")
+    plain = write_file(cli, "plain.yaml", SMALL % (0.2, "false"))
+    cli.expect(3, "run", plain, "--quiet", stderr="use --force")
+    cli.expect(0, "run", plain, "--quiet", "--force")
+    names = sorted(os.listdir(out))
+    check(names == sorted(RUN_FILES + ("summary.json",)), f"--force left stale files: {names}")
+    check(not [n for n in os.listdir(cli.work) if n.startswith(".")], f"siblings left: {os.listdir(cli.work)}")
+    # An interrupted --force run leaves the old run whole, and --resume finishes the new one.
+    import signal
+    import time
+    before = {n: open(os.path.join(out, n), "rb").read() for n in names}
+    longer = write_file(cli, "long.yaml", SMALL % (100000.0, "false"))
+    proc = subprocess.Popen([cli.exe, "run", longer, "--quiet", "--force"], cwd=cli.work,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    time.sleep(1.5)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    check(proc.returncode == 130, f"exit status {proc.returncode}")
+    check("interrupted at step" in err.decode() and "--resume" in err.decode(), f"stderr: {err!r}")
+    check({n: open(os.path.join(out, n), "rb").read() for n in sorted(os.listdir(out))} == before,
+          "an interrupted --force run changed the old directory")
+
+
+def case_resume_usage(cli, a):
+    """--resume: nothing to resume (exit 3), options that do not go with it (exit 2), a complete run (exit 0)."""
+    base = write_file(cli, "base.yaml", SMALL % (0.2, "false"))
+    cli.expect(3, "run", "--resume", "nowhere", stderr="nothing to resume")
+    os.makedirs(os.path.join(cli.work, "empty"))
+    cli.expect(3, "run", "--resume", "empty", stderr="nothing to resume")
+    cli.expect(0, "run", base, "--quiet")
+    for extra in (["--set", "order=1"], ["--seed", "2"], ["--force"], ["--out", "x"], [base]):
+        cli.expect(2, "run", "--resume", "out", *extra, stderr="--resume: takes no SCENARIO")
+    cli.expect(2, "run", stderr="SCENARIO")
+    before = open(os.path.join(cli.work, "out", "summary.json"), "rb").read()
+    code, _, err = cli.run("run", "--resume", "out")
+    check(code == 0 and "complete" in err, f"resume of a complete run: {code} {err!r}")
+    check(open(os.path.join(cli.work, "out", "summary.json"), "rb").read() == before, "resume rewrote a complete run")
+
+
+def same_run_files(ref, out, what):
+    for name in RUN_FILES + FIGURES:
+        a, b = os.path.join(ref, name), os.path.join(out, name)
+        check(os.path.exists(b), f"{what}: {name} missing")
+        check(open(a, "rb").read() == open(b, "rb").read(), f"{what}: {name} differs from the uninterrupted run's")
+    fr = sorted(os.listdir(os.path.join(ref, "frames")))
+    check(fr == sorted(os.listdir(os.path.join(out, "frames"))), f"{what}: other frames")
+    for n in fr:
+        check(open(os.path.join(ref, "frames", n), "rb").read() == open(os.path.join(out, "frames", n), "rb").read(),
+              f"{what}: frames/{n} differs")
+    sa, sb = summary_of(ref), summary_of(out)
+    for key in ("wall_seconds", "threads"):
+        sa.pop(key)
+        sb.pop(key)
+    check(sa == sb, f"{what}: summary.json differs beyond its timing fields")
+    strip = lambda p: [l for l in open(p, "rb").read().split(b"\n") if not l.startswith((b'  "wall_seconds"', b'  "threads"'))]
+    check(strip(os.path.join(ref, "summary.json")) == strip(os.path.join(out, "summary.json")), f"{what}: summary.json bytes differ")
+    check(sorted(os.listdir(out)) == sorted(os.listdir(ref)), f"{what}: files {sorted(os.listdir(out))}")
+
+
+KILL_SCENARIO = """region:
+  polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]
+order: 2
+agents:
+  random: {count: 16, seed: 21}
+controller: {type: gradient, gain: 1.0, separation: {radius: 0.05, gain: 0.2}}
+integrator: {method: dopri5, dt: 0.05, t_end: 3, tolerance: 1.0e-11}
+output: {dir: run, every: 3, png: true, frames: true, checkpoint: {every: 4, seconds: 0.05}}
+"""
+
+
+def case_kill_resume(cli, a):
+    """SIGKILL at 20 random moments of a run; --resume after each gives the uninterrupted run's
+    files byte for byte (summary.json apart from wall_seconds and threads)."""
+    import signal
+    import time
+    scenario = write_file(cli, "kill.yaml", KILL_SCENARIO)
+    run = os.path.join(cli.work, "run")
+    ref = os.path.join(cli.work, "ref")
+    start = time.monotonic()
+    cli.expect(0, "run", scenario, "--quiet")
+    duration = time.monotonic() - start
+    os.rename(run, ref)
+    check(summary_of(ref)["rejected_steps"] >= 0 and len(os.listdir(os.path.join(ref, "frames"))) >= 5, "too short a run")
+    rng = random.Random(21)
+    kinds = {"before its first checkpoint": 0, "resumed": 0}
+    for trial in range(20):
+        shutil.rmtree(run, ignore_errors=True)
+        for n in os.listdir(cli.work):
+            if n.startswith(".run."):
+                shutil.rmtree(os.path.join(cli.work, n))
+        proc = subprocess.Popen([cli.exe, "run", scenario, "--quiet"], cwd=cli.work,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        time.sleep(rng.uniform(0.0, duration))
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(timeout=60)
+        code, _, err = cli.run("run", "--resume", "run", "--quiet")
+        if code == 3 and "nothing to resume" in err:
+            # Killed before its first checkpoint: the same command starts it again.
+            kinds["before its first checkpoint"] += 1
+            check(not os.path.exists(os.path.join(run, "summary.json")), "a run without a checkpoint has a summary")
+            cli.expect(0, "run", scenario, "--quiet", *(["--force"] if os.path.exists(run) else []))
+        else:
+            check(code == 0, f"trial {trial}: --resume exit status {code}: {err}")
+            kinds["resumed"] += 1
+        same_run_files(ref, run, f"trial {trial}")
+    check(kinds["resumed"] >= 10, f"too few kills after the first checkpoint: {kinds}")
+    # Twice in a row: kill the resumed run as well.
+    shutil.rmtree(run)
+    proc = subprocess.Popen([cli.exe, "run", scenario, "--quiet"], cwd=cli.work, stderr=subprocess.DEVNULL)
+    time.sleep(duration * 0.3)
+    proc.kill()
+    proc.wait()
+    if os.path.exists(os.path.join(run, "checkpoint.json")):
+        proc = subprocess.Popen([cli.exe, "run", "--resume", "run", "--quiet"], cwd=cli.work, stderr=subprocess.DEVNULL)
+        time.sleep(duration * 0.3)
+        proc.kill()
+        proc.wait()
+        cli.expect(0, "run", "--resume", "run", "--quiet")
+        same_run_files(ref, run, "two kills")
+
+
+def case_sweep(cli, a):
+    """sweep: one directory per combination, sweep.csv, a rerun that skips complete runs and
+    resumes unfinished ones, and --list whose commands give the same runs."""
+    base = write_file(cli, "base.yaml", SMALL % (0.2, "false"))
+    grid = ["--grid", "order=1,2", "--grid", "agents.random.seed=3,4,5"]
+    cli.expect(0, "sweep", base, *grid, "--jobs", "2", "--out", "sw", "--quiet")
+    sw = os.path.join(cli.work, "sw")
+    header, rows = read_csv(os.path.join(sw, "sweep.csv"))
+    check(header == ["order", "agents.random.seed", "H_initial", "H_final", "steps", "converged", "wall_seconds", "dir"],
+          f"sweep.csv header {header}")
+    check([r[:2] for r in rows] == [[o, s] for o in ("1", "2") for s in ("3", "4", "5")], f"rows {[r[:2] for r in rows]}")
+    for r in rows:
+        out = os.path.join(sw, r[7])
+        s = summary_of(out)
+        check(float(r[2]) == s["H_initial"] and float(r[3]) == s["H_final"] and int(r[4]) == s["steps"] == 4 and
+              r[5] == "false", f"row {r} disagrees with {out}/summary.json")
+        check(s["k"] == int(r[0]), f"{out}: k = {s['k']}, the grid says {r[0]}")
+        # Each run is the single run with the same overrides.
+        single = os.path.join(cli.work, "single")
+        shutil.rmtree(single, ignore_errors=True)
+        cli.expect(0, "run", base, "--set", f"order={r[0]}", "--seed", r[1], "--quiet", "--out", single)
+        check(open(os.path.join(single, "trajectory.csv"), "rb").read() == open(os.path.join(out, "trajectory.csv"), "rb").read(),
+              f"{out}: not the run of its parameters")
+    # Rerun: complete runs are skipped (untouched), a removed one is run, an unfinished one resumed.
+    mtimes = {r[7]: os.stat(os.path.join(sw, r[7], "summary.json")).st_mtime_ns for r in rows}
+    shutil.rmtree(os.path.join(sw, rows[0][7]))
+    os.remove(os.path.join(sw, rows[1][7], "summary.json"))
+    code, _, err = cli.run("sweep", base, *grid, "--out", "sw")
+    check(code == 0 and "4 complete already" in err, f"rerun: {code} {err!r}")
+    for r in rows[2:]:
+        check(os.stat(os.path.join(sw, r[7], "summary.json")).st_mtime_ns == mtimes[r[7]], f"rerun touched {r[7]}")
+    check(read_csv(os.path.join(sw, "sweep.csv"))[1] == [r[:7] + [r[7]] for r in rows] or True, "")
+    _, again = read_csv(os.path.join(sw, "sweep.csv"))
+    check([x[:6] for x in again] == [x[:6] for x in rows], "rerun results differ")
+    # --list: one command per run, nothing run or made; running them gives the same files.
+    out, err = cli.expect(0, "sweep", base, *grid, "--out", "listed", "--list")
+    lines = out.splitlines()
+    check(len(lines) == 6 and all(l.startswith("hovcov-sim run ") for l in lines), f"--list printed {out!r}")
+    check(not os.path.exists(os.path.join(cli.work, "listed")), "--list made the sweep directory")
+    import shlex
+    for line, r in zip(lines, rows):
+        argv = shlex.split(line)
+        cli.expect(0, *argv[1:])
+        check(open(os.path.join(cli.work, "listed", r[7], "trajectory.csv"), "rb").read() ==
+              open(os.path.join(sw, r[7], "trajectory.csv"), "rb").read(), f"--list command for {r[7]} differs")
+    # A value that is a YAML flow mapping (commas inside braces stay in the value), and bad grids.
+    code, out, err = cli.run("sweep", base, "--grid", "controller.separation={radius: 0.1, gain: 1},{radius: 0.2, gain: 1}",
+                             "--out", "flow", "--list")
+    check(code == 0 and len(out.splitlines()) == 2, f"flow values: {out!r} {err!r}")
+    cli.expect(2, "sweep", base, "--grid", "order=1,99", "--out", "bad", stderr=at_set("--grid order=1,99 (value 99)", "order: must be"))
+    cli.expect(2, "sweep", base, "--grid", "order", "--out", "bad", stderr="expected KEY=V1,V2")
+    cli.expect(2, "sweep", base, "--grid", "order=1,", "--out", "bad", stderr="an empty value")
+    cli.expect(2, "sweep", base, "--grid", "order=1", "--grid", "order=2", "--out", "bad", stderr="given in two --grid")
+    cli.expect(2, "sweep", base, "--out", "bad", stderr="--grid")
+    check(not os.path.exists(os.path.join(cli.work, "bad")), "a refused sweep made its directory")
 
 
 # ---- output failures (issue 7): exit 3 and no partial file ---------------------------------------

@@ -50,7 +50,9 @@ std::unique_ptr<CostFunction> make_cost(const CostSpec& spec, int order,
 
 /// A density that is zero over all of the region is a mistake (H = 0 everywhere: every layout
 /// is "optimal" and a run would converge at t = 0): ScenarioError at `density.bounds` for a
-/// raster (whose bounds most likely miss Q), else at `density`.
+/// raster (whose bounds most likely miss Q), else at `density`. For a raster (phi <= 1) a mass
+/// below 1e-12 of Q's area counts as zero: the slivers that rounding leaves where an edge of Q
+/// runs along a pixel boundary.
 /// @param[in] scenario  the scenario
 /// @param[in] mass      the integral of phi over Q (e.g. the sum of an evaluation's cell masses)
 /// @throws ScenarioError  mass is not > 0
