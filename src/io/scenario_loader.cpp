@@ -491,10 +491,6 @@ DensitySpec read_density(const Reader& r, const Mapping& root, const Points& reg
     spec.type = static_cast<DensityType>(
         r.choice(*type_value, {"uniform", "gaussian_mixture", "raster"}));
   }
-  const std::string_view chosen = to_string(spec.type);
-  only_for(r, density, "components", "type", "gaussian_mixture", chosen, !type_value);
-  only_for(r, density, "file", "type", "raster", chosen, !type_value);
-  only_for(r, density, "bounds", "type", "raster", chosen, !type_value);
 
   if (const auto components = density.find("components")) {
     spec.components_mark = source_mark(*components);
@@ -548,6 +544,11 @@ DensitySpec read_density(const Reader& r, const Mapping& root, const Points& reg
     spec.bounds_max = corners[1];
   }
 
+  // Values first (their own mistakes), then the keys the type does not use.
+  const std::string_view chosen = to_string(spec.type);
+  only_for(r, density, "components", "type", "gaussian_mixture", chosen, !type_value);
+  only_for(r, density, "file", "type", "raster", chosen, !type_value);
+  only_for(r, density, "bounds", "type", "raster", chosen, !type_value);
   if (spec.type == DensityType::gaussian_mixture && spec.components.empty()) {
     r.fail(density.mark(), density.origin(), density.path() + ".components: required key is missing (type gaussian_mixture)");
   }
@@ -573,10 +574,7 @@ CostSpec read_cost(const Reader& r, const Mapping& root, int order) {
       r.fail(*type, "bistatic_radar needs order 2 (got order " + std::to_string(order) + ")");
     }
   }
-  const std::string_view chosen = to_string(spec.type);
-  only_for(r, cost, "p", "type", "pnorm", chosen, !type);
-  only_for(r, cost, "K", "type", "bistatic_radar", chosen, !type);
-  only_for(r, cost, "pfa", "type", "bistatic_radar", chosen, !type);
+
   if (const auto p = cost.find("p")) {
     spec.p_mark = source_mark(*p);
     spec.p = r.number(*p);
@@ -591,6 +589,11 @@ CostSpec read_cost(const Reader& r, const Mapping& root, int order) {
     spec.pfa = r.number(*pfa);
     if (!(spec.pfa > 0.0 && spec.pfa < 1.0)) r.fail_got(*pfa, "a probability in (0, 1)");
   }
+  // Values first (their own mistakes), then the keys the type does not use.
+  const std::string_view chosen = to_string(spec.type);
+  only_for(r, cost, "p", "type", "pnorm", chosen, !type);
+  only_for(r, cost, "K", "type", "bistatic_radar", chosen, !type);
+  only_for(r, cost, "pfa", "type", "bistatic_radar", chosen, !type);
   return spec;
 }
 

@@ -105,7 +105,6 @@ TEST(ScenarioLoader, FullScenarioWithEveryKey) {
       "  components:\n"
       "    - {weight: 2.5, mean: [0.3, 0.6], cov: [[0.05, 0.01], [0.01, 0.08]]}\n"
       "    - {mean: [1, 0.5], cov: [[1, 0], [0, 1]]}\n"
-      "  bounds: [[-1, -1], [3, 2]]\n"
       "cost:\n"
       "  type: pnorm\n"
       "  p: 3\n"
@@ -114,16 +113,22 @@ TEST(ScenarioLoader, FullScenarioWithEveryKey) {
       "  gain: 0.5\n"
       "  max_speed: 0.25\n"
       "  separation: {radius: 0.1, gain: 2}\n"
+      "  mode: decentralised\n"
+      "  neighbours: paper\n"
       "integrator:\n"
       "  method: dopri5\n"
       "  dt: 0.01\n"
       "  t_end: 10\n"
       "  tolerance: 1.0e-6\n"
+      "  stall: {window: 25, rel_change: 1.0e-9}\n"
+      "quadrature:\n"
+      "  tolerance: 1.0e-8\n"
       "output:\n"
       "  dir: results/run1\n"
       "  every: 5\n"
       "  png: false\n"
-      "  frames: true\n");
+      "  frames: true\n"
+      "  checkpoint: {every: 50, seconds: 2.5}\n");
   EXPECT_EQ(s.order, 2);
   EXPECT_EQ(s.num_agents(), 3);
   EXPECT_EQ(s.density.type, DensityType::gaussian_mixture);
@@ -133,7 +138,6 @@ TEST(ScenarioLoader, FullScenarioWithEveryKey) {
   EXPECT_EQ(s.density.components[0].cov(0, 1), 0.01);
   EXPECT_EQ(s.density.components[0].cov(1, 1), 0.08);
   EXPECT_EQ(s.density.components[1].weight, 1.0);  // default weight
-  EXPECT_EQ(s.density.bounds_min, Vec2(-1, -1));
   EXPECT_EQ(s.cost.type, CostType::pnorm);
   EXPECT_EQ(s.cost.p, 3.0);
   EXPECT_EQ(s.controller.type, ControllerType::centroid);
@@ -151,6 +155,26 @@ TEST(ScenarioLoader, FullScenarioWithEveryKey) {
   EXPECT_EQ(s.output.every, 5);
   EXPECT_FALSE(s.output.png);
   EXPECT_TRUE(s.output.frames);
+  EXPECT_EQ(s.controller.mode, ControlMode::decentralised);
+  EXPECT_EQ(s.controller.neighbours, NeighbourSet::paper);
+  EXPECT_EQ(s.integrator.stall_window, 25);
+  EXPECT_EQ(s.integrator.stall_rel_change, 1.0e-9);
+  EXPECT_EQ(s.quadrature.tolerance, 1.0e-8);
+  EXPECT_EQ(s.output.checkpoint_every, 50);
+  EXPECT_EQ(s.output.checkpoint_seconds, 2.5);
+}
+
+TEST(ScenarioErrors, KeysTheChosenTypeDoesNotUse) {
+  const std::string head = "region: {polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]}\norder: 1\n"
+                           "agents: {positions: [[0.1, 0.2], [0.7, 0.6]]}\n";
+  expect_error(head + "density: {type: gaussian_mixture, components: [{mean: [0, 0], cov: [[1, 0], [0, 1]]}],"
+                      " bounds: [[0, 0], [1, 1]]}\n", 4, 96,
+               "density.bounds: only density.type raster uses bounds (density.type is gaussian_mixture)");
+  expect_error(head + "cost: {type: max, p: 3}\n", 4, 22, "cost.p: only cost.type pnorm uses p (cost.type is max)");
+  expect_error(head + "cost: {K: 1}\n", 4, 11,
+               "cost.K: only cost.type bistatic_radar uses K (cost.type is sum_sq, the default)");
+  expect_error(head + "controller: {mode: centralised, neighbours: two_hop}\n", 4, 45,
+               "controller.neighbours: only controller.mode decentralised uses neighbours (controller.mode is centralised)");
 }
 
 TEST(ScenarioLoader, SeparationDefaults) {
