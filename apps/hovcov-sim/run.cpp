@@ -289,7 +289,7 @@ class Recorder {
     c.cost_bytes = cost_.text().size();
     c.scenario = setup_.scenario_arg;
     c.command = setup_.command;
-    io::write_output((setup_.work / "checkpoint.json").string(), io::checkpoint_json(c));
+    replace_file(setup_.work / "checkpoint.json", io::checkpoint_json(c));
   }
 
   const Setup& setup_;

@@ -54,6 +54,43 @@ void take_name(const fs::path& pending, const fs::path& dir) {
   fs::remove_all(old, ec);
 }
 
+void replace_file(const fs::path& file, std::string_view content) {
+  std::string name = ".";
+  name += file.filename().string();
+  name += ".tmp-";
+  name += std::to_string(::getpid());
+  fs::path temporary = file;
+  temporary.replace_filename(name);
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) throw io::IoError(file.string(), errno_text("cannot write"));
+  const char* p = content.data();
+  std::size_t left = content.size();
+  bool ok = true;
+  while (ok && left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    ok = n >= 0;
+    if (ok) {
+      p += n;
+      left -= static_cast<std::size_t>(n);
+    }
+  }
+  int saved = errno;
+  if (::close(fd) != 0 && ok) {
+    ok = false;
+    saved = errno;
+  }
+  if (ok && ::rename(temporary.c_str(), file.c_str()) != 0) {
+    ok = false;
+    saved = errno;
+  }
+  if (!ok) {
+    ::unlink(temporary.c_str());
+    errno = saved;
+    throw io::IoError(file.string(), errno_text("cannot write"));
+  }
+}
+
 std::string read_text(const fs::path& file) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(file.c_str(), "rb"), &std::fclose);
   if (!in) throw io::IoError(file.string(), errno_text("cannot read"));
@@ -101,7 +138,7 @@ void RowLog::sync() {
     left -= static_cast<std::size_t>(n);
   }
   synced_ = text_.size();
-  if (::fdatasync(fd_) != 0) throw io::IoError(path_.string(), errno_text("cannot write"));
+  ::sync_file_range(fd_, 0, 0, SYNC_FILE_RANGE_WRITE);  // start the write-back, do not wait
 }
 
 void RowLog::remove() {

@@ -7,8 +7,15 @@
 /// (`trajectory.csv.partial`, `cost.csv.partial`) and the checkpoint (`checkpoint.json`).
 ///
 /// The checkpoint is the commit point: it is written (whole, by rename) only after the rows it
-/// counts are on disk, so after a kill at any moment the directory holds a checkpoint and at
-/// least the rows it counts; `--resume` cuts the rows back to the counted length.
+/// counts have been written, so after a kill at any moment the directory holds a checkpoint and
+/// at least the rows it counts; `--resume` cuts the rows back to the counted length.
+///
+/// Durability: what a process has written survives its death (SIGKILL, the out-of-memory killer)
+/// in the page cache, so checkpoints are not fsynced (an fsync costs ~4 ms here, 11% of the paper
+/// run at ten checkpoints); the rows' write-back to disk is started at each checkpoint without
+/// waiting. After a machine crash the last checkpoints may be lost; a checkpoint whose rows did
+/// not reach the disk is refused on --resume ("shorter than its checkpoint says"), never used.
+/// The final files are written with io::write_output (fsynced).
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -30,6 +37,9 @@ bool run_complete(const fs::path& dir);
 /// the name, the old one is removed. Repeatable after a kill at any point in it.
 /// @throws io::IoError  a rename fails
 void take_name(const fs::path& pending, const fs::path& dir);
+/// Replaces `file` by `content` whole (temporary file, then rename), without fsync (see above).
+/// @throws io::IoError  on a write failure (the temporary is removed)
+void replace_file(const fs::path& file, std::string_view content);
 /// The whole content of a file.
 /// @throws io::IoError  it cannot be read
 std::string read_text(const fs::path& file);
@@ -48,7 +58,7 @@ class RowLog {
 
   /// Adds rows (each ending in '\n').
   void append(std::string_view rows) { text_ += rows; }
-  /// Writes the rows added since the last sync to the partial file and flushes it to disk.
+  /// Writes the rows added since the last sync to the partial file and starts their write-back.
   /// @throws io::IoError  on a write failure
   void sync();
   /// Everything so far, header included.
