@@ -1223,8 +1223,8 @@ order: 2
 agents:
   random: {count: 16, seed: 21}
 controller: {type: gradient, gain: 1.0, separation: {radius: 0.05, gain: 0.2}}
-integrator: {method: dopri5, dt: 0.05, t_end: 3, tolerance: 1.0e-11}
-output: {dir: run, every: 3, png: true, frames: true, checkpoint: {every: 4, seconds: 0.05}}
+integrator: {method: dopri5, dt: 0.05, t_end: 2, tolerance: 1.0e-11}
+output: {dir: run, every: 4, png: true, frames: true, checkpoint: {every: 3, seconds: 0.05}}
 """
 
 
