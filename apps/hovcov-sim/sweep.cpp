@@ -170,24 +170,33 @@ std::string without_comments(const std::string& yaml) {
   return out;
 }
 
-// What a run needs: nothing (complete, same scenario), --resume, or a (forced) new run.
+// Whether `dir` holds a run of `r`'s scenario (its scenario.yaml, comments apart).
+bool same_scenario(const Run& r, const fs::path& dir, const fs::path& run_dir) {
+  io::Scenario as_run = r.scenario;
+  as_run.output.dir = run_dir;
+  std::string kept;
+  try {
+    kept = read_text(dir / "scenario.yaml");
+  } catch (const io::IoError&) {
+    return false;
+  }
+  return without_comments(kept) == without_comments(io::scenario_yaml(as_run));
+}
+
+// What a run needs: nothing (complete, same scenario), --resume (unfinished, same scenario), or
+// a new run (with --force over a directory of another scenario or a failed start).
 std::vector<std::string> plan(const Run& r, const fs::path& dir) {
   std::error_code ec;
   const fs::path pending = pending_sibling(dir);
-  if (fs::exists(pending / "checkpoint.json", ec) || fs::exists(dir / "checkpoint.json", ec) ||
-      run_complete(pending)) {
-    return {"hovcov-sim", "run", "--resume", dir.string(), "--quiet"};
+  const bool pending_run = fs::exists(pending / "checkpoint.json", ec) || run_complete(pending);
+  const fs::path holder = pending_run ? pending : dir;
+  if (pending_run || fs::exists(dir / "checkpoint.json", ec)) {
+    if (same_scenario(r, holder, dir)) return {"hovcov-sim", "run", "--resume", dir.string(), "--quiet"};
+  } else if (run_complete(dir)) {
+    if (same_scenario(r, dir, dir)) return {};
   }
-  if (run_complete(dir)) {
-    io::Scenario as_run = r.scenario;
-    as_run.output.dir = dir;
-    std::string kept;
-    try {
-      kept = read_text(dir / "scenario.yaml");
-    } catch (const io::IoError&) {
-    }
-    if (without_comments(kept) == without_comments(io::scenario_yaml(as_run))) return {};
-    std::cerr << "hovcov-sim: sweep: " << dir.string() << " holds a run of another scenario: running it again" << std::endl;
+  if (fs::exists(dir, ec) || pending_run) {
+    std::cerr << "hovcov-sim: sweep: " << dir.string() << " holds a failed start or a run of another scenario: running it again" << std::endl;
   }
   std::vector<std::string> argv = r.argv;
   if (fs::exists(dir, ec)) argv.push_back("--force");
