@@ -917,6 +917,7 @@ def case_run_progress(cli, a):
     code, out, err = cli.run("run", scenario, "--out", os.path.join(cli.work, "plain"))
     check(code == 0 and out == "", f"plain run: exit {code}, stdout {out!r}")
     check("\r" not in err and err.count("\n") >= 3 and "t = " in err, f"plain progress: {err!r}")
+    check(" left" not in err, "the time left is printed off a terminal")
     code, out, err = cli.run("run", scenario, "--quiet", "--out", os.path.join(cli.work, "quiet"))
     check(code == 0 and out == "" and err == "", f"--quiet printed {out!r} {err!r}")
     # On a terminal (a pseudo-terminal as stderr).
@@ -938,6 +939,7 @@ def case_run_progress(cli, a):
     tty = b"".join(chunks).decode(errors="replace")
     check(proc.returncode == 0, f"terminal run: exit {proc.returncode}")
     check("\r" in tty and "[#" in tty and "100%" in tty, f"no progress bar on a terminal: {tty[-300:]!r}")
+    check(re.search(r"\d+s left", tty), f"no time left on the terminal's progress line: {tty[-300:]!r}")
 
 
 # ---- issue 21: overrides, provenance, no silent mistakes, resume, sweeps ---------------------------
@@ -1169,16 +1171,23 @@ def case_force_stale(cli, a):
     import signal
     import time
     before = {n: open(os.path.join(out, n), "rb").read() for n in names}
-    longer = write_file(cli, "long.yaml", SMALL % (100000.0, "false"))
+    longer = write_file(cli, "long.yaml", SMALL % (200.0, "false"))
     proc = subprocess.Popen([cli.exe, "run", longer, "--quiet", "--force"], cwd=cli.work,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    time.sleep(1.5)
+    time.sleep(1.0)
     proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=60)
-    check(proc.returncode == 130, f"exit status {proc.returncode}")
+    _, err = proc.communicate(timeout=120)
+    check(proc.returncode == 130, f"exit status {proc.returncode} (the run ended before the SIGINT?)")
     check("interrupted at step" in err.decode() and "--resume" in err.decode(), f"stderr: {err!r}")
     check({n: open(os.path.join(out, n), "rb").read() for n in sorted(os.listdir(out))} == before,
           "an interrupted --force run changed the old directory")
+    # --resume finishes the new run and only then replaces the old directory.
+    cli.expect(0, "run", "--resume", "out", "--quiet")
+    check(sorted(os.listdir(out)) == sorted(RUN_FILES + ("summary.json",)), f"after --resume: {sorted(os.listdir(out))}")
+    s = summary_of(out)
+    check(s["t_final"] == 200.0 or s["converged"], f"the resumed run did not end: {s['t_final']}")
+    check(s["command"][-1] == "--force", f"summary command is not the first run's: {s['command']}")
+    check(not [n for n in os.listdir(cli.work) if n.startswith(".")], f"siblings left: {os.listdir(cli.work)}")
 
 
 def case_resume_usage(cli, a):
