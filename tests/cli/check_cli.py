@@ -1171,10 +1171,15 @@ def case_force_stale(cli, a):
     import signal
     import time
     before = {n: open(os.path.join(out, n), "rb").read() for n in names}
-    longer = write_file(cli, "long.yaml", SMALL % (200.0, "false"))
+    # 12000 steps (no speed falls below the tolerance): seconds, not a moment; interrupted once
+    # its new directory exists.
+    longer = write_file(cli, "long.yaml", (SMALL % (600.0, "false")).replace("t_end: 600.0}", "t_end: 600.0, tolerance: 1e-300}"))
     proc = subprocess.Popen([cli.exe, "run", longer, "--quiet", "--force"], cwd=cli.work,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    time.sleep(1.0)
+    deadline = time.time() + 60
+    while time.time() < deadline and not [n for n in os.listdir(cli.work) if n.startswith(".") and "hovcov-new" in n]:
+        time.sleep(0.02)
+    time.sleep(0.3)
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=120)
     check(proc.returncode == 130, f"exit status {proc.returncode} (the run ended before the SIGINT?)")
@@ -1185,7 +1190,7 @@ def case_force_stale(cli, a):
     cli.expect(0, "run", "--resume", "out", "--quiet")
     check(sorted(os.listdir(out)) == sorted(RUN_FILES + ("summary.json",)), f"after --resume: {sorted(os.listdir(out))}")
     s = summary_of(out)
-    check(s["t_final"] == 200.0 or s["converged"], f"the resumed run did not end: {s['t_final']}")
+    check(s["t_final"] == 600.0, f"the resumed run did not end: {s['t_final']}")
     check(s["command"][-1] == "--force", f"summary command is not the first run's: {s['command']}")
     check(not [n for n in os.listdir(cli.work) if n.startswith(".")], f"siblings left: {os.listdir(cli.work)}")
 
