@@ -17,11 +17,9 @@ double log_factorial(double n) {
   return ::lgamma_r(n + 1, &sign);
 }
 
-// lambda = K / (d1 d2)^2; the product of two finite distances is never NaN (at worst 0 or inf).
-double lambda_of(double K, double d1, double d2) {
-  const double prod = d1 * d2;
-  return K / (prod * prod);
-}
+// sqrt(lambda) = sqrt(K) / (d1 d2); the product of two finite distances is never NaN (at worst
+// 0 or inf), so u is inf near an agent and 0 far away.
+double root_of(double sqrt_K, double d1, double d2) { return sqrt_K / (d1 * d2); }
 
 // The Poisson sums run over mean +- 12 standard deviations + 30 of each distribution that can
 // carry the mass: J's own (mean a) and that of the product P(J=j) P(N=j), which peaks near
@@ -31,13 +29,14 @@ constexpr double tail_pad = 30.0;
 
 }  // namespace
 
-BistaticRadarCost::BistaticRadarCost(double K, double pfa) : K_(K), pfa_(pfa) {
+BistaticRadarCost::BistaticRadarCost(double K, double pfa) : K_(K), sqrt_K_(std::sqrt(K)), pfa_(pfa) {
   if (!std::isfinite(K) || !(K > 0))
     throw InvalidInput("cost 'bistatic_radar': K = " + std::to_string(K) + " must be finite and > 0");
   if (!(pfa > 0 && pfa < 1))
     throw InvalidInput("cost 'bistatic_radar': pfa = " + std::to_string(pfa) +
                        " must lie strictly between 0 and 1");
   threshold_ = -2.0 * std::log(pfa);
+  root_max_ = std::sqrt(threshold_) + config::radar_saturation_gap;
   // The largest a = lambda/2 that `detection` sums for (beyond it P_D saturates to 1), and the
   // largest j its sums reach: the table of N covers it, so F_N = 1 and P(N = n) = 0 past it.
   const double b = -std::log(pfa);
@@ -60,6 +59,20 @@ BistaticRadarCost::BistaticRadarCost(double K, double pfa) : K_(K), pfa_(pfa) {
     sf_n_[n] = sf;
     sf += pmf_n_[n];
   }
+  // Fitted once per cost; if the series' own rounding (it grows with |ln pfa|, ~1e-13 relative
+  // at pfa = 1e-30) keeps the fit from its tolerance, the calls use the series.
+  try {
+    fits_ = PiecewiseChebyshev<2>(
+        [this](double u) {
+          const DetectionProbability d = detection_series(u * u);
+          return std::array<double, 2>{std::log(d.p_d), std::log(d.dp_dlambda)};
+        },
+        root_max_, config::radar_chebyshev_degree,
+        {config::radar_log_p_tolerance, config::radar_log_dp_tolerance});
+    fitted_ = true;
+  } catch (const InvalidInput&) {
+    fitted_ = false;
+  }
 }
 
 void BistaticRadarCost::check_order(int k) const {
@@ -67,11 +80,21 @@ void BistaticRadarCost::check_order(int k) const {
     throw InvalidInput("cost 'bistatic_radar' needs order k = 2, got k = " + std::to_string(k));
 }
 
-DetectionProbability BistaticRadarCost::detection(double lambda) const {
+DetectionProbability BistaticRadarCost::detection_at_root(double u) const {
+  if (std::isnan(u)) return {u, u};
+  if (!(u <= root_max_)) return {1.0, 0.0};  // saturated, or inf
+  if (u == 0) return {pfa_, 0.25 * threshold_ * pfa_};
+  if (!fitted_) return detection_series(u * u);
+  return {std::exp(fits_(0, u)), std::exp(fits_(1, u))};
+}
+
+DetectionProbability BistaticRadarCost::detection_series(double lambda) const {
   const double x = threshold_;
   if (std::isnan(lambda)) return {lambda, lambda};
+  // Saturated beyond root_max_ (a hair of slack: the fits sample the series at root_max_ itself,
+  // whose square's root may round above it; the tables cover the slack).
   if (!(lambda < std::numeric_limits<double>::infinity()) ||
-      std::sqrt(lambda) - std::sqrt(x) > config::radar_saturation_gap)
+      std::sqrt(lambda) > root_max_ * (1 + 1e-12))
     return {1.0, 0.0};
   if (lambda == 0) return {pfa_, 0.25 * x * pfa_};  // central: Q_4 - Q_2 = x/2 e^{-x/2}
   const double a = 0.5 * lambda, b = 0.5 * x;
@@ -110,13 +133,14 @@ DetectionProbability BistaticRadarCost::detection(double lambda) const {
 }
 
 double BistaticRadarCost::value(std::span<const double> d) const {
-  return -detection(lambda_of(K_, d[0], d[1])).p_d;
+  return -detection_at_root(root_of(sqrt_K_, d[0], d[1])).p_d;
 }
 
 double BistaticRadarCost::value_and_gradient(std::span<const double> d,
                                              std::span<double> df_dd) const {
-  const double lambda = lambda_of(K_, d[0], d[1]);
-  const DetectionProbability pd = detection(lambda);
+  const double u = root_of(sqrt_K_, d[0], d[1]);
+  const double lambda = u * u;
+  const DetectionProbability pd = detection_at_root(u);
   for (std::size_t t = 0; t < 2; ++t) {
     if (pd.dp_dlambda == 0) {
       df_dd[t] = 0.0;

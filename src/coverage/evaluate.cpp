@@ -17,6 +17,7 @@
 #include "hovcov/quadrature/fan_triangulation.hpp"
 #include "hovcov/quadrature/polygon_moments.hpp"
 #include "hovcov/quadrature/raster_clipping.hpp"
+#include "hovcov/quadrature/raster_row_sums.hpp"
 #include "hovcov/quadrature/triangle_rule.hpp"
 #include "with_threads.hpp"
 
@@ -76,6 +77,7 @@ struct Context {
   const LineRule* low;
   const LineRule* high;
   const RasterGrid* raster;       // pixel pieces when set
+  const RasterRowSums* row_sums;  // its prefix sums, when the density keeps them
   double uniform_phi;             // NaN unless phi is uniform
 };
 
@@ -452,7 +454,10 @@ void closed_form_cell(const Context& ctx, const OrderKCell& cell, CellResult& re
     const double phi = ctx.density.value(o);
     mom.area = phi * cell.area;  // a point mass at the centroid
   } else {
-    if (ctx.raster) {
+    if (ctx.raster && ctx.row_sums) {
+      mom = raster_moments_about(*ctx.raster, *ctx.row_sums, canonical_outline(cell.polygon), o,
+                                 &res.pieces);
+    } else if (ctx.raster) {
       for_each_raster_piece(*ctx.raster, canonical_outline(cell.polygon), [&](int row, int col, const Points& piece) {
         const double phi = ctx.raster->at(row, col);
         if (phi == 0) return;
@@ -606,6 +611,7 @@ Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const 
                     &low,
                     &high,
                     raster,
+                    raster ? density.raster_row_sums() : nullptr,
                     uniform ? density.value(diagram.region().centroid()) : kNaN};
 
   const bool parallel = options.threads != 1;

@@ -55,11 +55,13 @@ void validate(const RasterGrid& g, const std::string& where) {
 
 RasterDensity::RasterDensity(RasterGrid grid) : grid_(std::move(grid)) {
   validate(grid_, "raster density: ");
+  sums_ = std::make_shared<const RasterRowSums>(hovcov::raster_row_sums(grid_));
 }
 
 RasterDensity::RasterDensity(const GreyImage& image, const Vec2& lower, const Vec2& upper)
     : grid_(grid_from_image(image, lower, upper)) {
   validate(grid_, "raster density: ");
+  sums_ = std::make_shared<const RasterRowSums>(hovcov::raster_row_sums(grid_));
 }
 
 RasterDensity RasterDensity::from_file(const std::filesystem::path& path, const Vec2& lower,

@@ -4,7 +4,7 @@
 #include <cmath>
 
 namespace hovcov {
-namespace {
+namespace detail {
 
 double signed_area(const Points& p) {
   double s = 0;
@@ -27,7 +27,10 @@ std::pair<int, int> cell_range(double lo, double hi, int count, double a, double
   return {first, last};  // one cell of slack each side; empty pieces are skipped by area
 }
 
-}  // namespace
+}  // namespace detail
+
+using detail::cell_range;
+using detail::signed_area;
 
 Points clip_axis_halfplane(const Points& polygon, int axis, double value, bool keep_below) {
   Points out;

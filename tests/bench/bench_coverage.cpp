@@ -6,6 +6,12 @@
 // "Gaussian mixture at 1e-8"); closed forms need none. Counters: `x_build` = evaluation time /
 // CPU time of building the same diagram (measured beside the benchmark loop, median of 5),
 // `elements`, `cells`.
+// cost 5: the radar through its reference series (hovcov's cost before the Chebyshev fits of
+// P_D), the same-run peer of cost 4.
+// BM_EvaluateRaster/n/size: n agents, order 1, sum_sq, on a size x size raster of four Gaussian
+// bumps (the field of the CoverageControl comparison, docs/performance.md), image already loaded
+// (the density and its prefix sums are built outside the loop); one thread, beside
+// BM_OrderK/n/1. `pieces` counts the exactly clipped pixels plus the whole-pixel runs.
 // BM_EvaluateThreads/n/k/cost/density/threads: the same with a fixed thread count (task_arena),
 // in real (wall) time; its x_build compares wall time with the build's CPU time. Every cost and
 // density at n = 10^4, the 1- and 2-thread runs of a configuration one after the other, so that
@@ -32,8 +38,33 @@ namespace {
 using hovcov::bench::uniform_sites;
 using hovcov::bench::unit_square;
 
+// The radar cost through its reference series (the cost before the Chebyshev fits): the peer of
+// cost 4 in the same run.
+class RadarSeries final : public hovcov::CostFunction {
+ public:
+  std::string name() const override { return "bistatic_radar_series"; }
+  double value(std::span<const double> d) const override {
+    return -radar_.detection_series(lambda(d)).p_d;
+  }
+  double value_and_gradient(std::span<const double> d, std::span<double> df) const override {
+    const double l = lambda(d);
+    const auto pd = radar_.detection_series(l);
+    for (std::size_t t = 0; t < 2; ++t)
+      df[t] = pd.dp_dlambda == 0 ? 0.0 : std::min(2.0 * pd.dp_dlambda * (l / d[t]), 1.7e308);
+    return -pd.p_d;
+  }
+
+ private:
+  static double lambda(std::span<const double> d) {
+    const double p = d[0] * d[1];
+    return 1e-3 / (p * p);
+  }
+  hovcov::BistaticRadarCost radar_{1e-3, 1e-4};
+};
+
 std::unique_ptr<hovcov::CostFunction> bench_cost(int id) {
   switch (id) {
+    case 5: return std::make_unique<RadarSeries>();
     case 0: return std::make_unique<hovcov::SumSqCost>();
     case 1: return std::make_unique<hovcov::SumCost>();
     case 2: return std::make_unique<hovcov::PNormCost>(3.0);
@@ -121,6 +152,59 @@ double exp_loop_seconds(int threads) {
 }
 
 void BM_Evaluate(benchmark::State& state) { run_evaluate(state, 1); }
+
+hovcov::RasterGrid four_bumps(int size) {
+  hovcov::RasterGrid g;
+  g.width = g.height = size;
+  g.lower = hovcov::Vec2(0, 0);
+  g.upper = hovcov::Vec2(1, 1);
+  const double bumps[4][3] = {{0.25, 0.25, 0.08}, {0.75, 0.3, 0.1}, {0.3, 0.75, 0.12}, {0.7, 0.7, 0.06}};
+  g.values.resize(static_cast<std::size_t>(size) * static_cast<std::size_t>(size));
+  for (int r = 0; r < size; ++r)
+    for (int c = 0; c < size; ++c) {
+      const double x = (c + 0.5) / size, y = 1.0 - (r + 0.5) / size;
+      double v = 0;
+      for (const auto& b : bumps)
+        v += std::exp(-((x - b[0]) * (x - b[0]) + (y - b[1]) * (y - b[1])) / (2 * b[2] * b[2]));
+      g.values[static_cast<std::size_t>(r) * static_cast<std::size_t>(size) + static_cast<std::size_t>(c)] = v;
+    }
+  return g;
+}
+
+// The same raster without its prefix sums: evaluate clips every covered pixel (the method before
+// the prefix sums), the same-run peer of BM_EvaluateRaster.
+class PixelByPixel final : public hovcov::Density {
+ public:
+  explicit PixelByPixel(const hovcov::RasterDensity& r) : r_(r) {}
+  double value(const hovcov::Vec2& q) const override { return r_.value(q); }
+  const hovcov::RasterGrid* raster_grid() const override { return r_.raster_grid(); }
+
+ private:
+  const hovcov::RasterDensity& r_;
+};
+
+void run_evaluate_raster(benchmark::State& state, bool prefix_sums) {
+  const int n = static_cast<int>(state.range(0)), size = static_cast<int>(state.range(1));
+  const hovcov::RasterDensity raster(four_bumps(size));
+  const PixelByPixel pixels(raster);
+  const hovcov::Density& density = prefix_sums ? static_cast<const hovcov::Density&>(raster) : pixels;
+  const hovcov::SumSqCost cost;
+  const auto sites = uniform_sites(n);
+  const hovcov::OrderKDiagram diagram(sites, unit_square(), 1);
+  hovcov::coverage::EvaluateOptions o;
+  o.threads = 1;
+  long pieces = 0;
+  for (auto _ : state) {
+    const auto ev = hovcov::coverage::evaluate(diagram, density, cost, o);
+    pieces = ev.stats.pieces;
+    benchmark::DoNotOptimize(ev.H);
+  }
+  state.counters["pieces"] = static_cast<double>(pieces);
+  state.counters["x_build"] = benchmark::Counter(build_seconds(sites, 1),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+void BM_EvaluateRaster(benchmark::State& state) { run_evaluate_raster(state, true); }
+void BM_EvaluateRasterPixels(benchmark::State& state) { run_evaluate_raster(state, false); }
 void BM_EvaluateThreads(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(4));
   run_evaluate(state, threads);
@@ -138,9 +222,11 @@ void thread_configurations(benchmark::internal::Benchmark* b) {
 
 // BM_OrderK/50/2, /1000/2, /10000/2 of the same sites are registered in bench_order_k.cpp.
 BENCHMARK(BM_Evaluate)
-    ->ArgsProduct({{50}, {2}, {0, 1, 2, 3, 4}, {0, 1, 2}})
+    ->ArgsProduct({{50}, {2}, {0, 1, 2, 3, 4, 5}, {0, 1, 2}})
     ->ArgsProduct({{1000}, {1, 2, 3}, {0, 3}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EvaluateRaster)->Args({100, 1024})->Args({1000, 1024})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EvaluateRasterPixels)->Args({100, 1024})->Args({1000, 1024})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EvaluateThreads)
     ->Apply(thread_configurations)
     ->Unit(benchmark::kMillisecond)

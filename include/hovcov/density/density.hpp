@@ -24,6 +24,8 @@
 
 namespace hovcov {
 
+struct RasterRowSums;  // hovcov/quadrature/raster_row_sums.hpp
+
 /// A callable phi(q) -> double, q a point of the plane.
 template <class F>
 concept PointFunction = std::invocable<const F&, const Vec2&> &&
@@ -40,6 +42,9 @@ class Density {
   virtual bool is_uniform() const { return false; }
   /// The pixel grid when phi is piecewise constant on it and 0 outside, else nullptr.
   virtual const RasterGrid* raster_grid() const { return nullptr; }
+  /// With `raster_grid()`: its per-row prefix sums when the density keeps them (then the
+  /// closed forms integrate whole pixels from them), else nullptr.
+  virtual const RasterRowSums* raster_row_sums() const { return nullptr; }
   /// Same as `value(q)`.
   double operator()(const Vec2& q) const { return value(q); }
 

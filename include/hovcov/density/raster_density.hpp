@@ -6,15 +6,18 @@
 /// greyscale PNG) with phi = sample / maxval, and the bounds lower < upper it spans.
 /// Out: phi(q) = the value of the pixel containing q for q in the closed bounds (on a shared
 /// pixel edge the pixel to the right / below; the last column and the bottom row own the upper
-/// and lower bound), 0 outside. `raster_grid()` exposes the pixels to the quadrature.
+/// and lower bound), 0 outside. `raster_grid()` exposes the pixels to the quadrature, with their
+/// per-row prefix sums (`raster_row_sums()`, 3 doubles per pixel, built once at construction).
 /// @throws InvalidInput for: bounds not finite or not lower < upper in both coordinates, a grid
 /// whose size does not match its values, a negative, NaN or infinite value, every value zero;
 /// for files, also what `read_grey_image` throws (the message names the path).
 #include <filesystem>
+#include <memory>
 
 #include "hovcov/density/density.hpp"
 #include "hovcov/density/grey_image.hpp"
 #include "hovcov/density/raster_grid.hpp"
+#include "hovcov/quadrature/raster_row_sums.hpp"
 
 namespace hovcov {
 
@@ -34,11 +37,14 @@ class RasterDensity final : public Density {
 
   double value(const Vec2& q) const override;
   const RasterGrid* raster_grid() const override { return &grid_; }
+  /// The grid's per-row prefix sums, built once by the constructor (copies share them).
+  const RasterRowSums* raster_row_sums() const override { return sums_.get(); }
   /// The validated pixel grid.
   const RasterGrid& grid() const { return grid_; }
 
  private:
   RasterGrid grid_;
+  std::shared_ptr<const RasterRowSums> sums_;
 };
 
 }  // namespace hovcov

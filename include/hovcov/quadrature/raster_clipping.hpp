@@ -17,6 +17,7 @@
 /// Thread-safety: pure functions; they may be called concurrently (the callback runs on the
 /// calling thread).
 #include <functional>
+#include <utility>
 
 #include "hovcov/density/raster_grid.hpp"
 #include "hovcov/geometry/vec2.hpp"
@@ -40,5 +41,13 @@ void for_each_raster_piece(const RasterGrid& grid, const Points& polygon,
 /// Sum over pixels of value(row, col) * moments(pixel ∩ polygon): exact integrals of phi, phi x,
 /// phi y, phi x^2, phi xy, phi y^2 over the polygon for the piecewise-constant phi of `grid`.
 PolygonMoments raster_moments(const RasterGrid& grid, const Points& polygon);
+
+namespace detail {
+/// Signed area of a polygon (positive counter-clockwise).
+double signed_area(const Points& p);
+/// Index range [first, last] of the `count` equal cells on [lo, hi] (cell 0 at lo, or at hi when
+/// `flipped`) that meet [a, b], with one cell of slack each side; first > last if none.
+std::pair<int, int> cell_range(double lo, double hi, int count, double a, double b, bool flipped);
+}  // namespace detail
 
 }  // namespace hovcov

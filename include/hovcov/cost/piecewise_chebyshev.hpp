@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// PiecewiseChebyshev: a function of one variable on [0, b] as Chebyshev series on equal pieces,
+/// fitted to a given accuracy and checked where it was fitted.
+///
+/// In: a callable g(x) -> std::array<double, C> (C functions sampled together, e.g. a value and
+/// its derivative from one series), the interval end b > 0, a degree (coefficients per piece)
+/// and an absolute tolerance per function. Out: C approximations g~_c, each on the same pieces.
+/// Construction: pieces of width b / 2^j, j = 0, 1, ...; on each, the coefficients come from g
+/// at the Chebyshev points of the first kind (the discrete cosine transform); the fit is then
+/// compared with g at 4 * degree + 1 equally spaced points of every piece (end points included),
+/// and the pieces are halved until every comparison is within the tolerance. The bound is thus
+/// a measured one, on a grid 4 times finer than the nodes: for the analytic functions it is
+/// meant for, whose Chebyshev coefficients decay geometrically, the error between the check
+/// points is of the same size (tests check it against independent references on far finer grids).
+/// @throws InvalidInput if b is not finite and > 0, or the tolerance is not met with 2^9 pieces.
+/// Evaluation: the piece by one multiply and a truncation (x in [0, b]; outside, the end pieces
+/// extrapolate), Clenshaw's recurrence (Boost.Math's `chebyshev_clenshaw_recurrence`).
+/// Why by hand: Boost.Math's `chebyshev_transform` fits one adaptive series on one interval and
+/// needs FFTW; a single series over the whole range would need hundreds of terms here.
+/// Thread-safety: immutable after construction.
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include <boost/math/special_functions/chebyshev.hpp>
+
+namespace hovcov {
+
+/// C functions on [0, b] as piecewise Chebyshev series (see the file comment).
+template <std::size_t C>
+class PiecewiseChebyshev {
+ public:
+  using Sample = std::array<double, C>;
+  /// @param[in] g          the functions, g(x) for x in [0, b]
+  /// @param[in] b          right end of the interval, finite, > 0
+  /// @param[in] degree     coefficients per piece, >= 2
+  /// @param[in] tolerance  absolute tolerance of each function on the check points
+  PiecewiseChebyshev(const std::function<Sample(double)>& g, double b, int degree, const Sample& tolerance);
+  PiecewiseChebyshev() = default;
+
+  /// g~_c(x); x is clamped into the pieces' range.
+  double operator()(std::size_t c, double x) const {
+    double t = x * inv_width_;
+    std::size_t i = t > 0 ? static_cast<std::size_t>(t) : 0;
+    if (i >= pieces_) i = pieces_ - 1;
+    const double y = 2.0 * (t - static_cast<double>(i)) - 1.0;
+    const double* coef = &coef_[(c * pieces_ + i) * degree_];
+    return boost::math::chebyshev_clenshaw_recurrence(coef, degree_, y);
+  }
+  /// Number of pieces.
+  std::size_t pieces() const { return pieces_; }
+  /// Coefficients per piece.
+  std::size_t degree() const { return degree_; }
+  /// The largest |g~_c - g_c| found on the check points.
+  double checked_error(std::size_t c) const { return checked_[c]; }
+
+ private:
+  std::size_t pieces_ = 0, degree_ = 0;
+  double inv_width_ = 0;
+  std::vector<double> coef_;  // [function][piece][coefficient]
+  Sample checked_{};
+};
+
+}  // namespace hovcov
