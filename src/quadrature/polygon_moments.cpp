@@ -7,6 +7,10 @@ PolygonMoments polygon_moments(const Points& polygon) {
 }
 
 PolygonMoments polygon_moments(const Points& polygon, std::size_t first, const Vec2& shift) {
+  return polygon_moments(std::span<const Vec2>(polygon.data(), polygon.size()), first, shift);
+}
+
+PolygonMoments polygon_moments(std::span<const Vec2> polygon, std::size_t first, const Vec2& shift) {
   PolygonMoments m;
   const std::size_t n = polygon.size();
   if (n < 3) return m;

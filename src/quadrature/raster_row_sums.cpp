@@ -2,6 +2,8 @@
 #include "hovcov/quadrature/raster_row_sums.hpp"
 
 #include <algorithm>
+#include <array>
+#include <span>
 #include <cmath>
 #include <limits>
 
@@ -44,15 +46,51 @@ void add_run(const RasterGrid& grid, const RasterRowSums& sums, int row, int c0,
   m.xy += area * b * sx;
 }
 
+// A convex polygon in a fixed buffer: a strip of an m-gon has at most m + 2 corners, a pixel
+// piece of it m + 4, so pixel clipping allocates nothing.
+struct SmallPolygon {
+  static constexpr std::size_t capacity = 64;
+  std::array<Vec2, capacity> v;
+  std::size_t n = 0;
+};
+
+// out = the part of `in` with coordinate[axis] <= value (keep_below) or >= value; the same
+// arithmetic as clip_axis_halfplane (a created vertex gets `value` exactly).
+void clip_small(const SmallPolygon& in, int axis, double value, bool keep_below, SmallPolygon& out) {
+  out.n = 0;
+  auto inside = [&](const Vec2& p) { return keep_below ? p[axis] <= value : p[axis] >= value; };
+  auto push = [&](const Vec2& p) {
+    if ((out.n == 0 || out.v[out.n - 1] != p) && out.n < SmallPolygon::capacity) out.v[out.n++] = p;
+  };
+  for (std::size_t i = 0; i < in.n; ++i) {
+    const Vec2& a = in.v[i];
+    const Vec2& b = in.v[(i + 1) % in.n];
+    const bool ia = inside(a), ib = inside(b);
+    if (ia) push(a);
+    if (ia != ib) {
+      const double t = (value - a[axis]) / (b[axis] - a[axis]);
+      Vec2 x = a + t * (b - a);
+      x[axis] = value;
+      x[1 - axis] = std::clamp(x[1 - axis], std::min(a[1 - axis], b[1 - axis]),
+                               std::max(a[1 - axis], b[1 - axis]));
+      push(x);
+    }
+  }
+  while (out.n > 1 && out.v[0] == out.v[out.n - 1]) --out.n;
+}
+
 // Adds the exact moments about o of pixel (row, col) ∩ strip.
-void add_clipped(const RasterGrid& grid, const Points& strip, int row, int col, const Vec2& o,
+void add_clipped(const RasterGrid& grid, const SmallPolygon& strip, int row, int col, const Vec2& o,
                  PolygonMoments& m, long& pieces) {
   const double phi = grid.at(row, col);
   if (phi == 0) return;
-  const Points cell = clip_axis_halfplane(
-      clip_axis_halfplane(strip, 0, grid.x_edge(col), false), 0, grid.x_edge(col + 1), true);
-  if (cell.size() < 3 || !(detail::signed_area(cell) > 0)) return;
-  m += polygon_moments(cell, 0, o).scaled(phi);
+  SmallPolygon right, cell;
+  clip_small(strip, 0, grid.x_edge(col), false, right);
+  clip_small(right, 0, grid.x_edge(col + 1), true, cell);
+  if (cell.n < 3) return;
+  const PolygonMoments piece = polygon_moments(std::span<const Vec2>(cell.v.data(), cell.n), 0, o);
+  if (!(piece.area > 0)) return;
+  m += piece.scaled(phi);
   ++pieces;
 }
 
@@ -111,19 +149,32 @@ PolygonMoments raster_moments_about(const RasterGrid& grid, const RasterRowSums&
       detail::cell_range(grid.lower.y(), grid.upper.y(), grid.height, lo.y(), hi.y(), true);
   for (int row = row0; row <= row1; ++row) {
     const double top = grid.y_edge(row), bottom = grid.y_edge(row + 1);
-    const Points strip =
+    const Points strip_points =
         clip_axis_halfplane(clip_axis_halfplane(ccw, 1, top, true), 1, bottom, false);
-    if (strip.size() < 3 || !(detail::signed_area(strip) > 0)) continue;
-    double sx0 = strip[0].x(), sx1 = strip[0].x();
-    for (const auto& v : strip) { sx0 = std::min(sx0, v.x()); sx1 = std::max(sx1, v.x()); }
+    if (strip_points.size() < 3 || !(detail::signed_area(strip_points) > 0)) continue;
+    if (strip_points.size() > SmallPolygon::capacity - 4) {  // a polygon of ~60 corners: clip all
+      for_each_raster_piece(grid, strip_points, [&](int r, int col, const Points& cell) {
+        if (r != row) return;
+        const double phi = grid.at(r, col);
+        if (phi == 0) return;
+        m += polygon_moments(cell, 0, o).scaled(phi);
+        ++count;
+      });
+      continue;
+    }
+    SmallPolygon strip;
+    strip.n = strip_points.size();
+    std::copy(strip_points.begin(), strip_points.end(), strip.v.begin());
+    double sx0 = strip.v[0].x(), sx1 = strip.v[0].x();
+    for (std::size_t i = 0; i < strip.n; ++i) { sx0 = std::min(sx0, strip.v[i].x()); sx1 = std::max(sx1, strip.v[i].x()); }
     const auto [col0, col1] =
         detail::cell_range(grid.lower.x(), grid.upper.x(), grid.width, sx0, sx1, false);
     if (col0 > col1) continue;
     // Whole pixels: columns [in0, in1) when the strip spans the row's full height.
     int in0 = col1 + 1, in1 = col1 + 1;
     if (lo.y() <= bottom && hi.y() >= top) {
-      const auto [t_lo, t_hi] = x_span_on(strip, top);
-      const auto [b_lo, b_hi] = x_span_on(strip, bottom);
+      const auto [t_lo, t_hi] = x_span_on(strip_points, top);
+      const auto [b_lo, b_hi] = x_span_on(strip_points, bottom);
       const double inner_lo = std::max(t_lo, b_lo), inner_hi = std::min(t_hi, b_hi);
       if (inner_lo < inner_hi) {
         in0 = std::max(first_col_from(grid, inner_lo), col0);

@@ -11,6 +11,8 @@
 /// `area`, the centroid `first / area`, and integral of |q - p|^2 = `polar_about(p)`.
 ///
 /// Thread-safety: pure functions; they may be called concurrently.
+#include <span>
+
 #include "hovcov/geometry/vec2.hpp"
 
 namespace hovcov {
@@ -54,5 +56,8 @@ PolygonMoments polygon_moments(const Points& polygon);
 /// @param[in] shift    subtracted from every vertex
 /// @returns the moments of {v - shift}; zero moments for m < 3
 PolygonMoments polygon_moments(const Points& polygon, std::size_t first, const Vec2& shift);
+
+/// The same over vertices held anywhere (a fixed buffer in the raster hot loop: no allocation).
+PolygonMoments polygon_moments(std::span<const Vec2> polygon, std::size_t first, const Vec2& shift);
 
 }  // namespace hovcov

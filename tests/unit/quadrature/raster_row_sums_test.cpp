@@ -124,6 +124,18 @@ TEST(RasterRowSums, EdgesOnPixelLinesAndConstantRaster) {
   EXPECT_EQ(pieces, 8);
 }
 
+TEST(RasterRowSums, ManyCorneredPolygon) {
+  std::mt19937_64 rng(7);
+  const RasterGrid g = random_grid(50, 40, Vec2(0, 0), Vec2(1, 1), rng);
+  const RasterRowSums sums = raster_row_sums(g);
+  Points circle;  // 200 corners: its row strips overflow the fixed buffer near the poles
+  for (int i = 0; i < 200; ++i)
+    circle.emplace_back(0.5 + 0.45 * std::cos(2 * std::numbers::pi * i / 200),
+                        0.5 + 0.45 * std::sin(2 * std::numbers::pi * i / 200));
+  const Vec2 o(0.5, 0.5);
+  expect_same(raster_moments_about(g, sums, circle, o), pixel_by_pixel(g, circle, o), 0.5);
+}
+
 TEST(RasterRowSums, EmptyAndDegenerate) {
   RasterGrid g;
   g.width = g.height = 4;
