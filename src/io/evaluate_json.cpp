@@ -1,16 +1,13 @@
 #include "hovcov/io/evaluate_json.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <string>
 
 #include "hovcov/error.hpp"
+#include "hovcov/io/text_buffer.hpp"
 
 namespace hovcov::io {
 namespace {
-
-using Json = nlohmann::ordered_json;
 
 // -0.0 is written as 0.0; NaN and infinities have no JSON form.
 double num(double x, const char* what, int agent) {
@@ -22,8 +19,8 @@ double num(double x, const char* what, int agent) {
   return x + 0.0;
 }
 
-Json point(const Vec2& p, const char* what, int agent) {
-  return Json::array({num(p.x(), what, agent), num(p.y(), what, agent)});
+void point(TextBuffer& out, const Vec2& p, const char* what, int agent) {
+  out.point(Vec2(num(p.x(), what, agent), num(p.y(), what, agent)));
 }
 
 }  // namespace
@@ -37,22 +34,30 @@ std::string evaluate_json(const OrderKDiagram& diagram, const coverage::Evaluati
                        std::to_string(evaluation.gradient.size()) + " agents, the diagram " +
                        std::to_string(n));
   }
-  std::string out = "{\n  \"H\": " + Json(num(evaluation.H, "H", -1)).dump() + ",\n";
-  out += "  \"agents\": [";
+  TextBuffer out(200 * size + 64);
+  out << "{\n  \"H\": ";
+  out.number(num(evaluation.H, "H", -1));
+  out << ",\n  \"agents\": [";
   for (int i = 0; i < n; ++i) {
     const auto s = static_cast<std::size_t>(i);
-    Json a;
-    a["position"] = point(diagram.sites()[s], "position", i);
-    a["gradient"] = point(evaluation.gradient[s], "gradient", i);
-    a["mass_W"] = num(evaluation.mass_W[s], "mass_W", i);
-    a["centroid_W"] = point(evaluation.centroid_W[s], "centroid_W", i);
-    a["neighbors"] = diagram.neighbors(i);
-    out += i == 0 ? "\n    " : ",\n    ";
-    out += a.dump();
+    out << (i == 0 ? "\n    " : ",\n    ") << "{\"position\":";
+    point(out, diagram.sites()[s], "position", i);
+    out << ",\"gradient\":";
+    point(out, evaluation.gradient[s], "gradient", i);
+    out << ",\"mass_W\":";
+    out.number(num(evaluation.mass_W[s], "mass_W", i));
+    out << ",\"centroid_W\":";
+    point(out, evaluation.centroid_W[s], "centroid_W", i);
+    out << ",\"neighbors\":[";
+    const std::vector<int>& nb = diagram.neighbors(i);
+    for (std::size_t j = 0; j < nb.size(); ++j) {
+      if (j) out << ',';
+      out.integer(nb[j]);
+    }
+    out << "]}";
   }
-  out += n == 0 ? "]\n" : "\n  ]\n";
-  out += "}\n";
-  return out;
+  out << (n == 0 ? "]\n" : "\n  ]\n") << "}\n";
+  return out.take();
 }
 
 }  // namespace hovcov::io

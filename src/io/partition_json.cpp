@@ -1,39 +1,41 @@
 #include "hovcov/io/partition_json.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <string>
 
 #include "hovcov/error.hpp"
+#include "hovcov/io/text_buffer.hpp"
 
 namespace hovcov::io {
 namespace {
 
-using Json = nlohmann::ordered_json;
-
-// -0.0 (a vertex on an axis, computed from the negative side) is written as 0.0.
-double num(double x) { return x + 0.0; }
-
-Json point(const Vec2& p) { return Json::array({num(p.x()), num(p.y())}); }
-
-Json points(const Points& ps) {
-  Json out = Json::array();
-  for (const Vec2& p : ps) out.push_back(point(p));
-  return out;
+// -0.0 (a vertex on an axis, computed from the negative side) is written as 0.0 (TextBuffer).
+void points(TextBuffer& out, const Points& ps) {
+  out << '[';
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (i) out << ',';
+    out.point(ps[i]);
+  }
+  out << ']';
 }
 
-// `"key": [` + one dumped item per line + `]`, so that big documents stay readable and diffable.
-void append_list(std::string& out, const char* key, const std::vector<std::string>& items,
-                 bool last) {
-  out += "  \"";
-  out += key;
-  out += "\": [";
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    out += i == 0 ? "\n    " : ",\n    ";
-    out += items[i];
+void integers(TextBuffer& out, const std::vector<int>& v) {
+  out << '[';
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i) out << ',';
+    out.integer(v[i]);
   }
-  out += items.empty() ? "]" : "\n  ]";
-  out += last ? "\n" : ",\n";
+  out << ']';
+}
+
+// `"key": [` + one item per line + `]`, so that big documents stay readable and diffable.
+template <class Item>
+void append_list(TextBuffer& out, const char* key, std::size_t count, const Item& item, bool last) {
+  out << "  \"" << key << "\": [";
+  for (std::size_t i = 0; i < count; ++i) {
+    out << (i == 0 ? "\n    " : ",\n    ");
+    item(i);
+  }
+  out << (count == 0 ? "]" : "\n  ]") << (last ? "\n" : ",\n");
 }
 
 }  // namespace
@@ -44,35 +46,40 @@ std::string partition_json(const OrderKDiagram& diagram, const std::vector<CellM
     throw InvalidInput("partition_json: " + std::to_string(masses.size()) + " masses for " +
                        std::to_string(cells.size()) + " cells");
   }
-
-  std::vector<std::string> sites;
-  for (const Vec2& p : diagram.sites()) sites.push_back(point(p).dump());
-
-  std::vector<std::string> cell_lines;
-  for (std::size_t c = 0; c < cells.size(); ++c) {
+  // Reserved once, a little above the usual size (doubles of ~18 digits: ~42 bytes a point, ~8
+  // an index), so that the buffer is not regrown: regrowing a 10^8-byte buffer doubles the peak.
+  std::size_t bytes = 1024 + 100 * diagram.sites().size();
+  for (const OrderKCell& cell : cells) bytes += 170 + 44 * cell.polygon.size() + 8 * cell.sites.size();
+  for (int i = 0; i < diagram.num_sites(); ++i) bytes += 8 * diagram.neighbors(i).size();
+  TextBuffer out(bytes);
+  out << "{\n  \"order\": ";
+  out.integer(diagram.order());
+  out << ",\n  \"region\": ";
+  points(out, diagram.region().vertices());
+  out << ",\n";
+  append_list(out, "sites", diagram.sites().size(), [&](std::size_t i) { out.point(diagram.sites()[i]); }, false);
+  append_list(out, "cells", cells.size(), [&](std::size_t c) {
     const OrderKCell& cell = cells[c];
     const CellMass m = masses.empty() ? CellMass{cell.area, cell.centroid} : masses[c];
-    Json j;
-    j["sites"] = cell.sites;
-    j["polygon"] = points(cell.polygon);
-    j["area"] = num(cell.area);
-    j["centroid"] = point(cell.centroid);
-    j["mass"] = num(m.mass);
-    j["mass_centroid"] = point(m.mass_centroid);
-    cell_lines.push_back(j.dump());
-  }
-
-  std::vector<std::string> neighbors;
-  for (int i = 0; i < diagram.num_sites(); ++i) neighbors.push_back(Json(diagram.neighbors(i)).dump());
-
-  std::string out = "{\n";
-  out += "  \"order\": " + Json(diagram.order()).dump() + ",\n";
-  out += "  \"region\": " + points(diagram.region().vertices()).dump() + ",\n";
-  append_list(out, "sites", sites, false);
-  append_list(out, "cells", cell_lines, false);
-  append_list(out, "neighbors", neighbors, true);
-  out += "}\n";
-  return out;
+    out << "{\"sites\":";
+    integers(out, cell.sites);
+    out << ",\"polygon\":";
+    points(out, cell.polygon);
+    out << ",\"area\":";
+    out.number(cell.area);
+    out << ",\"centroid\":";
+    out.point(cell.centroid);
+    out << ",\"mass\":";
+    out.number(m.mass);
+    out << ",\"mass_centroid\":";
+    out.point(m.mass_centroid);
+    out << '}';
+  }, false);
+  append_list(out, "neighbors", static_cast<std::size_t>(diagram.num_sites()), [&](std::size_t i) {
+    integers(out, diagram.neighbors(static_cast<int>(i)));
+  }, true);
+  out << "}\n";
+  return out.take();
 }
 
 }  // namespace hovcov::io

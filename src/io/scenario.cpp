@@ -6,6 +6,7 @@ std::string_view to_string(AgentSource v) {
   switch (v) {
     case AgentSource::positions: return "positions";
     case AgentSource::random: return "random";
+    case AgentSource::file: return "file";
   }
   return "?";
 }

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "hovcov/error.hpp"
+#include "hovcov/io/positions_csv.hpp"
 #include "hovcov/io/random_agents.hpp"
 
 namespace hovcov::io {
@@ -381,17 +382,44 @@ std::string list_indices(const std::vector<std::size_t>& indices) {
   return out;
 }
 
+// agents.file: positions from a CSV file relative to the scenario (positions_csv.hpp); errors in
+// the CSV name the CSV's own line, an agent outside the region names its line too.
+AgentsSpec read_agents_file(const Reader& r, const Value& file, const ConvexPolygon& region) {
+  AgentsSpec spec;
+  spec.source = AgentSource::file;
+  const std::filesystem::path path(r.string(file));
+  spec.file = path.is_absolute() ? path : (r.base_dir() / path).lexically_normal();
+  PositionsCsv csv;
+  try {
+    csv = read_positions_csv(spec.file);
+  } catch (const IoError& e) {
+    r.fail(file, std::string("cannot read the positions file: ") + e.what());
+  }
+  for (std::size_t i = 0; i < csv.positions.size(); ++i)
+    if (!region.contains(csv.positions[i]))
+      throw ScenarioError(spec.file.string(), csv.lines[i], 1,
+                          "agents.file: agent " + std::to_string(i) + " lies outside the region");
+  spec.positions = std::move(csv.positions);
+  spec.count = spec.positions.size();
+  return spec;
+}
+
 AgentsSpec read_agents(const Reader& r, const Mapping& root, const ConvexPolygon& region) {
-  const Mapping agents(r, root.require("agents"), {"positions", "random"});
+  const Mapping agents(r, root.require("agents"), {"positions", "random", "file"});
   const std::optional<Value> positions = agents.find("positions");
   const std::optional<Value> random = agents.find("random");
-  if (positions && random) {
+  const std::optional<Value> file = agents.find("file");
+  if (positions && random && !file) {
     r.fail(random->mark, "agents: give either positions or random, not both");
   }
-  if (!positions && !random) {
-    r.fail(agents.mark(), "agents: required key is missing: positions or random");
+  if ((positions || random) && file) {
+    r.fail(file->mark, "agents: give one of positions, random or file, not several");
+  }
+  if (!positions && !random && !file) {
+    r.fail(agents.mark(), "agents: required key is missing: positions or random (or file, a CSV of x,y)");
   }
   AgentsSpec spec;
+  if (file) return read_agents_file(r, *file, region);
   if (positions) {
     spec.source = AgentSource::positions;
     const std::vector<Value> items = r.sequence(*positions, "a list of points [[x, y], ...]");

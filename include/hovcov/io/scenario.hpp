@@ -27,15 +27,17 @@ struct SourceMark {
 };
 
 /// How the initial agent positions were given.
-enum class AgentSource { positions, random };
+enum class AgentSource { positions, random, file };
 
-/// `agents:` either explicit `positions` or `random: {count, seed}` (uniform in the region, see
-/// random_agents.hpp). `positions` always holds the initial positions (n by 2), inside the region.
+/// `agents:` either explicit `positions`, `random: {count, seed}` (uniform in the region, see
+/// random_agents.hpp) or `file: positions.csv` (header x,y, see positions_csv.hpp). `positions`
+/// always holds the initial positions (n by 2), inside the region.
 struct AgentsSpec {
   AgentSource source = AgentSource::positions;  ///< which form the file used
   std::uint64_t count = 0;  ///< random: number of agents (= positions.size())
   std::uint64_t seed = 0;   ///< random: generator seed
   Points positions;         ///< n by 2 initial positions, inside the region
+  std::filesystem::path file;  ///< file: the CSV (resolved against the scenario's directory)
 };
 
 /// `density.type`.
