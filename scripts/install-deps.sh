@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libjemalloc-dev  # hovcov-sim's and hovcov-bench's allocator (cmake/HovcovDependencies.cmake)
   doxygen
+  time  # /usr/bin/time: peak memory in scripts/partition-vs-build.sh
   # the sanitizer and fuzz stages (scripts/ci-stages.sh): clang with its ASan/UBSan/TSan and
   # libFuzzer runtimes
   clang libclang-rt-14-dev

@@ -61,6 +61,9 @@ if(HOVCOV_BUILD_BENCH)
     if(TARGET hovcov_io)
       target_link_libraries(hovcov-bench PRIVATE hovcov_io)  # bench_control: io::random_points_in
     endif()
+    # bench_scenarios: BM_ScenarioRun/<name> for every shipped scenario.
+    target_compile_definitions(hovcov-bench PRIVATE
+      HOVCOV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios")
     if(TARGET hovcov_render)
       target_link_libraries(hovcov-bench PRIVATE hovcov_render)
     endif()
