@@ -57,8 +57,7 @@ PiecewiseChebyshev<C>::PiecewiseChebyshev(const std::function<Sample(double)>& g
         // Evaluated within piece i (x on a boundary belongs to either; check both fits).
         for (std::size_t c = 0; c < C; ++c) {
           const double y = 2.0 * static_cast<double>(m) / static_cast<double>(checks) - 1.0;
-          const double approx =
-              boost::math::chebyshev_clenshaw_recurrence(&coef_[(c * pieces_ + i) * N], N, y);
+          const double approx = clenshaw(&coef_[(c * pieces_ + i) * N], N, y);
           const double e = std::abs(approx - exact[c]);
           checked_[c] = std::max(checked_[c], e);
           if (!(e <= tolerance[c])) ok = false;

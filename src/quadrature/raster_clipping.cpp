@@ -22,8 +22,10 @@ std::pair<int, int> cell_range(double lo, double hi, int count, double a, double
   double u = flipped ? (hi - b) / size : (a - lo) / size;
   double v = flipped ? (hi - a) / size : (b - lo) / size;
   if (v < 0 || u > count) return {1, 0};
-  const int first = std::clamp(static_cast<int>(std::floor(u)) - 1, 0, count - 1);
-  const int last = std::clamp(static_cast<int>(std::floor(v)) + 1, 0, count - 1);
+  // Clamped as doubles before the conversion: a polygon may reach far beyond the grid.
+  const double top = count - 1;
+  const int first = static_cast<int>(std::clamp(std::floor(u) - 1, 0.0, top));
+  const int last = static_cast<int>(std::clamp(std::floor(v) + 1, 0.0, top));
   return {first, last};  // one cell of slack each side; empty pieces are skipped by area
 }
 

@@ -94,15 +94,23 @@ void add_clipped(const RasterGrid& grid, const SmallPolygon& strip, int row, int
   ++pieces;
 }
 
+// The column edge index nearest x (rounded up or down), clamped to [0, width] before the
+// conversion (a cell may reach far beyond the grid).
+int column_guess(const RasterGrid& g, double x, bool up) {
+  const double t = (x - g.lower.x()) / (g.upper.x() - g.lower.x()) * g.width;
+  const double c = std::clamp(up ? std::ceil(t) : std::floor(t), 0.0, static_cast<double>(g.width));
+  return std::isnan(c) ? 0 : static_cast<int>(c);
+}
+
 // First column whose left edge is >= x, and last column whose right edge is <= x, in [0, width).
 int first_col_from(const RasterGrid& g, double x) {
-  int c = std::clamp(static_cast<int>(std::ceil((x - g.lower.x()) / (g.upper.x() - g.lower.x()) * g.width)), 0, g.width);
+  int c = column_guess(g, x, true);
   while (c > 0 && g.x_edge(c - 1) >= x) --c;
   while (c < g.width && g.x_edge(c) < x) ++c;
   return c;
 }
 int end_col_to(const RasterGrid& g, double x) {  // one past the last column ending <= x
-  int c = std::clamp(static_cast<int>(std::floor((x - g.lower.x()) / (g.upper.x() - g.lower.x()) * g.width)), 0, g.width);
+  int c = column_guess(g, x, false);
   while (c < g.width && g.x_edge(c + 1) <= x) ++c;
   while (c > 0 && g.x_edge(c) > x) --c;
   return c;

@@ -16,17 +16,18 @@
 /// points is of the same size (tests check it against independent references on far finer grids).
 /// @throws InvalidInput if b is not finite and > 0, or the tolerance is not met with 2^9 pieces.
 /// Evaluation: the piece by one multiply and a truncation (x in [0, b]; outside, the end pieces
-/// extrapolate), Clenshaw's recurrence (Boost.Math's `chebyshev_clenshaw_recurrence`).
+/// extrapolate), then Clenshaw's recurrence (the sum of Boost.Math's
+/// `chebyshev_clenshaw_recurrence`, c_0 halved).
 /// Why by hand: Boost.Math's `chebyshev_transform` fits one adaptive series on one interval and
-/// needs FFTW; a single series over the whole range would need hundreds of terms here.
+/// needs FFTW, and a single series over the whole range would need hundreds of terms here; the
+/// recurrence is written out because this public header may not include Boost (the installed
+/// package needs only Eigen) and it is the cost's hot path (inline).
 /// Thread-safety: immutable after construction.
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <functional>
 #include <vector>
-
-#include <boost/math/special_functions/chebyshev.hpp>
 
 namespace hovcov {
 
@@ -48,8 +49,17 @@ class PiecewiseChebyshev {
     std::size_t i = t > 0 ? static_cast<std::size_t>(t) : 0;
     if (i >= pieces_) i = pieces_ - 1;
     const double y = 2.0 * (t - static_cast<double>(i)) - 1.0;
-    const double* coef = &coef_[(c * pieces_ + i) * degree_];
-    return boost::math::chebyshev_clenshaw_recurrence(coef, degree_, y);
+    return clenshaw(&coef_[(c * pieces_ + i) * degree_], degree_, y);
+  }
+  /// sum_k c_k T_k(y) with c_0 halved, |y| <= 1, n >= 2 coefficients.
+  static double clenshaw(const double* c, std::size_t n, double y) {
+    double b1 = c[n - 1], b2 = 0;
+    for (std::size_t j = n - 2; j >= 1; --j) {
+      const double t = 2 * y * b1 - b2 + c[j];
+      b2 = b1;
+      b1 = t;
+    }
+    return y * b1 - b2 + 0.5 * c[0];
   }
   /// Number of pieces.
   std::size_t pieces() const { return pieces_; }

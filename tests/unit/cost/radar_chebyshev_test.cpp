@@ -9,6 +9,7 @@
 
 #include <boost/math/distributions/non_central_chi_squared.hpp>
 #include <boost/math/special_functions/bessel.hpp>
+#include <boost/math/special_functions/chebyshev.hpp>
 #include <gtest/gtest.h>
 
 #include "hovcov/cost/bistatic_radar.hpp"
@@ -75,6 +76,16 @@ TEST(RadarChebyshev, PiecewiseChebyshevFitsAndRejects) {
                InvalidInput);
   EXPECT_THROW(PiecewiseChebyshev<2>([](double) { return std::array<double, 2>{}; }, 0.0, 8, {1, 1}),
                InvalidInput);
+}
+
+// The inline Clenshaw sum is Boost.Math's.
+TEST(RadarChebyshev, ClenshawEqualsBoost) {
+  std::vector<double> c;
+  for (int k = 0; k < 16; ++k) c.push_back(std::cos(1.7 * k) / (1 + k));
+  for (std::size_t n : {2u, 3u, 16u})
+    for (double y = -1; y <= 1; y += 0.125)
+      EXPECT_NEAR(PiecewiseChebyshev<2>::clenshaw(c.data(), n, y),
+                  boost::math::chebyshev_clenshaw_recurrence(c.data(), n, y), 1e-15);
 }
 
 // Below pfa ~ 1e-30 the series' rounding defeats the fit: `detection` falls back to the series

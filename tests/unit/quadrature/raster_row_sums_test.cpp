@@ -122,6 +122,13 @@ TEST(RasterRowSums, EdgesOnPixelLinesAndConstantRaster) {
   long pieces = 0;
   raster_moments_about(g, sums, polys[3], Vec2(0, 0), &pieces);
   EXPECT_EQ(pieces, 8);
+  // A cell reaching 1e12 beyond the grid (no integer overflow): the whole grid's moments.
+  pieces = 0;
+  const Points huge{{-1e12, -1e12}, {1e12, -1e12}, {1e12, 1e12}, {-1e12, 1e12}};
+  const PolygonMoments all = raster_moments_about(g, sums, huge, Vec2(1, 0.5), &pieces);
+  EXPECT_EQ(pieces, 8);
+  expect_same(all, polygon_moments(Points{{0, 0}, {2, 0}, {2, 1}, {0, 1}}, 0, Vec2(1, 0.5)).scaled(0.75), 1.2);
+  expect_same(pixel_by_pixel(g, huge, Vec2(1, 0.5)), all, 1.2);
 }
 
 TEST(RasterRowSums, ManyCorneredPolygon) {
