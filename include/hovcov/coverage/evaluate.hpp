@@ -14,8 +14,10 @@
 /// Methods, per (density, cost) (`Quadrature`):
 ///   - polygon_moments: sum_sq and a uniform density: exact polygon moments,
 ///     H = 1/2 sum_t c integral |q - p_t|^2, gradient_t = M (p_t - C).
-///   - raster_moments: sum_sq and a raster density: exact pixel-by-pixel clipping
-///     (`raster_moments`), same formulas.
+///   - raster_moments: sum_sq and a raster density: exact moments of phi over the cell, same
+///     formulas; whole pixels from the density's per-row prefix sums and only the pixels the
+///     boundary crosses clipped (`raster_moments_about`) when the density keeps the sums
+///     (`RasterDensity` does), else every pixel clipped (`for_each_raster_piece`).
 ///   - adaptive: everything else. Each cell is cut along the bisectors among its own sites
 ///     (inside each piece the order of the k distances is fixed, so max-type costs are smooth
 ///     there), a raster cell is further clipped against the pixels (phi constant on each piece),
@@ -70,7 +72,7 @@ namespace hovcov::coverage {
 /// How the cells were integrated.
 enum class Quadrature {
   polygon_moments,  ///< sum_sq, uniform density: exact
-  raster_moments,   ///< sum_sq, raster density: exact pixel clipping
+  raster_moments,   ///< sum_sq, raster density: exact (prefix sums + boundary pixel clipping)
   adaptive,         ///< Gauss rules on the (cut, fanned) triangles, refined to rel_tol
 };
 
