@@ -11,6 +11,7 @@ packages=(
   libjemalloc-dev  # hovcov-sim's and hovcov-bench's allocator (cmake/HovcovDependencies.cmake)
   doxygen
   universal-ctags  # scripts/check-function-length.sh (a ctest case)
+  time  # /usr/bin/time: peak memory in scripts/partition-vs-build.sh
   # the sanitizer and fuzz stages (scripts/ci-stages.sh): clang with its ASan/UBSan/TSan and
   # libFuzzer runtimes
   clang libclang-rt-14-dev
