@@ -25,6 +25,15 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(HovcovCompilerSettings)
 include(HovcovDependencies)
+include(HovcovPython)
+# The Python package (python/, tests/python): on at top level when pybind11 and a Python with
+# numpy are there (scripts/install-deps.sh installs both).
+if(HOVCOV_PYTHON_FOUND AND HOVCOV_TOP_LEVEL)
+  set(hovcov_python_default ON)
+else()
+  set(hovcov_python_default OFF)
+endif()
+option(HOVCOV_BUILD_PYTHON "Build the Python module hovcov (python/)" ${hovcov_python_default})
 
 # Installed programs and libraries find hovcov's shared libraries next to them, wherever the
 # prefix is moved (the build tree uses CMake's absolute build RPATH).
@@ -42,6 +51,9 @@ if(HOVCOV_BUILD_APPS OR HOVCOV_BUILD_EXAMPLES)
 endif()
 if(HOVCOV_BUILD_TESTS OR HOVCOV_BUILD_BENCH)
   add_subdirectory(tests)
+endif()
+if(HOVCOV_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 add_subdirectory(docs)
 
