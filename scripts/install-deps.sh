@@ -11,6 +11,11 @@ packages=(
   libjemalloc-dev  # hovcov-sim's and hovcov-bench's allocator (cmake/HovcovDependencies.cmake)
   doxygen
   universal-ctags  # scripts/check-function-length.sh (a ctest case)
+  # the Python package (python/, tests/python): pybind11, Debian's numpy and the test oracles;
+  # python3-build and python3-venv for the wheel and the quick start's virtual environment
+  python3-dev python3-venv python3-pip python3-build pybind11-dev python3-pybind11
+  python3-numpy python3-pandas python3-distributed python3-pytest python3-scipy python3-shapely
+  python3-matplotlib
   # the sanitizer and fuzz stages (scripts/ci-stages.sh): clang with its ASan/UBSan/TSan and
   # libFuzzer runtimes
   clang libclang-rt-14-dev

@@ -50,6 +50,9 @@ elseif(HOVCOV_BUILD_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt AND HOVCOV_BUILD_APPS)
     add_subdirectory(cli)
   endif()
+  if(HOVCOV_BUILD_PYTHON AND HOVCOV_BUILD_APPS)
+    add_subdirectory(python)  # pytest against the module in the build tree
+  endif()
   if(HOVCOV_INSTALL AND HOVCOV_BUILD_APPS)
     add_subdirectory(package)  # find_package(hovcov) against a temporary install
   endif()

@@ -136,11 +136,11 @@ py::object run_py(const py::handle& s_or_path, const py::handle& threads, const 
   return py::cast(std::move(tr));
 }
 
-py::dict objects_of(const PyScenario& sc) {
-  py::dict d;
-  d["density"] = py::cast(std::shared_ptr<Density>(io::make_density(sc.value)));
-  d["cost"] = py::cast(std::shared_ptr<CostFunction>(io::make_cost(sc.value)));
-  return d;
+py::object density_of(const PyScenario& sc) {
+  return py::cast(std::shared_ptr<Density>(io::make_density(sc.value)));
+}
+py::object cost_of(const PyScenario& sc) {
+  return py::cast(std::shared_ptr<CostFunction>(io::make_cost(sc.value)));
 }
 
 }  // namespace
@@ -158,8 +158,8 @@ with_overrides({dotted key: value}) returns a new Scenario, validated like a fil
       .def_property_readonly("order", [](const PyScenario& s) { return s.value.order; })
       .def_property_readonly("positions", [](const PyScenario& s) { return points_array(s.value.agents.positions); })
       .def_property_readonly("num_agents", [](const PyScenario& s) { return s.value.num_agents(); })
-      .def_property_readonly("density", [](const PyScenario& s) { return objects_of(s)["density"]; })
-      .def_property_readonly("cost", [](const PyScenario& s) { return objects_of(s)["cost"]; })
+      .def_property_readonly("density", &density_of)
+      .def_property_readonly("cost", &cost_of)
       .def_property_readonly("controller", [](const PyScenario& s) {
         const io::ControllerSpec& c = s.value.controller;
         py::dict d;

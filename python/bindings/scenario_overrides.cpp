@@ -45,6 +45,7 @@ YAML::Node child(YAML::Node node, const std::string& segment, const std::string&
   if (!node.IsMap() && !node.IsNull()) {
     throw InvalidInput("override '" + key + "': cannot set '" + segment + "' inside a scalar");
   }
+  if (!node[segment].IsDefined()) node[segment] = YAML::Node(YAML::NodeType::Map);  // a new mapping
   return node[segment];
 }
 
