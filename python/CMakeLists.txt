@@ -22,11 +22,13 @@ target_link_libraries(hovcov_python PRIVATE hovcov_core hovcov_io TBB::tbb Boost
 # pybind11 hides the module's symbols; the warnings of its headers are not ours.
 target_compile_options(hovcov_python PRIVATE -Wno-shadow)
 
-# The pure-Python part, copied next to the module on every build.
+# The pure-Python part, copied next to the module on every build (copy_if_different: only edits).
 file(GLOB hovcov_python_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hovcov/*)
-add_custom_command(TARGET hovcov_python POST_BUILD
+add_custom_target(hovcov_python_files ALL
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/hovcov
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${hovcov_python_files} ${CMAKE_CURRENT_BINARY_DIR}/hovcov
   COMMENT "Copying the hovcov Python sources beside the module")
+add_dependencies(hovcov_python hovcov_python_files)
 
 install(TARGETS hovcov_python LIBRARY DESTINATION hovcov COMPONENT hovcov_python)
 install(TARGETS hovcov_core hovcov_io LIBRARY DESTINATION hovcov COMPONENT hovcov_python NAMELINK_SKIP)
