@@ -63,6 +63,7 @@ bool call_observer(const py::object& observer, const control::StepState& s) {
     evaluation = py::cast(PyEvaluation{std::make_shared<const coverage::Evaluation>(*s.evaluation),
                                        std::make_shared<const OrderKDiagram>(*s.diagram)});
   }
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // Ctrl-C (main thread only)
   const py::object r = observer(s.t, points_array(s.positions), evaluation);
   return r.is_none() || PyObject_IsTrue(r.ptr()) == 1;
 }
@@ -116,8 +117,18 @@ Trajectory run_simulation(const SimulationRequest& q) {
   out.threads = q.options.threads;
   Recorder recorder(out, q.every, q.record);
   const bool has_observer = !q.observer.is_none();
+  // Ctrl-C: Python runs its signal handlers on the main thread only, and only when asked. A run
+  // on the main thread asks once per step (taking the GIL there is uncontended in practice); a
+  // KeyboardInterrupt then ends the run like any exception of a callback.
+  const py::module_ threading = py::module_::import("threading");
+  const bool main_thread = threading.attr("main_thread")().attr("ident").cast<unsigned long long>() ==
+                           threading.attr("get_ident")().cast<unsigned long long>();
   const control::Observer observer = [&](const control::StepState& s) {
     recorder.step(s);
+    if (main_thread && !has_observer) {
+      py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    }
     return has_observer ? call_observer(q.observer, s) : true;
   };
   const auto start = std::chrono::steady_clock::now();

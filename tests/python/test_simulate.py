@@ -161,3 +161,17 @@ def test_decentralised_mode_runs_and_matches_centralised_here(square):
                             observer=lambda t, p, e: seen.append(e))
     assert seen and all(e is None for e in seen)
     assert np.allclose(local.positions, central.positions, rtol=0, atol=1e-12)
+
+
+def test_ctrl_c_stops_a_run_on_the_main_thread(square):
+    """SIGINT during a long run raises KeyboardInterrupt (Python's default handler) promptly."""
+    import os
+    import signal
+    import time
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        hovcov.simulate(random_sites(200, 11), square, 3, t_end=1e6, tolerance=1e-300)
+    assert time.perf_counter() - start < 30
+    timer.join()
