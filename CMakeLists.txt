@@ -27,8 +27,9 @@ include(HovcovCompilerSettings)
 include(HovcovDependencies)
 include(HovcovPython)
 # The Python package (python/, tests/python): on at top level when pybind11 and a Python with
-# numpy are there (scripts/install-deps.sh installs both).
-if(HOVCOV_PYTHON_FOUND AND HOVCOV_TOP_LEVEL)
+# numpy are there (scripts/install-deps.sh installs both). Off in the sanitizer builds: an
+# instrumented module cannot be loaded into Debian's uninstrumented python3.
+if(HOVCOV_PYTHON_FOUND AND HOVCOV_TOP_LEVEL AND NOT HOVCOV_SANITIZE AND NOT HOVCOV_FUZZ)
   set(hovcov_python_default ON)
 else()
   set(hovcov_python_default OFF)

@@ -60,6 +60,8 @@ def sweep(scenario, grid, client=None, jobs=None):
     for overrides in combos:  # every run's scenario is valid before any starts
         scenario.with_overrides(overrides)
     args = [(scenario.yaml, scenario.source, o) for o in combos]
+    if client is not None and not (hasattr(client, "map") and hasattr(client, "gather")):
+        raise TypeError(f"sweep: client must be a dask.distributed.Client or None, got {type(client).__name__}")
     if client is not None:
         futures = client.map(_run_one, *zip(*args), pure=False)
         rows = client.gather(futures)

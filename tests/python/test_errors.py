@@ -104,6 +104,16 @@ CASES = [
                                    "agents: {random: {count: 5, seed: 1}}\ncost: {type: sum_sq, q: 1}\n",
                                    "s.yaml"), ValueError, "s.yaml:4:"),
     (lambda: hovcov.run(42), TypeError, "expected a path"),
+    (lambda: hovcov.Raster(np.ones((2, 2)), [[0, 0], [1, math.nan]]), ValueError, "Raster: bounds: entry 3"),
+    (lambda: hovcov.Raster(np.full((2, 2), math.inf), [[0, 0], [1, 1]]), ValueError, "finite"),
+    (lambda: hovcov.GaussianMixture([1], [[0, math.nan]], [[[1, 0], [0, 1]]]), ValueError, "means: entry 1"),
+    (lambda: hovcov.GaussianMixture([1], [[0, 0]], [[[1, 0], [0, math.inf]]]), ValueError, ""),
+    (lambda: hovcov.evaluate(good_diagram(), threads=-1), ValueError, "threads"),
+    (lambda: hovcov.evaluate(good_diagram(), threads="2"), TypeError, "threads: expected an int"),
+    (lambda: hovcov.simulate(P, SQUARE, 2, dt="0.1"), TypeError, "dt: expected a number"),
+    (lambda: hovcov.simulate(P, SQUARE, 2, max_steps=1.5), TypeError, "max_steps: expected an int"),
+    (lambda: hovcov.simulate(P, SQUARE, 2, method=3), TypeError, ""),
+    (lambda: hovcov.simulate(P, [[0, 0], [1, 0]], 2), ValueError, ""),
 ]
 
 SCENARIO = ("region: {polygon: [[0,0],[1,0],[1,1],[0,1]]}\norder: 2\n"

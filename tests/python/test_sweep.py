@@ -68,6 +68,10 @@ def test_broken_grids_fail_before_any_run(scenario, grid, error, fragment):
         hovcov.sweep(scenario, grid)
 
 
-def test_broken_jobs(scenario):
+def test_broken_jobs_client_and_scenario(scenario):
     with pytest.raises(ValueError, match="jobs"):
         hovcov.sweep(scenario, {"order": [1]}, jobs=0)
+    with pytest.raises(TypeError, match="client must be"):
+        hovcov.sweep(scenario, {"order": [1]}, client="tcp://localhost:8786")
+    with pytest.raises(OSError, match="missing.yaml"):
+        hovcov.sweep("missing.yaml", {"order": [1]})
