@@ -30,6 +30,9 @@ add_custom_target(hovcov_python_files ALL
   COMMENT "Copying the hovcov Python sources beside the module")
 add_dependencies(hovcov_python hovcov_python_files)
 
-install(TARGETS hovcov_python LIBRARY DESTINATION hovcov COMPONENT hovcov_python)
-install(TARGETS hovcov_core hovcov_io LIBRARY DESTINATION hovcov COMPONENT hovcov_python NAMELINK_SKIP)
-install(FILES ${hovcov_python_files} DESTINATION hovcov COMPONENT hovcov_python)
+# EXCLUDE_FROM_ALL: only `--component hovcov_python` (the wheel) installs them, never a plain
+# `cmake --install` of the C++ package.
+install(TARGETS hovcov_python LIBRARY DESTINATION hovcov COMPONENT hovcov_python EXCLUDE_FROM_ALL)
+install(TARGETS hovcov_core hovcov_io LIBRARY DESTINATION hovcov COMPONENT hovcov_python NAMELINK_SKIP
+  EXCLUDE_FROM_ALL)
+install(FILES ${hovcov_python_files} DESTINATION hovcov COMPONENT hovcov_python EXCLUDE_FROM_ALL)
