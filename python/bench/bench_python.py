@@ -102,15 +102,6 @@ def main():
             builtin.append(timed(lambda: hovcov.simulate(s.positions, s.region, s.order, controller="gradient")))
             custom.append(timed(lambda: hovcov.simulate(s.positions, s.region, s.order, controller=law)))
         rows.append(("paper run, Python gradient law vs built-in (s)", med(builtin), med(custom)))
-        # Where the Python law's time goes: its loop builds every diagram from scratch (the
-        # built-in loop warm-starts from the previous one), so time the same number of cold
-        # builds and evaluations along the built-in trajectory.
-        r = hovcov.simulate(s.positions, s.region, s.order, controller="gradient")
-        states = [r.positions[i] for i in range(len(r.t))]
-        calls = hovcov.simulate(s.positions, s.region, s.order, controller=law, record=False).rhs_evaluations
-        cold = timed(lambda: [hovcov.evaluate(hovcov.OrderKDiagram(states[i % len(states)], s.region, s.order))
-                              for i in range(calls)])
-        rows.append((f"  of which {calls} cold builds + evaluations (s)", med(builtin), cold))
 
     print(f"| figure | C++ / built-in | Python | ratio |\n|---|---|---|---|")
     for name, ref, py in rows:
