@@ -32,6 +32,9 @@ def test_python_gradient_law_equals_builtin_bit_for_bit(square, method, t_end):
 
     mine = hovcov.simulate(P, square, 2, method=method, t_end=t_end, controller=law)
     same_run(builtin, mine)
+    if method == "rk4":  # the Python law's loop in a two-thread arena: the same bits
+        same_run(mine, hovcov.simulate(P, square, 2, method=method, t_end=t_end, threads=2,
+                                       controller=lambda t, p, e: -2.0 * e.gradient))
     assert builtin.rejected_steps == mine.rejected_steps
     assert len(calls) == mine.rhs_evaluations
 
