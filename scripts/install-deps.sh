@@ -12,6 +12,11 @@ packages=(
   doxygen
   universal-ctags  # scripts/check-function-length.sh (a ctest case)
   time  # /usr/bin/time: peak memory in scripts/partition-vs-build.sh
+  # the Python package (python/, tests/python): pybind11, Debian's numpy and the test oracles;
+  # python3-build and python3-venv for the wheel and the quick start's virtual environment
+  python3-dev python3-venv python3-pip python3-build pybind11-dev python3-pybind11
+  python3-numpy python3-pandas python3-distributed python3-pytest python3-scipy python3-shapely
+  python3-matplotlib
   # the sanitizer and fuzz stages (scripts/ci-stages.sh): clang with its ASan/UBSan/TSan and
   # libFuzzer runtimes
   clang libclang-rt-14-dev
