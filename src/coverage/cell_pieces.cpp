@@ -1,11 +1,9 @@
 #include "cell_pieces.hpp"
 
+#include "hovcov/geometry/clip_convex.hpp"
+
 namespace hovcov::coverage::detail {
 namespace {
-
-void push_distinct(Points& out, const Vec2& p) {
-  if (out.empty() || out.back() != p) out.push_back(p);
-}
 
 void finish(Points& piece) {
   while (piece.size() > 1 && piece.front() == piece.back()) piece.pop_back();
@@ -25,24 +23,13 @@ double twice_signed_area(const Points& p) {
 
 void split_by_bisector(const Points& polygon, const Vec2& a, const Vec2& b, Points& near_a,
                        Points& near_b) {
-  near_a.clear();
-  near_b.clear();
   const Vec2 mid = 0.5 * (a + b), normal = b - a;
-  const std::size_t n = polygon.size();
   // side(v) <= 0: v is at least as close to a as to b.
   auto side = [&](const Vec2& v) { return (v - mid).dot(normal); };
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& v = polygon[i];
-    const Vec2& w = polygon[(i + 1) % n];
-    const double sv = side(v), sw = side(w);
-    if (sv <= 0) push_distinct(near_a, v);
-    if (sv >= 0) push_distinct(near_b, v);
-    if ((sv < 0 && sw > 0) || (sv > 0 && sw < 0)) {
-      const Vec2 x = v + (sv / (sv - sw)) * (w - v);
-      push_distinct(near_a, x);
-      push_distinct(near_b, x);
-    }
-  }
+  clip_convex(polygon, [&](const Vec2& v) { return -side(v); }, near_a);
+  clip_convex(polygon, side, near_b);
+  merge_repeats(near_a);
+  merge_repeats(near_b);
   finish(near_a);
   finish(near_b);
 }

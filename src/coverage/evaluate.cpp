@@ -585,6 +585,36 @@ const char* to_string(Quadrature method) {
   return "adaptive";
 }
 
+namespace {
+
+// W_i without mass: its area-weighted geometric centroid, or the agent itself.
+Vec2 geometric_centroid_W(const OrderKDiagram& diagram, int agent) {
+  Vec2 geometric_W = Vec2::Zero();
+  double area_W = 0.0;
+  for (int c : diagram.cells_of(agent)) {
+    const OrderKCell& cell = diagram.cells()[static_cast<std::size_t>(c)];
+    area_W += cell.area;
+    geometric_W += cell.area * cell.centroid;
+  }
+  return area_W > 0 ? Vec2(geometric_W / area_W) : diagram.sites()[static_cast<std::size_t>(agent)];
+}
+
+// The pilots' magnitudes (M per cell), serially in cell order: ~10^-5 of the instructions.
+Magnitudes magnitudes(const std::vector<double>& pilots, std::size_t nc, std::size_t M) {
+  Magnitudes mag;
+  for (std::size_t c = 0; c < nc; ++c) {
+    const double* P = &pilots[c * M];
+    mag.H += std::abs(P[0]);
+    mag.mass += std::abs(P[1]);
+    double g = 0;
+    for (std::size_t j = 4; j < M; ++j) g = std::max(g, std::abs(P[j]));
+    mag.gradient += g;
+  }
+  return mag;
+}
+
+}  // namespace
+
 Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const CostFunction& cost,
                     const EvaluateOptions& options) {
   validate(diagram, cost, options);
@@ -669,15 +699,7 @@ Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const 
       for_each_run(nc, parallel, [&](std::size_t c) {
         prepare_cell(ctx, cells[c], work[c], &pilots[c * M]);
       });
-      Magnitudes mag;  // serial, in cell order: ~10^-5 of the instructions (callgrind)
-      for (std::size_t c = 0; c < nc; ++c) {
-        const double* P = &pilots[c * M];
-        mag.H += std::abs(P[0]);
-        mag.mass += std::abs(P[1]);
-        double g = 0;
-        for (std::size_t j = 4; j < M; ++j) g = std::max(g, std::abs(P[j]));
-        mag.gradient += g;
-      }
+      const Magnitudes mag = magnitudes(pilots, nc, M);
       for_each_run(nc, parallel, [&](std::size_t c) {
         integrate_cell(ctx, cells[c], work[c], &pilots[c * M], mag, slots[c], &grad[c * K],
                        &grad_err[c * K]);
@@ -712,18 +734,7 @@ Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const 
         }
         ev.gradient[i] = gradient;
         ev.mass_W[i] = mass_W;
-        if (mass_W > 0) {
-          ev.centroid_W[i] = first_W / mass_W;
-        } else {  // no mass: the area-weighted geometric centroid, or the agent itself
-          Vec2 geometric_W = Vec2::Zero();
-          double area_W = 0.0;
-          for (int c : mine) {
-            const OrderKCell& cell = cells[static_cast<std::size_t>(c)];
-            area_W += cell.area;
-            geometric_W += cell.area * cell.centroid;
-          }
-          ev.centroid_W[i] = area_W > 0 ? Vec2(geometric_W / area_W) : diagram.sites()[i];
-        }
+        ev.centroid_W[i] = mass_W > 0 ? Vec2(first_W / mass_W) : geometric_centroid_W(diagram, static_cast<int>(i));
         maxima.mass_W = std::max(maxima.mass_W, mass_W_err);
         maxima.gradient = std::max(maxima.gradient, gradient_err.maxCoeff());
       }

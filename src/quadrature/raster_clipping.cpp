@@ -36,28 +36,8 @@ using detail::signed_area;
 
 Points clip_axis_halfplane(const Points& polygon, int axis, double value, bool keep_below) {
   Points out;
-  const std::size_t n = polygon.size();
-  if (n == 0) return out;
-  out.reserve(n + 2);
-  auto inside = [&](const Vec2& p) { return keep_below ? p[axis] <= value : p[axis] >= value; };
-  auto push = [&](const Vec2& p) {
-    if (out.empty() || out.back() != p) out.push_back(p);
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& a = polygon[i];
-    const Vec2& b = polygon[(i + 1) % n];
-    const bool ia = inside(a), ib = inside(b);
-    if (ia) push(a);
-    if (ia != ib) {
-      const double t = (value - a[axis]) / (b[axis] - a[axis]);
-      Vec2 x = a + t * (b - a);
-      x[axis] = value;  // exactly on the line, shared with the neighbouring piece
-      x[1 - axis] = std::clamp(x[1 - axis], std::min(a[1 - axis], b[1 - axis]),
-                               std::max(a[1 - axis], b[1 - axis]));
-      push(x);
-    }
-  }
-  while (out.size() > 1 && out.front() == out.back()) out.pop_back();
+  out.reserve(polygon.size() + 2);
+  clip_axis_halfplane(polygon, axis, value, keep_below, out);
   return out;
 }
 

@@ -52,31 +52,20 @@ struct SmallPolygon {
   static constexpr std::size_t capacity = 64;
   std::array<Vec2, capacity> v;
   std::size_t n = 0;
+  // What clip_convex and merge_repeats use (vertices past the capacity are dropped).
+  std::size_t size() const { return n; }
+  const Vec2& operator[](std::size_t i) const { return v[i]; }
+  void clear() { n = 0; }
+  void push_back(const Vec2& p) {
+    if (n < capacity) v[n++] = p;
+  }
+  void pop_back() { --n; }
 };
 
-// out = the part of `in` with coordinate[axis] <= value (keep_below) or >= value; the same
-// arithmetic as clip_axis_halfplane (a created vertex gets `value` exactly).
+// out = the part of `in` with coordinate[axis] <= value (keep_below) or >= value, by
+// clip_axis_halfplane (a created vertex gets `value` exactly).
 void clip_small(const SmallPolygon& in, int axis, double value, bool keep_below, SmallPolygon& out) {
-  out.n = 0;
-  auto inside = [&](const Vec2& p) { return keep_below ? p[axis] <= value : p[axis] >= value; };
-  auto push = [&](const Vec2& p) {
-    if ((out.n == 0 || out.v[out.n - 1] != p) && out.n < SmallPolygon::capacity) out.v[out.n++] = p;
-  };
-  for (std::size_t i = 0; i < in.n; ++i) {
-    const Vec2& a = in.v[i];
-    const Vec2& b = in.v[(i + 1) % in.n];
-    const bool ia = inside(a), ib = inside(b);
-    if (ia) push(a);
-    if (ia != ib) {
-      const double t = (value - a[axis]) / (b[axis] - a[axis]);
-      Vec2 x = a + t * (b - a);
-      x[axis] = value;
-      x[1 - axis] = std::clamp(x[1 - axis], std::min(a[1 - axis], b[1 - axis]),
-                               std::max(a[1 - axis], b[1 - axis]));
-      push(x);
-    }
-  }
-  while (out.n > 1 && out.v[0] == out.v[out.n - 1]) --out.n;
+  clip_axis_halfplane(in, axis, value, keep_below, out);
 }
 
 // Adds the exact moments about o of pixel (row, col) ∩ strip.

@@ -10,8 +10,8 @@
 /// keep), optionally a `cross(a, b, sa, sb)` giving the point of the edge a-b where the side is 0
 /// (std::optional<Vec2>; nullopt makes the clip fail). Out: the kept part, in the same
 /// orientation: every vertex with side >= 0 in order, and on each edge whose ends lie strictly on
-/// opposite sides the crossing point. No vertex is merged or dropped (consumers that want
-/// consecutive duplicates removed do so themselves).
+/// opposite sides the crossing point. No vertex is merged or dropped here: merge_repeats removes
+/// consecutive repeats for the consumers that want them gone.
 #include <optional>
 
 #include "hovcov/geometry/vec2.hpp"
@@ -26,9 +26,10 @@ struct LinearCrossing {
 };
 
 /// `out` (cleared first; its capacity is reused) becomes the part of `poly` where side >= 0.
+/// Poly: Points, or any type with size(), operator[], clear() and push_back(Vec2).
 /// @return false when `cross` gave no point (then `out` is unspecified).
-template <class Side, class Cross = LinearCrossing>
-bool clip_convex(const Points& poly, const Side& side, Points& out, const Cross& cross = {}) {
+template <class Poly, class Side, class Cross = LinearCrossing>
+bool clip_convex(const Poly& poly, const Side& side, Poly& out, const Cross& cross = {}) {
   out.clear();
   const std::size_t n = poly.size();
   if (n == 0) return true;
@@ -46,6 +47,16 @@ bool clip_convex(const Points& poly, const Side& side, Points& out, const Cross&
     s_here = sb;
   }
   return true;
+}
+
+/// Removes consecutive repeated vertices of a closed polygon (the last one against the first too).
+template <class Poly>
+void merge_repeats(Poly& poly) {
+  Poly kept;
+  for (std::size_t i = 0; i < poly.size(); ++i)
+    if (kept.size() == 0 || !(kept[kept.size() - 1] == poly[i])) kept.push_back(poly[i]);
+  while (kept.size() > 1 && kept[0] == kept[kept.size() - 1]) kept.pop_back();
+  poly = kept;
 }
 
 }  // namespace hovcov

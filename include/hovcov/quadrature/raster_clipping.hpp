@@ -17,9 +17,12 @@
 /// Thread-safety: pure functions; they may be called concurrently (the callback runs on the
 /// calling thread).
 #include <functional>
+#include <algorithm>
+#include <optional>
 #include <utility>
 
 #include "hovcov/density/raster_grid.hpp"
+#include "hovcov/geometry/clip_convex.hpp"
 #include "hovcov/geometry/vec2.hpp"
 #include "hovcov/quadrature/polygon_moments.hpp"
 
@@ -32,6 +35,22 @@ namespace hovcov {
 /// @param[in] keep_below  keep coordinate[axis] <= value (true) or >= value (false)
 /// @return the clipped convex polygon (vertices on the line get `value` exactly), maybe empty
 Points clip_axis_halfplane(const Points& polygon, int axis, double value, bool keep_below);
+
+/// clip_axis_halfplane into `out`, for any polygon type clip_convex takes (fixed buffers too).
+template <class Poly>
+void clip_axis_halfplane(const Poly& polygon, int axis, double value, bool keep_below, Poly& out) {
+  const auto side = [&](const Vec2& p) { return keep_below ? value - p[axis] : p[axis] - value; };
+  // Exactly on the line (shared with the neighbouring piece), the other coordinate between the ends.
+  const auto cross = [&](const Vec2& a, const Vec2& b, double, double) -> std::optional<Vec2> {
+    const double t = (value - a[axis]) / (b[axis] - a[axis]);
+    Vec2 x = a + t * (b - a);
+    x[axis] = value;
+    x[1 - axis] = std::clamp(x[1 - axis], std::min(a[1 - axis], b[1 - axis]), std::max(a[1 - axis], b[1 - axis]));
+    return x;
+  };
+  clip_convex(polygon, side, out, cross);
+  merge_repeats(out);
+}
 
 /// Calls `piece(row, col, polygon)` for every pixel meeting `polygon` in positive area, rows from
 /// top to bottom, columns left to right.
