@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 if(HOVCOV_BUILD_APPS)
   add_subdirectory(hovcov-sim)
   if(HOVCOV_INSTALL)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Warnings, ccache and sanitizer switches shared by every hovcov target.
 find_program(HOVCOV_CCACHE ccache)
 if(HOVCOV_CCACHE)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Install rules: headers, the shared libraries hovcov::core / io / render with their exported
 # targets, hovcov-sim (apps/CMakeLists.txt), and the package config that find_package(hovcov)
 # reads (<prefix>/lib/cmake/hovcov).

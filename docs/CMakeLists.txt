@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # `docs`: the API reference of the public headers (HTML in <build>/docs/html), when Doxygen is
 # installed. Not part of `all`; warnings, undocumented members among them, go to
 # <build>/docs/doxygen-warnings.log.

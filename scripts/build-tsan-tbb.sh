@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds Debian's own oneTBB (the source package of the installed libtbb-dev, same version and
 # patches) with ThreadSanitizer into PREFIX (default build/tsan-tbb), for the tsan CI stage.
 #

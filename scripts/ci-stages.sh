@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The CI stages after the release build and its tests (issue 7), each timed:
 #   sanitize  clang, ASan + UBSan: the whole test suite (ctest --preset sanitize). The heaviest
 #             tests run shorter there (tests/support/test_budget.hpp). NDEBUG is defined: Eigen's

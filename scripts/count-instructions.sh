@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Instructions per build, by callgrind, for figures that do not move with the machine's load:
 #   bash scripts/count-instructions.sh MODE N K [REPS] [THREADS]   (MODE: dt | ok | warm | sim | brute)
 # e.g. ratio per order-2 cell to Delaunay per site at n = 10^4:

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs, from Debian 12's packages, everything hovcov needs to build, test and render.
 # Idempotent: packages already present are left alone. Run as root (or with sudo).
 set -euo pipefail

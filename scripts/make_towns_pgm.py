@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Writes data/densities/towns_64.pgm: a synthetic population raster (64x64, 8-bit ASCII PGM P2)
 of a few towns of different sizes over a thin rural background, for the supermarket scenario.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # hovcov::core: geometry .. control (CGAL, Eigen, Boost, TBB). Each module's .cpp files are picked
 # up from its folder, so adding a file needs no edit here.
 #

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 include(GoogleTest)
 
 # Test helpers shared by the unit tests: the brute-force oracle and random configurations.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // jemalloc's options for the programs that link it (cmake/HovcovDependencies.cmake, the
 // hovcov_allocator target): freed pages stay with the process instead of being returned to the
 // system after ten seconds. A simulation builds one diagram per step, each about the size of the

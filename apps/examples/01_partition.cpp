@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Example 01: the order-2 Voronoi partition of 12 random agents in the unit square, as text.
 //
 // Shows: ConvexPolygon (the region Q), OrderKDiagram (cells V(T), their areas and centroids,

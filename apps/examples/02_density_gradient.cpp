@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Example 02: the coverage cost H and its gradient dH/dp_i under a density of your own.
 //
 // Shows: a density from a lambda (make_function_density), coverage::evaluate (H, dH/dp_i, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Example 03: a cost function of your own, its derivatives derived by the library.
 //
 // Shows: AutoDiffCost. You write f(d_1..d_k) once, generic in its scalar type; hovcov evaluates

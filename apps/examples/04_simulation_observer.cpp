@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Example 04: a simulation with an observer of your own.
 //
 // Shows: control::simulate with a Problem (Q, k, phi, f, controller), IntegratorOptions and an

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The examples, numbered from the first use of the library to a full simulation; each is a test
 # (it checks its own results against independent values and exits 1 if one is off). They need
 # only hovcov::core, as a user's program linked against an installed hovcov would:

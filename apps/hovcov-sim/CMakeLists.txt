@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # hovcov-sim: the command-line front end (the README's "Command line"). main.cpp parses and maps
 # failures to exit statuses; each subcommand lives in its own file.
 add_executable(hovcov-sim main.cpp partition.cpp evaluate.cpp run.cpp run_directory.cpp progress.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The subcommands of hovcov-sim. Each `add_*` registers its options on the app and returns the

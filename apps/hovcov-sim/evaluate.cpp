@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hovcov-sim evaluate: the coverage cost H, its gradient dH/dp_i, M_{W_i}, C_{W_i} and N_i at the
 // scenario's initial positions, under its density and cost (docs/output-formats.md, "evaluate --json").
 #include <memory>

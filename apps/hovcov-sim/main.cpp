@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hovcov-sim: parses the command line, runs one subcommand, and turns every failure into one
 // line on stderr and an exit status (the README's "Command line"): 0 ok, 2 bad usage or scenario, 3 input/output
 // failure, 130 interrupted (SIGINT, SIGTERM), 1 anything else. Nothing escapes main, and SIGPIPE and SIGXFSZ are ignored so that a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hovcov-sim partition: the order-k partition of the scenario's initial positions, as JSON
 // and/or as a PNG picture (the paper's Fig. 4a), with each cell's mass and mass centroid under
 // the scenario's density.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Tolerances and limits in one place (no magic numbers in the algorithms). Modules with

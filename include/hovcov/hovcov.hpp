@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Umbrella header of hovcov::core: every public header of the library's modules (geometry,

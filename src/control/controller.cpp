@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Control laws, the anti-collocation term, saturation, projection onto Q (controller.hpp).
 #include "hovcov/control/controller.hpp"
 

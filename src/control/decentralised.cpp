@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One agent's own step in decentralised mode (decentralised.hpp).
 #include "hovcov/control/decentralised.hpp"
 

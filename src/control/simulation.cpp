@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // simulate: the closed loop integrated with Boost.Odeint over an Eigen state (simulation.hpp).
 #include "hovcov/control/simulation.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "hovcov/cost/cost_function.hpp"
 
 #include "hovcov/error.hpp"

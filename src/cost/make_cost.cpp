@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "hovcov/cost/make_cost.hpp"
 
 #include "hovcov/cost/bistatic_radar.hpp"

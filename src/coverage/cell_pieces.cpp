@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "cell_pieces.hpp"
 
 #include "hovcov/geometry/clip_convex.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Cutting a convex cell along the bisectors among its own sites (internal to src/coverage).
 #include <vector>

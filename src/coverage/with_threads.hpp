@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // with_threads(threads, f): runs f with `threads` worker threads, the convention of
 // coverage::EvaluateOptions::threads. 0 or the current arena's size run f here (a simulation

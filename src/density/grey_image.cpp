@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "hovcov/density/grey_image.hpp"
 
 #include <cerrno>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PGM (netpbm) P2 and P5: "P2|P5", whitespace/comments, width, height, maxval, one whitespace
 // (P5), then the samples (P5: 1 byte each if maxval < 256, else 2 bytes big-endian).
 #include <cctype>

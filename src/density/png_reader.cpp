@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Greyscale PNG through libpng. libpng reports errors by longjmp; every object that outlives
 // the jump lives in a heap `State` whose pointer is set before setjmp, and the guarded function
 // holds no object with a destructor, so the jump skips nothing.

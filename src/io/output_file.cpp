@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "hovcov/io/output_file.hpp"
 
 #include <fcntl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "hovcov/io/random_agents.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "hovcov/io/scenario_loader.hpp"
 
 #include <yaml-cpp/eventhandler.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "hovcov/quadrature/polygon_moments.hpp"
 
 namespace hovcov {

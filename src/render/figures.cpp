@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The figures: scenes built from the plain data, rasterised by gl_canvas, labelled by text.
 #include "hovcov/render/figures.hpp"
 

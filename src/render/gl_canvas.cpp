@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // OSMesa rasterisation of a Scene.
 //
 // Driver and determinism. Debian's libOSMesa is Mesa's gallium front end with a choice of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: a list of coloured triangles in pixel coordinates (the scene), the shapes the figures
 // are built from (convex fills, thick segments, discs, rings), and its rasterisation by OSMesa.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PNG through libpng, to and from memory (decoding by the simplified API); files are written by
 // io::write_output so that a failure leaves no partial file.
 #include "hovcov/render/image.hpp"

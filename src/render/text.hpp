@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: text with FreeType (greyscale antialiased glyphs), composited onto an Image.
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: exact (Epeck) weighted points of candidates, and exact clipping of Q by power
 // half-planes. Shared by the exact and the certified level.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Exact path of a level: CGAL Regular_triangulation_2 over Epeck, so co-circular, collinear and
 // coincident configurations are decided exactly.
 #include <CGAL/Regular_triangulation_2.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: CGAL Epick with a faster power test for the double-precision regular triangulation.
 // Epick's Power_side_of_oriented_power_circle_2 has no static filter: every call evaluates in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: inserts weighted points into a CGAL regular triangulation in a spatially coherent
 // order, without the random shuffle that CGAL's range insertion does (its generator's state

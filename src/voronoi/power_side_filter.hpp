@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: a semi-static filter for the certified level's power tests on exact weighted points.
 // In: enclosures [inf, sup] of the exact weighted points (x, y, w) of a level's candidates, and

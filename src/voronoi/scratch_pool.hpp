@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Internal: work arrays kept on a thread from one use to the next. A small build (tens of
 // sites, as in a simulation step) spends a good share of its time allocating and freeing the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // BM_PaperScenario: the whole paper run (50 agents, order 2, sum_sq, phi = 1, rk4, dt 0.05, t to 50).
 // BM_Step/n/threads: one closed-loop step (an explicit Euler step: one diagram build, one
 // evaluation, the controller, the projection) at n uniform agents, order 2, sum_sq, phi = 1.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // BM_RadarDetection: the bistatic radar's P_D and dP_D/dlambda per call (hovcov's Poisson
 // mixture) beside BM_RadarDetectionBoost, the same two numbers from Boost.Math's noncentral
 // chi-square as the cost computed them before. lambda sweeps the range a coverage run visits.

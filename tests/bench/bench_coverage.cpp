@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // BM_Evaluate/n/k/cost/density: one coverage::evaluate on the configuration of BM_OrderK/n/k
 // (same site generator and seed, unit square), beside BM_OrderK/n/k itself (registered here for
 // the configurations below). BM_Evaluate runs on one thread (threads = 1), like the build, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // BM_OrderK/n/k against its peers in the same run: BM_Delaunay/n (CGAL's plain Delaunay
 // triangulation of the same sites, the cost floor) and BM_BruteForceOrderK/n/k (every k-subset
 // inserted into one regular triangulation). `per_cell` / `per_site` are seconds per output cell

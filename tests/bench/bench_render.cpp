@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // BM_RenderPartition/cells: the partition picture of an order-2 diagram of about `cells` cells
 // as a 1024x1024 PNG in memory (render_partition, then encode_png; the default style: 2x
 // supersampled canvas, box filter), beside BM_OrderKBuild/cells, the OrderKDiagram

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The configuration every benchmark shares, so that figures from different benchmarks (a build,
 // an evaluation, a render of the same n) are of the same sites: uniform in the unit square.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The all-subsets peer of the k-set construction: every k-subset of n sites inserted into one
 // regular triangulation (the same certified/exact level the construction uses). Shared by

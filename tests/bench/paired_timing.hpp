@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // For the paired benchmarks: two builds timed one after the other in each iteration, so that both
 // see the same machine (a shared machine's speed drifts by tens of percent within seconds), and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # CLI tests: check_cli.py runs the built hovcov-sim and checks exit statuses, stderr and the
 # partition and evaluate JSON's invariants. One ctest case per check (and per data scenario).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

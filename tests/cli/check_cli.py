@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """CLI tests of hovcov-sim (the README's "Command line" and docs/output-formats.md, "`partition --json`").
 
 Each case runs the built executable and checks its exit status, stdout and stderr; partition

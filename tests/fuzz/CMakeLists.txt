@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fuzz targets (issue 7). Each target's LLVMFuzzerTestOneInput is built twice:
 #  - fuzz_<name>_replay, in every build: runs the committed seed corpus and the regression inputs
 #    of past findings (regressions/<name>/) once each, as the ctest case fuzz.<name>.replay;

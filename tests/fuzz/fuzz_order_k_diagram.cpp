@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the order-k diagram builder on degenerate layouts.
 //
 // In: bytes decoded (decode_layout below) into a region Q, sites and an order k, with the

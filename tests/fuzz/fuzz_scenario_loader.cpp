@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the scenario loader on raw YAML bytes.
 //
 // In: any bytes, parsed as the content of "fuzz.yaml". Out: nothing; the target aborts when the

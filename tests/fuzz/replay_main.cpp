@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A main for the fuzz targets without libFuzzer: runs LLVMFuzzerTestOneInput on every file
 // given (directories are walked), so that the seed corpus and the regression inputs of past
 // findings are a plain ctest case in any build. Exit 0 when every input ran, 1 when a file

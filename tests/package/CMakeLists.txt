@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # package.find_package: installs this build into a fresh prefix and builds and runs the consumer
 # project in consumer/ against it with find_package(hovcov), using only the installed files
 # (run_consumer.cmake says what it checks). The consumer links the installed libraries, so the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # cmake -P script behind the ctest case package.find_package (see CMakeLists.txt for the -D
 # arguments). Fails, naming what is wrong, unless all of this holds:
 #   1. `cmake --install` of the build into WORK_DIR/prefix succeeds;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Test helper: two order-k diagrams are the same bits (cells in order with the same T, the same
 // corner, area and centroid doubles, the same adjacency, P_i and N_i). For the tests that a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "support/brute_force_oracle.hpp"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// An independent brute-force reference for the order-k Voronoi diagram (docs/mathematics.md, "Order-k cells").

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Seeded site configurations and regions for the voronoi tests: random sites, and degenerate

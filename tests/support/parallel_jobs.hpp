@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Test helper: independent test cases of serial code run on every core.
 #include <algorithm>

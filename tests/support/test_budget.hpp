@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // How much work the heaviest tests do. The sanitizer builds (CI's ASan + UBSan and TSan stages,
 // 10-40x slower than release) run them on a shorter horizon or with fewer repetitions: the same
 // code paths and the same assertions, fewer iterations. The release build runs them in full.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Sizes that decide when the per-agent loops of the control module run in parallel (same

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Control laws (docs/mathematics.md, "Control laws", signs corrected), the anti-collocation term, speed

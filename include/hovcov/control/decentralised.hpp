@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// One agent's own computation in decentralised mode: its velocity from its local diagram.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// simulate: integrate the closed loop dP/dt = controller(P) with Boost.Odeint and report every

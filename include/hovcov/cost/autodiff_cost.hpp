@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// AutoDiffCost: a user-defined cost from one callable, derivatives by the library.

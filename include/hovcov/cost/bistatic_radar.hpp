@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// bistatic_radar: f = -P_D(d_1, d_2), k = 2 (docs/mathematics.md, "Cost"; paper, V.A).

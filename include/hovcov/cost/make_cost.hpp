@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// make_cost: the named costs of the scenario's `cost:` block (docs/scenario-reference.md).

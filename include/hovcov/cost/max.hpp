@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// max: f = max_t d_t (supermarket for k = 2, TDOA for k = 3).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// pnorm: f = (sum_t d_t^p)^(1/p), p >= 1 finite; df/dd_t = (d_t / f)^(p-1).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// sum: f = sum_t d_t, df/dd_t = 1. Stateless: safe from any thread.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// sum_sq: f = 1/2 sum_t d_t^2, df/dd_t = d_t (the paper's centroidal case). With a uniform or

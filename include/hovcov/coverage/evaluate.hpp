@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// coverage::evaluate: the coverage cost H, its gradient dH/dp_i, and the masses and centroids

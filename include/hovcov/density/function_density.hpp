@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// FunctionDensity: wraps any user callable phi(q) as a `Density`.

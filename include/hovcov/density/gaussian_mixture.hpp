@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// GaussianMixture: phi(q) = sum_c weight_c N(q; mean_c, cov_c), normalised bivariate normals.

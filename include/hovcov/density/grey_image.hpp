@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Reading greyscale images for raster densities: PGM (P2 ASCII, P5 binary; 8 or 16 bit) and

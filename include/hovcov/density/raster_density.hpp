@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// RasterDensity: phi constant on each pixel of an image spanning given bounds, 0 outside.

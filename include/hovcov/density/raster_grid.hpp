@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// RasterGrid: a piecewise-constant field on an axis-aligned rectangle of pixels.

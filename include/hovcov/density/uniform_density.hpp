@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// UniformDensity: phi(q) = 1 everywhere (H is then a plain area integral, in closed form for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// ConvexPolygon: the region Q, validated once and stored counter-clockwise.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The point/vector type used throughout hovcov: a 2-vector of doubles (Eigen).

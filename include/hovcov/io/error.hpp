@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The exceptions of hovcov::io: a bad scenario (with its location) and an input/output failure.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The `evaluate --json` document (docs/output-formats.md). Thread-safety: a pure function.

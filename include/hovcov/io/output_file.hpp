@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Writing an output file whole or not at all (docs/output-formats.md): the content goes to a temporary

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Scenario: everything a scenario YAML file says (docs/scenario-reference.md), as plain

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Tolerances and defaults of the quadrature module (kept beside the module, in the same

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Exact pixel-by-pixel clipping of a convex polygon against a raster grid.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Gauss rules on a triangle, exact for polynomials up to a given total degree.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The paper's figures (Fig. 4): a partition, the agents' trajectories, the cost over time.

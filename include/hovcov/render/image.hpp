@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Image: an 8-bit RGB raster (row 0 at the top), and its PNG encoding and decoding.

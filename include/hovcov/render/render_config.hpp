@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Limits and fixed choices of hovcov::render in one place (compile-time constants; safe to read

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hovcov-icount MODE N K REPS [THREADS]: builds the benchmark sites' diagram REPS times, for
 // instruction counts under callgrind (scripts/count-instructions.sh subtracts a REPS = 0 run).
 // On a shared machine instruction counts are the figure that does not move with the load.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A user's project: everything it knows of hovcov comes from find_package(hovcov).
 cmake_minimum_required(VERSION 3.22)
 project(hovcov_consumer LANGUAGES CXX)

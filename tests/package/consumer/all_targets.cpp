@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Links hovcov::core, hovcov::io and hovcov::render: loads a scenario written here, evaluates
 // it, writes the partition JSON and a PNG of the partition into the directory argv[1].
 // Exit status 1 if a check fails.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Links hovcov::core only: a diagram, a custom density and an automatically differentiated cost.
 // Checks values that follow from geometry alone. Exit status 1 if one is off.
 #include <cmath>

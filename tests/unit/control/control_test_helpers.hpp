@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Shared fixtures of the control tests: the paper's scenario and a recording observer.
 #include <algorithm>

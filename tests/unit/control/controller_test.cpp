@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Control laws, separation term, saturation, projection onto Q, min separation.
 #include <gtest/gtest.h>
 

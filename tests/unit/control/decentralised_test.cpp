@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Decentralised agents: local diagrams from neighbour sets give the centralised result.
 #include <gtest/gtest.h>
 

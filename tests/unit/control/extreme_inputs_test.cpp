@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Extreme inputs for the controllers and the simulation loop (issue 7): zero-mass cells,
 // collocated agents, tiny and huge scales. Each test says in one line what a user sees.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The anti-collocation term in the paper's scenario, and what happens without it.
 #include <gtest/gtest.h>
 

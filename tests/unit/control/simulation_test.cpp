@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // simulate: the paper's scenario, Lloyd, integrators, projection, determinism across threads.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Bistatic radar: P_D against a numerical integral of the paper's Bessel form, dP_D/dlambda
 // against the Marcum-Q identity, and the saturated limits near an agent.
 #include "hovcov/cost/bistatic_radar.hpp"

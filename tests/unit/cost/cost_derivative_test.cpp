@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every cost's df/dd_t against central finite differences at random distances, plus the
 // concept's symmetry and monotonicity, and the special points of each cost.
 #include <cmath>

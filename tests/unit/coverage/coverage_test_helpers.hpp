@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Shared fixtures of the coverage tests: the densities and costs under test, random agents, and
 // an independent reference integrator that never looks at the diagram.

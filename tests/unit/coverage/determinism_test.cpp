@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Bitwise identical results for 1, 2, 3 threads and the default arena; the sums over cells and
 // agents taken in the documented fixed order (so no thread-dependent split can slip in).
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Invariants of coverage::evaluate: masses tile Q, sum_i M_W = k * mass(Q), exact closed forms on
 // shapes with known moments, error estimates and accuracy control, bad options.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Extreme inputs for coverage::evaluate (issue 7): tiny and huge scales, agents 1e-13 apart or
 // collocated, and a density that is zero on most of Q (cells of zero mass). Each test says in one
 // line what a user sees. Expected values come from scaling laws and the documented conventions

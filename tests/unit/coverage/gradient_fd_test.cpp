@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The gradient against central finite differences of H, for every cost x density x k in {1,2,3}.
 // Each case reports  rel_err = max_{i,coord} |dH/dp_i - FD| / max_{i,coord} |dH/dp_i|.
 #include <cstdio>

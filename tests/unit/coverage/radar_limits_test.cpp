@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The bistatic radar cost is finite everywhere: agents placed exactly on the reference's query
 // points (Gauss nodes of its squares) and on Q's corners, pairs 1e-9 apart, and coincident pairs.
 // All outputs are finite, -M_W <= contributions <= 0, and H agrees with the reference.

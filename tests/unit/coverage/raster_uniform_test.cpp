@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A raster that is constant over Q gives the same results as the uniform density: the exact
 // pixel clipping (sum_sq) and the pixel-piece quadrature (other costs) against polygon moments and
 // the uniform quadrature. Both a raster exactly on Q and one larger than Q, whose pixel edges cut

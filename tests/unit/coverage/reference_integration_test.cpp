@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // H, M_W and the gradient against an independent integration (coverage_test_helpers.hpp,
 // `reference_integration`): a dyadic quadtree of 4 x 4 Gauss-Legendre squares over Q where each
 // node's k nearest agents are found directly. It shares nothing with OrderKDiagram or the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Relabelling the agents permutes the per-agent outputs and the cells, and changes nothing else.
 #include <algorithm>
 #include <map>

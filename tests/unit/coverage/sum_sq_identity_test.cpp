@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // sum_sq: dH/dp_i = M_W (p_i - C_W) (docs/mathematics.md, "Cost, gradient, centroids"), to 1e-12, on every path: the closed
 // forms, the adaptive path forced for sum_sq, and a sum_sq written as a user AutoDiffCost (not
 // flagged sum_sq, so its gradient is the quadrature of (df/dd_i)(p_i - q)/|p_i - q| phi).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Raster densities from PGM and PNG files written here with known pixels.
 #include "hovcov/density/raster_density.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // polygon_area_centroid and polygon_perimeter on polygons whose measures are known in closed form.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of hovcov/io/evaluate_json.hpp: the document's shape (docs/output-formats.md), bit-exact round
 // trip of the numbers, and the refusal of values JSON cannot hold.
 #include "hovcov/io/evaluate_json.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Extreme inputs for the scenario loader (issue 7): inputs found by fuzzing
 // (tests/fuzz/fuzz_scenario_loader.cpp) that once hung or crashed, each a located ScenarioError.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of hovcov/io/output_file.hpp: whole files or nothing.
 #include "hovcov/io/output_file.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of hovcov/io/partition_json.hpp: the document's shape (docs/output-formats.md) and round-trip
 // precision, checked against the diagram it was made from.
 #include "hovcov/io/partition_json.hpp"

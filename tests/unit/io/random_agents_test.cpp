@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of hovcov/io/random_agents.hpp: inside the region, reproducible, pinned bit patterns.
 #include "hovcov/io/random_agents.hpp"
 

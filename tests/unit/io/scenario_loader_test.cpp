@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of hovcov/io/scenario_loader.hpp: every key form, the defaults, and broken input with the
 // exact line:column and key of the message.
 #include "hovcov/io/scenario_loader.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of hovcov/io/scenario_objects.hpp: the density and cost a scenario describes, and every
 // bad input reported at the key's line:column with the key path (through the loader, and for
 // specs changed in code, through make_density / make_cost themselves).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Adaptive fan integration against closed forms: smooth, peaked and cone-singular integrands.
 #include "hovcov/quadrature/adaptive_integration.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Monomial exactness of every collapsed Gauss rule, against the exact integrals
 //   over the reference triangle (0,0),(1,0),(0,1):  x^a y^b -> a! b! / (a+b+2)!
 //   over any triangle: lambda_0^a lambda_1^b lambda_2^c -> 2 A a! b! c! / (a+b+c+2)!  (Dirichlet).

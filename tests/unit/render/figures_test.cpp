@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of hovcov/render/figures.hpp, on decoded pixels: each cell's interior has its colour, its
 // edges the edge colour, the outside of the region the background; the cost curve's pixels are
 // where H(t) maps and nowhere else; the same input gives the same bytes.

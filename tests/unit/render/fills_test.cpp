@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the painted fills (convex polygons painted into the canvas after OpenGL, as the
 // partition's cells and outline are), pixel by pixel against their definition: a canvas pixel
 // whose centre is strictly inside the polygon takes its colour, one strictly outside keeps its

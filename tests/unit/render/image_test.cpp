@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of hovcov/render/image.hpp: PNG round trip, deterministic bytes, whole-or-nothing files.
 #include "hovcov/render/image.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's Fig. 4 from data/scenarios/paper_order2_50.yaml, for people to look at: a small
 // stand-in simulation (until hovcov-sim run exists) hands plain data to write_run_figures.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the rounds (discs and rings), which are painted into the canvas after OpenGL, pixel
 // by pixel against their definition: a canvas pixel takes the round's colour exactly when its
 // centre lies in the annulus inner <= d <= outer, and an image pixel is the rounded mean of its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Test helper: a small RGBA canvas (w x h, rows top down) filled with one colour, for the
 // painting tests (fills, rounds) to paint into and read back pixel by pixel.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // llvmpipe's rasterising threads do not change a pixel: the same pictures rendered in separate
 // processes with LP_NUM_THREADS = 0, 1 and 2 (Mesa reads it once per process, when the first
 // context is created) have the same PNG bytes. The test runs itself as the child: with

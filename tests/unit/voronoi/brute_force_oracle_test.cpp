@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Self-tests of the brute-force oracle (tests/support/brute_force_oracle.hpp) on hand-computed
 // cases and on random inputs (exact tiling, symmetric adjacency, brute-force point location).
 #include "support/brute_force_oracle.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The benchmarks' all-subsets peer (tests/bench/brute_force_build.hpp) computes the same diagram
 // as the k-set construction: the same number of cells, so that BM_BruteForcePaired compares
 // like with like.

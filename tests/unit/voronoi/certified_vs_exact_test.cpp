@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The certified double fast path and the Epeck path must give the same diagram; random inputs
 // must actually take the fast path and exactly degenerate ones the exact path.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Compares an `OrderKDiagram` with the brute-force oracle: the same set of k-subsets T, the same

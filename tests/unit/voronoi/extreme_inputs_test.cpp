@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Extreme inputs for OrderKDiagram (issue 7): scales, near-coincident and coincident agents,
 // k = n - 1, a sliver region, a 1000-vertex region and 10^5 agents. Each test says in one line
 // what a user sees; every diagram is also checked by is_valid() and, where it is small enough,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FilteredPowerTraits' power test, with and without its semi-static bound, against Epick's
 // (filtered exact) predicate: the same answer on every quadruple, in particular on the nearly
 // co-circular ones where a too small error bound would return the rounded determinant's sign.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Bad input to OrderKDiagram and ConvexPolygon throws hovcov::InvalidInput whose message names
 // the offending value (error.hpp).
 #include <gtest/gtest.h>

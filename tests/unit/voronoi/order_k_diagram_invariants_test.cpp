@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // OrderKDiagram on larger inputs (n = 1000 and 10^4, k = 1, 2, 3), where the oracle is too slow:
 // the invariants of is_valid(), and brute-force point location (a query point's k nearest
 // sites under the tie rule are the T of a cell whose polygon contains it).

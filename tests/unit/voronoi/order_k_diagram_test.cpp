@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // OrderKDiagram against the brute-force oracle (tests/support/brute_force_oracle.hpp): exactly
 // the same k-subsets and adjacency, and areas, centroids and vertices to 1e-12 (scales stated in
 // diagram_vs_oracle.hpp), on random and degenerate configurations in four regions.

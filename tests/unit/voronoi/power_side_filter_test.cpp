@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PowerSideFilter: the sign it reports for exact weighted points known only by enclosures must be
 // the exact sign (Epick's exact predicate on the exact points, which are doubles here), whatever
 // the points' place in their enclosures. Nearly co-circular quadruples whose exact points lie on

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The split build (src/voronoi/region_split.hpp): a diagram built as two overlapping parts of Q
 // is the whole build's (the same T, adjacency, P_i and N_i; corners, areas and centroids to the
 // rounding), also when the parts' middle runs through cell corners; its parts cover Q exactly;

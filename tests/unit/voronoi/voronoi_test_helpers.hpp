@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Small double-precision helpers shared by the voronoi tests (point location by brute force).
