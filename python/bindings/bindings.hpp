@@ -89,6 +89,7 @@ struct Trajectory {
   double wall_seconds = 0.0;
   int threads = 0;
   py::object scenario = py::none();  ///< the scenario's path for run(), else None
+  std::string summary_json;          ///< run(): io::summary_json, as summary.json; else empty
 };
 
 /// Runs the request (GIL released while the library works; callbacks take it). Call with the GIL.

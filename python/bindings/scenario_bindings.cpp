@@ -4,6 +4,8 @@
 // as (text, path) for Dask workers.
 #include <pybind11/stl.h>
 
+#include <tbb/task_arena.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -13,6 +15,8 @@
 #include "hovcov/io/error.hpp"
 #include "hovcov/io/scenario_loader.hpp"
 #include "hovcov/io/scenario_objects.hpp"
+#include "hovcov/io/simulation_setup.hpp"
+#include "hovcov/io/summary_json.hpp"
 #include "scenario_overrides.hpp"
 
 namespace hovcov::python {
@@ -23,30 +27,6 @@ struct PyScenario {
   io::Scenario value;
   std::string yaml;  // the text it was parsed from
 };
-
-// ControllerSpec -> ControllerOptions and IntegratorSpec -> IntegratorOptions, as hovcov-sim run
-// maps them (apps/hovcov-sim/run.cpp); to be replaced by the library helper of issue 21.
-control::ControllerOptions controller_of(const io::ControllerSpec& s) {
-  control::ControllerOptions c;
-  c.law = s.type == io::ControllerType::gradient ? control::Law::gradient : control::Law::centroid;
-  c.gain = s.gain;
-  c.max_speed = s.max_speed;
-  if (s.separation) c.separation = control::Separation{s.separation->radius, s.separation->gain};
-  return c;
-}
-
-control::IntegratorOptions integrator_of(const io::IntegratorSpec& s) {
-  control::IntegratorOptions in;
-  switch (s.method) {
-    case io::IntegratorMethod::euler: in.method = control::Method::euler; break;
-    case io::IntegratorMethod::rk4: in.method = control::Method::rk4; break;
-    case io::IntegratorMethod::dopri5: in.method = control::Method::dopri5; break;
-  }
-  in.dt = s.dt;
-  in.t_end = s.t_end;
-  in.tolerance = s.tolerance;
-  return in;
-}
 
 std::string path_string(const py::handle& path, const std::string& what) {
   const py::module_ os = py::module_::import("os");
@@ -121,9 +101,12 @@ py::object run_py(const py::handle& s_or_path, const py::handle& threads, const 
   q.order = s.order;
   q.density = io::make_density(s);
   q.cost = io::make_cost(s);
-  q.controller = controller_of(s.controller);
+  // The options hovcov-sim run takes from the scenario (the library's mapping).
+  const io::SimulationSetup setup = io::simulation_setup(s);
+  q.controller = setup.controller;
   q.initial = s.agents.positions;
-  q.integrator = integrator_of(s.integrator);
+  q.integrator = setup.integrator;
+  q.options = setup.simulation;
   q.options.threads = to_int(threads, "threads");
   if (!observer.is_none() && !PyCallable_Check(observer.ptr())) {
     throw py::type_error("observer: expected a callable fn(t, positions, evaluation) or None");
@@ -133,6 +116,10 @@ py::object run_py(const py::handle& s_or_path, const py::handle& threads, const 
   q.record = record;
   Trajectory tr = run_simulation(q);
   tr.scenario = py::str(s.source.string());
+  // summary.json as hovcov-sim run writes it (the library's document).
+  const int used = tr.threads > 0 ? tr.threads : tbb::this_task_arena::max_concurrency();
+  tr.summary_json = io::summary_json(s, tr.result, {s.source.string(), {"hovcov.run", s.source.string()}, used,
+                                                    tr.wall_seconds});
   return py::cast(std::move(tr));
 }
 

@@ -247,6 +247,7 @@ py::array_t<double> positions_array(const Trajectory& tr) {
 }
 
 py::dict summary(const Trajectory& tr) {
+  if (!tr.summary_json.empty()) return py::module_::import("json").attr("loads")(tr.summary_json);
   const control::SimulationResult& r = tr.result;
   py::dict d;
   d["scenario"] = tr.scenario;

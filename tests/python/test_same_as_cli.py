@@ -84,7 +84,7 @@ def test_paper_run_equals_cli_trajectory(hovcov_sim, scenarios, tmp_path):
     assert np.array_equal(cost, np.column_stack([r.t, r.H, r.grad_norm, r.min_separation]))
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     for key, value in summary.items():
-        if key not in ("wall_seconds", "scenario"):
+        if key not in ("wall_seconds", "scenario", "command"):  # how each was invoked
             assert r.summary[key] == value, key
     assert set(r.summary) == set(summary)
 
