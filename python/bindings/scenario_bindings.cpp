@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Scenario, load_scenario(), parse_scenario() and run() for Python. A Scenario keeps the YAML
-// text it was parsed from, so that overrides apply to it (scenario_overrides.hpp) and it pickles
-// as (text, path) for Dask workers.
+// text it was parsed from and its overrides, so that further overrides apply to the same text
+// (the library's io::parse_scenario, as `--set`) and it pickles as (text, path, overrides) for
+// Dask workers.
 #include <pybind11/stl.h>
 
 #include <tbb/task_arena.h>
@@ -16,16 +17,18 @@
 #include "hovcov/io/scenario_loader.hpp"
 #include "hovcov/io/scenario_objects.hpp"
 #include "hovcov/io/simulation_setup.hpp"
+#include "hovcov/io/scenario_yaml.hpp"
 #include "hovcov/io/summary_json.hpp"
-#include "scenario_overrides.hpp"
 
 namespace hovcov::python {
 
 namespace {
 
+using Overrides = std::vector<io::Override>;
+
 struct PyScenario {
   io::Scenario value;
-  std::string yaml;  // the text it was parsed from
+  std::string yaml;  // the text it was parsed from, before value.overrides
 };
 
 std::string path_string(const py::handle& path, const std::string& what) {
@@ -55,24 +58,17 @@ Overrides overrides_of(const py::handle& overrides) {
       throw py::type_error("overrides: the value of '" + std::string(py::str(key)) +
                            "' is not a plain number, string, bool, list or dict");
     }
-    out.emplace_back(py::str(key), text);
+    const std::string k = py::str(key);
+    out.push_back(io::Override{k, text, "overrides['" + k + "'] = " + text});
   }
   return out;
 }
 
-PyScenario parse_with(const std::string& yaml, const std::string& path, const Overrides& overrides) {
-  if (overrides.empty()) return PyScenario{io::parse_scenario(yaml, path), yaml};
-  std::string text = apply_overrides(yaml, overrides);
-  try {
-    io::Scenario s = io::parse_scenario(text, path);
-    s.source = path;
-    return PyScenario{std::move(s), std::move(text)};
-  } catch (const io::ScenarioError& e) {
-    // The location is in the overridden document; the key path in the message is what matters.
-    std::string keys;
-    for (const auto& [k, v] : overrides) keys += (keys.empty() ? "" : ", ") + k + "=" + v;
-    throw InvalidInput(e.file() + " with overrides {" + keys + "}: " + e.message());
-  }
+// `yaml` parsed with `before`, then `more`, applied in order (a later key wins).
+PyScenario parse_with(const std::string& yaml, const std::string& path, Overrides before,
+                      const Overrides& more = {}) {
+  before.insert(before.end(), more.begin(), more.end());
+  return PyScenario{io::parse_scenario(yaml, path, before), yaml};
 }
 
 PyScenario load_py(const py::handle& file, const py::handle& overrides) {
@@ -87,6 +83,10 @@ PyScenario load_py(const py::handle& file, const py::handle& overrides) {
   return parse_with(text.str(), path, o);
 }
 
+PyScenario with_overrides(const PyScenario& s, const py::handle& overrides) {
+  return parse_with(s.yaml, s.value.source.string(), s.value.overrides, overrides_of(overrides));
+}
+
 PyScenario scenario_of(const py::handle& s_or_path) {
   if (py::isinstance<PyScenario>(s_or_path)) return s_or_path.cast<PyScenario>();
   return load_py(s_or_path, py::none());
@@ -95,7 +95,7 @@ PyScenario scenario_of(const py::handle& s_or_path) {
 py::object run_py(const py::handle& s_or_path, const py::handle& threads, const py::handle& observer,
                   bool record, const py::handle& overrides) {
   PyScenario sc = scenario_of(s_or_path);
-  if (!overrides.is_none()) sc = parse_with(sc.yaml, sc.value.source.string(), overrides_of(overrides));
+  if (!overrides.is_none()) sc = with_overrides(sc, overrides);
   const io::Scenario& s = sc.value;
   SimulationRequest q{s.region_polygon()};
   q.order = s.order;
@@ -135,12 +135,13 @@ py::object cost_of(const PyScenario& sc) {
 void bind_scenario(py::module_& m) {
   py::class_<PyScenario>(m, "Scenario", R"doc(
 A scenario file, loaded and validated by the library (docs/scenario-reference.md). Attributes:
-source (the path), yaml (the text it was parsed from, overrides applied), region (a Region),
+source (the path), yaml (the scenario as run, overrides applied and every default written out,
+as a run directory's scenario.yaml), region (a Region),
 order, positions (n, 2) initial agents, num_agents, density and cost (the library objects it
 describes), controller, integrator and output (dicts of the file's values).
 with_overrides({dotted key: value}) returns a new Scenario, validated like a file.)doc")
       .def_property_readonly("source", [](const PyScenario& s) { return s.value.source.string(); })
-      .def_property_readonly("yaml", [](const PyScenario& s) { return s.yaml; })
+      .def_property_readonly("yaml", [](const PyScenario& s) { return io::scenario_yaml(s.value); })
       .def_property_readonly("region", [](const PyScenario& s) { return s.value.region_polygon(); })
       .def_property_readonly("order", [](const PyScenario& s) { return s.value.order; })
       .def_property_readonly("positions", [](const PyScenario& s) { return points_array(s.value.agents.positions); })
@@ -173,18 +174,25 @@ with_overrides({dotted key: value}) returns a new Scenario, validated like a fil
         d["frames"] = s.value.output.frames;
         return d;
       })
-      .def("with_overrides", [](const PyScenario& s, const py::handle& o) {
-             return parse_with(s.yaml, s.value.source.string(), overrides_of(o));
-           }, py::arg("overrides"))
+      .def("with_overrides", &with_overrides, py::arg("overrides"))
       .def("__repr__", [](const PyScenario& s) {
         return "Scenario('" + s.value.source.string() + "', n=" + std::to_string(s.value.num_agents()) +
                ", k=" + std::to_string(s.value.order) + ")";
       })
-      .def(py::pickle([](const PyScenario& s) { return py::make_tuple(s.yaml, s.value.source.string()); },
-                      [](const py::tuple& t) {
-                        return PyScenario{io::parse_scenario(t[0].cast<std::string>(), t[1].cast<std::string>()),
-                                          t[0].cast<std::string>()};
-                      }));
+      .def(py::pickle(
+          [](const PyScenario& s) {
+            py::list o;
+            for (const io::Override& x : s.value.overrides) o.append(py::make_tuple(x.key, x.value, x.origin));
+            return py::make_tuple(s.yaml, s.value.source.string(), o);
+          },
+          [](const py::tuple& t) {
+            Overrides o;
+            for (const auto& x : t[2].cast<py::list>()) {
+              const auto e = x.cast<std::tuple<std::string, std::string, std::string>>();
+              o.push_back(io::Override{std::get<0>(e), std::get<1>(e), std::get<2>(e)});
+            }
+            return parse_with(t[0].cast<std::string>(), t[1].cast<std::string>(), std::move(o));
+          }));
   m.def("load_scenario", &load_py, py::arg("path"), py::arg("overrides") = py::none(), R"doc(
 Loads and validates a scenario YAML file. overrides: {dotted key: value}, e.g.
 {"agents.random.seed": 3, "order": 2}, applied before validation (as `--set KEY=VALUE`).

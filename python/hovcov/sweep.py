@@ -2,7 +2,7 @@
 """Parameter sweeps: the Cartesian product of scenario overrides, run in local threads or on a
 dask.distributed cluster, collected in a pandas DataFrame.
 
-Each run is ``run(parse_scenario(yaml, source, overrides), threads=1, record=False)``: the
+Each run is ``run(scenario.with_overrides(overrides), threads=1, record=False)``: the
 library validates every overridden scenario (all of them before the first run starts, so a bad
 value fails the sweep at once, naming its key), and the runs are deterministic, so the table is
 the same wherever they ran (``wall_seconds`` apart).
@@ -34,9 +34,8 @@ def _combinations(grid):
     return keys, [dict(zip(keys, combo)) for combo in itertools.product(*values)]
 
 
-def _run_one(yaml, source, overrides):
-    """One run of the sweep (also what a Dask worker executes)."""
-    scenario = _hovcov.parse_scenario(yaml, source, overrides)
+def _run_one(scenario, overrides):
+    """One run of the sweep (also what a Dask worker executes; a Scenario pickles)."""
     r = _hovcov.run(scenario, threads=1, record=False)
     s = r.summary
     return {**overrides, **{c: s[c] for c in RESULT_COLUMNS}}
@@ -57,9 +56,8 @@ def sweep(scenario, grid, client=None, jobs=None):
     if not isinstance(scenario, _hovcov.Scenario):
         scenario = _hovcov.load_scenario(scenario)
     keys, combos = _combinations(grid)
-    for overrides in combos:  # every run's scenario is valid before any starts
-        scenario.with_overrides(overrides)
-    args = [(scenario.yaml, scenario.source, o) for o in combos]
+    # every run's scenario is valid before any starts
+    args = [(scenario.with_overrides(o), o) for o in combos]
     if client is not None and not (hasattr(client, "map") and hasattr(client, "gather")):
         raise TypeError(f"sweep: client must be a dask.distributed.Client or None, got {type(client).__name__}")
     if client is not None:

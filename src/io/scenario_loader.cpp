@@ -780,7 +780,21 @@ std::vector<std::string> key_parts(std::string_view key) {
   return parts;
 }
 
-// Puts the override's value at its key in `document`, making the mappings on the way.
+// The entry of the sequence `node` (at `path`) that the key part `part` numbers.
+YAML::Node sequence_entry(const YAML::Node& node, const std::string& part, const std::string& path,
+                          const Override& o) {
+  std::size_t i = 0;
+  const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), i);
+  if (ec != std::errc() || end != part.data() + part.size() || i >= node.size()) {
+    throw ScenarioError(o.origin, o.key + ": " + path + " is a sequence of " + std::to_string(node.size()) +
+                                      ", so '" + part + "' is not an index of it (0.." +
+                                      std::to_string(node.size()) + " exclusive)");
+  }
+  return node[i];
+}
+
+// Puts the override's value at its key in `document`, making the mappings on the way; a numeric
+// part indexes a sequence (`density.components.0.weight`).
 void apply_override(Reader& r, YAML::Node& document, const Override& o) {
   const std::vector<std::string> parts = key_parts(o.key);
   if (parts.empty()) {
@@ -796,12 +810,24 @@ void apply_override(Reader& r, YAML::Node& document, const Override& o) {
   YAML::Node node;
   node.reset(document);  // reset, not =: assigning a Node would overwrite the node it refers to
   std::string path;
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string parent = i == 0 ? std::string("the scenario") : path;
     path = child_path(path, parts[i]);
-    if (!node.IsMap()) {
-      throw ScenarioError(o.origin, o.key + ": " + (i == 0 ? std::string("the scenario") : path) +
-                                        " is not a mapping, so it has no key " + parts[i]);
+    const bool last = i + 1 == parts.size();
+    if (node.IsSequence()) {
+      YAML::Node entry = sequence_entry(node, parts[i], parent, o);
+      if (last) {
+        entry = value;  // writes through to the sequence's entry
+        r.add_override(value, &o.origin);
+        return;
+      }
+      node.reset(entry);
+      continue;
     }
+    if (!node.IsMap()) {
+      throw ScenarioError(o.origin, o.key + ": " + parent + " is not a mapping, so it has no key " + parts[i]);
+    }
+    if (last) break;
     if (!node[parts[i]] || node[parts[i]].IsNull()) {
       // A mapping made on the way belongs to the override (its mistakes are located there).
       YAML::Node made(YAML::NodeType::Map);
@@ -809,7 +835,7 @@ void apply_override(Reader& r, YAML::Node& document, const Override& o) {
       r.add_override(made, &o.origin);
     }
     YAML::Node next = node[parts[i]];
-    if (!next.IsMap()) {
+    if (!next.IsMap() && !next.IsSequence()) {
       throw ScenarioError(o.origin, o.key + ": " + path + " is not a mapping (got " + describe(next) + ")");
     }
     node.reset(next);

@@ -120,9 +120,11 @@ SCENARIO = ("region: {polygon: [[0,0],[1,0],[1,1],[0,1]]}\norder: 2\n"
             "agents: {random: {count: 5, seed: 1}}\nintegrator: {t_end: 0.2}\n")
 CASES += [
     (lambda: hovcov.parse_scenario(SCENARIO, overrides={"order": 5}), ValueError, "order"),
-    (lambda: hovcov.parse_scenario(SCENARIO, overrides={"order.x": 1}), ValueError, "inside a scalar"),
-    (lambda: hovcov.parse_scenario(SCENARIO, overrides={"region.polygon.9": 1}), ValueError, "not an index"),
-    (lambda: hovcov.parse_scenario(SCENARIO, overrides={"a..b": 1}), ValueError, "empty key segment"),
+    (lambda: hovcov.parse_scenario(SCENARIO, overrides={"order.x": 1}), ValueError,
+     "overrides['order.x'] = 1: order.x: order is not a mapping"),
+    (lambda: hovcov.parse_scenario(SCENARIO, overrides={"region.polygon.9": 1}), ValueError,
+     "region.polygon.9: region.polygon is a sequence of 4, so '9' is not an index of it"),
+    (lambda: hovcov.parse_scenario(SCENARIO, overrides={"a..b": 1}), ValueError, "the key must be a dotted path"),
     (lambda: hovcov.parse_scenario(SCENARIO, overrides={"integrator.dt": math.nan}), TypeError, "integrator.dt"),
     (lambda: hovcov.parse_scenario(SCENARIO, overrides={"integrator.dt": object()}), TypeError, "integrator.dt"),
     (lambda: hovcov.parse_scenario(SCENARIO, overrides={1: 2}), TypeError, "keys must be str"),
@@ -157,3 +159,10 @@ def test_scenario_pickles_and_overrides(tmp_path):
     assert not np.array_equal(u.positions, s.positions)
     assert np.array_equal(u.positions, hovcov.parse_scenario(SCENARIO.replace("seed: 1", "seed: 2")).positions)
     assert u.integrator == {"method": "rk4", "dt": 0.05, "t_end": 0.2, "tolerance": 1e-8}
+    # Overrides survive pickling (a Dask worker gets the same scenario), and apply after earlier ones.
+    v = pickle.loads(pickle.dumps(u))
+    assert v.yaml == u.yaml and v.order == 1 and np.array_equal(v.positions, u.positions)
+    w = u.with_overrides({"density": {"type": "gaussian_mixture", "components": [
+        {"weight": 1, "mean": [0.5, 0.5], "cov": [[0.1, 0], [0, 0.1]]}]}})
+    w = w.with_overrides({"density.components.0.weight": 3})
+    assert w.order == 1 and w.controller["type"] == "centroid" and "weight: 3" in w.yaml

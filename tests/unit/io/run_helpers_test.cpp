@@ -99,6 +99,24 @@ TEST(Overrides, EqualTheFileThatSaysTheSame) {
   EXPECT_EQ(c.controller.gain, 5.0);
 }
 
+TEST(Overrides, ANumericPartIndexesASequence) {
+  const std::string mixture =
+      "density: {type: gaussian_mixture, components: [{weight: 1, mean: [0.5, 0.5], cov: [[0.1, 0], [0, 0.1]]},"
+      " {weight: 2, mean: [1.5, 0.5], cov: [[0.1, 0], [0, 0.1]]}]}\n";
+  const Scenario a = parse(kHead + mixture, {{"density.components.1.weight", "7", "X"},
+                                             {"density.components.0.mean.1", "0.25", "Y"},
+                                             {"region.polygon.2", "[2, 2]", "Z"}});
+  const Scenario b = parse(
+      "region: {polygon: [[0, 0], [2, 0], [2, 2], [0, 1]]}\norder: 2\nagents: {random: {count: 9, seed: 4}}\n"
+      "density: {type: gaussian_mixture, components: [{weight: 1, mean: [0.5, 0.25], cov: [[0.1, 0], [0, 0.1]]},"
+      " {weight: 7, mean: [1.5, 0.5], cov: [[0.1, 0], [0, 0.1]]}]}\n");
+  EXPECT_EQ(a.region, b.region);
+  ASSERT_EQ(a.density.components.size(), 2u);
+  EXPECT_EQ(a.density.components[1].weight, 7.0);
+  EXPECT_EQ(a.density.components[0].mean, b.density.components[0].mean);
+  EXPECT_EQ(a.agents.positions, b.agents.positions);
+}
+
 void expect_override_error(const std::vector<Override>& o, const std::string& origin, const std::string& message) {
   try {
     parse(kHead, o);
@@ -118,6 +136,12 @@ TEST(Overrides, MistakesAreLocatedAtTheirOrigin) {
   expect_override_error({{"a..b", "1", "X"}}, "X", "the key must be a dotted path");
   expect_override_error({{"order", "[1", "X"}}, "X", "order: invalid YAML value");
   expect_override_error({{"order.k", "1", "X"}}, "X", "order.k: order is not a mapping");
+  expect_override_error({{"region.polygon.4", "[1, 1]", "X"}}, "X",
+                        "region.polygon.4: region.polygon is a sequence of 4, so '4' is not an index of it");
+  expect_override_error({{"region.polygon.x", "1", "X"}}, "X",
+                        "region.polygon.x: region.polygon is a sequence of 4, so 'x' is not an index of it");
+  expect_override_error({{"region.polygon.0.1.2", "1", "X"}}, "X",
+                        "region.polygon.0.1.2: region.polygon.0.1 is not a mapping, so it has no key 2");
   // A mistake in the file is still located in the file, overrides or not.
   try {
     parse(kHead + "controller: {gain: 0}\n", {{"order", "1", "X"}});
