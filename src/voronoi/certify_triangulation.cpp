@@ -24,6 +24,7 @@
 #include "certified_triangulation.hpp"
 #include "for_chunks.hpp"
 #include "insert_in_hilbert_order.hpp"
+#include "canonical_edges.hpp"
 #include "scratch_pool.hpp"
 #include "warm_triangulation.hpp"
 
@@ -181,7 +182,7 @@ void find_neighbours(const LevelInput& in, LevelTriangulation& lt) {
   auto& edges = work.edges;
   edges.clear();
   edges.reserve(rt.number_of_vertices() * 3);
-  for (auto e : rt.finite_edges()) edges.push_back(e);
+  for_each_finite_edge(rt, [&](const RT::Edge& e) { edges.push_back(e); });
   auto &nbr_start = work.nbr_start, &nbr = work.nbr;
   nbr_start.assign(m + 1, 0);
   reset(nbr, 2 * edges.size());

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "canonical_edges.hpp"
 #include "epeck_power.hpp"
 #include "insert_in_hilbert_order.hpp"
 
@@ -89,12 +90,12 @@ LevelCells exact_level(const LevelInput& in) {
   std::vector<RT::Vertex_handle> vertex_of(m);
   for (auto v : rt.finite_vertex_handles()) vertex_of[v->info()] = v;
   std::vector<std::vector<int>> neighbors(m);
-  for (auto e : rt.finite_edges()) {
+  for_each_finite_edge(rt, [&](const RT::Edge& e) {
     const int a = e.first->vertex(RT::cw(e.second))->info();
     const int b = e.first->vertex(RT::ccw(e.second))->info();
     neighbors[a].push_back(b);
     neighbors[b].push_back(a);
-  }
+  });
 
   LevelCells out;
   out.has_cell.assign(m, 0);
@@ -123,11 +124,11 @@ LevelCells exact_level(const LevelInput& in) {
       inside.push_back(strictly_inside(scaled_region, center.back()));
     }
     uf = UnionFind(id);
-    for (auto e : rt.finite_edges()) {
+    for_each_finite_edge(rt, [&](const RT::Edge& e) {
       auto f = e.first, g = e.first->neighbor(e.second);
       if (!rt.is_infinite(f) && !rt.is_infinite(g) && center[f->info()] == center[g->info()])
         uf.unite(f->info(), g->info());
-    }
+    });
     std::vector<std::vector<int>> members(id);
     for (auto f : rt.finite_face_handles())
       for (int i = 0; i < 3; ++i) members[uf.find(f->info())].push_back(f->vertex(i)->info());

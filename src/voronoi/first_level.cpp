@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <numeric>
 
+#include "canonical_edges.hpp"
 #include "certified_triangulation.hpp"
 #include "for_chunks.hpp"
 #include "warm_triangulation.hpp"
@@ -49,12 +50,15 @@ std::optional<LevelCells> first_level(const LevelInput& in, const ScaledRegion& 
     }
   }
   if (dt.dimension() != 2 || static_cast<int>(dt.number_of_vertices()) != m) return std::nullopt;
-  for (const auto& [f, i] : dt.finite_edges()) {
+  bool regular = true;
+  for_each_finite_edge(dt, [&](const DT::Edge& e) {
+    const auto [f, i] = e;
     const auto g = f->neighbor(i);
-    if (dt.is_infinite(f) || dt.is_infinite(g)) continue;
+    if (!regular || dt.is_infinite(f) || dt.is_infinite(g)) return;
     const auto side = dt.side_of_oriented_circle(f, g->vertex(dt.mirror_index(f, i))->point());
-    if (side == CGAL::ON_ORIENTED_BOUNDARY || (warm && side != CGAL::ON_NEGATIVE_SIDE)) return std::nullopt;
-  }
+    if (side == CGAL::ON_ORIENTED_BOUNDARY || (warm && side != CGAL::ON_NEGATIVE_SIDE)) regular = false;
+  });
+  if (!regular) return std::nullopt;
   {
     std::vector<DT::Vertex_handle> hull;
     auto vc = dt.incident_vertices(dt.infinite_vertex()), done = vc;
@@ -108,8 +112,9 @@ std::optional<LevelCells> first_level(const LevelInput& in, const ScaledRegion& 
   // Neighbour lists in one array: sizes from the edges, then each list filled and sorted.
   Lists& nb = out.empty_circle_neighbors;
   nb.start.assign(m + 1, 0);
-  for (const auto& [f, i] : dt.finite_edges())
-    ++nb.start[f->vertex(DT::cw(i))->info() + 1], ++nb.start[f->vertex(DT::ccw(i))->info() + 1];
+  for_each_finite_edge(dt, [&](const DT::Edge& e) {
+    ++nb.start[e.first->vertex(DT::cw(e.second))->info() + 1], ++nb.start[e.first->vertex(DT::ccw(e.second))->info() + 1];
+  });
   std::partial_sum(nb.start.begin(), nb.start.end(), nb.start.begin());
   nb.list.resize(nb.start[m]);
   for_chunks(in.parallel, m, 1024, [&](int begin, int end) {

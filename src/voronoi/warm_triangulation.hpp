@@ -72,6 +72,9 @@ bool triangulation_from_faces(Tr& tr, const std::vector<Point>& points, const st
   if (2 * (m + 1) != nf + hull + 4) return false;
   auto& tds = tr.tds();
   const VH inf = tr.infinite_vertex();
+  // An empty triangulation (dimension -1) keeps its infinite vertex in a one-vertex face of its
+  // own; left in place, it would be a face of the result with null corners.
+  if (tr.dimension() == -1 && inf->face() != FH()) tds.delete_face(inf->face());
   vertex_of.assign(m, VH());
   for (int c = 0; c < m; ++c) {
     vertex_of[c] = tds.create_vertex();

@@ -4,8 +4,9 @@
 // several thousand sites) into one file each, named after the layout, for `sha256sum -c`
 // against tests/regression/partitions.sha256: the values were recorded before the order-k core
 // was restructured (the digests were taken again when the JSON writer moved to std::to_chars,
-// after checking that every number parses to the same double), so a change of the
-// construction's bits fails this test.
+// after checking that every number parses to the same double, and again when edges were named
+// independently of the heap (canonical_edges.hpp: 5 files changed, the same cells and
+// adjacency, corners within 2e-12), so a change of the construction's bits fails this test.
 // Usage: write_partitions OUT_DIR
 #include <cstdio>
 #include <fstream>
@@ -43,10 +44,6 @@ int main(int argc, char** argv) {
     for (const test::Layout& layout : layouts) {
       const int n = static_cast<int>(layout.sites.size());
       for (int k = 1; k <= 5 && k < n; ++k) {
-        // Left out: its exact levels round a few vertices differently from one build to the next
-        // in one process (also before the restructuring; under investigation), so it has no
-        // fixed digest.
-        if (kind == test::RegionKind::triangle && layout.name == "coincident_pairs+perturbed" && k == 5) continue;
         std::string name = r + "." + layout.name + ".k" + std::to_string(k);
         for (char& c : name)
           if (c == '+' || c == ' ' || c == '/') c = '_';

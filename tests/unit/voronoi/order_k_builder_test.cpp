@@ -301,5 +301,36 @@ TEST(OrderKBuilderCertificate, CertificateRejectsAHullThatWindsTwice) {
   EXPECT_TRUE(level.run(false, &fresh->faces));
 }
 
+// The same input gives the same bits and the same certificates whatever the heap looks like.
+// CGAL names an edge by the face at the lower address; the certificate once took that name, so
+// the triangle's perturbed coincident pairs at k = 5 certified in some builds and fell back in
+// others (6 of 40 in one process). Blocks of other sizes, kept alive between the builds, move
+// the triangulations' storage.
+TEST(OrderKBuilder, SameBitsWhateverTheHeapLayout) {
+  std::mt19937 rng(5);
+  std::vector<std::vector<char>> ballast;
+  for (const RegionKind kind : all_region_kinds()) {
+    const Points region = region_outline(kind);
+    for (const Layout& layout : degenerate_layouts(region, 7)) {
+      const int n = static_cast<int>(layout.sites.size());
+      const bool known = kind == RegionKind::triangle && layout.name == "coincident_pairs+perturbed";
+      for (int k = 1; k <= 5 && k < n; ++k) {
+        OrderKBuilder first({1});
+        const OrderKDiagram a = first.build(layout.sites, ConvexPolygon(region), k);
+        const OrderKBuildStats stats = first.last_stats();
+        for (int rep = 0; rep < (known && k == 5 ? 24 : 1); ++rep) {
+          for (int b = 0; b < 8; ++b) ballast.emplace_back(std::uniform_int_distribution<int>(16, 4096)(rng));
+          OrderKBuilder again({1});
+          const OrderKDiagram& d = again.build(layout.sites, ConvexPolygon(region), k);
+          ASSERT_TRUE(bit_identical(a, d)) << to_string(kind) << " " << layout.name << " k=" << k;
+          ASSERT_EQ(again.last_stats().certified_levels, stats.certified_levels)
+              << to_string(kind) << " " << layout.name << " k=" << k;
+          if (ballast.size() > 256) ballast.erase(ballast.begin(), ballast.begin() + 128);
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hovcov::test
