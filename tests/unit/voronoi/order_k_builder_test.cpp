@@ -19,6 +19,7 @@
 #include "hovcov/voronoi/order_k_diagram.hpp"
 #include "support/bit_identical_diagrams.hpp"
 #include "support/configurations.hpp"
+#include "support/test_budget.hpp"
 
 namespace hovcov::test {
 namespace {
@@ -310,6 +311,8 @@ TEST(OrderKBuilder, SameBitsWhateverTheHeapLayout) {
   std::mt19937 rng(5);
   std::vector<std::vector<char>> ballast;
   for (const RegionKind kind : all_region_kinds()) {
+    // The sanitizer builds (10-40x slower) take the region of the known case only.
+    if (kSanitizedBuild && kind != RegionKind::triangle) continue;
     const Points region = region_outline(kind);
     for (const Layout& layout : degenerate_layouts(region, 7)) {
       const int n = static_cast<int>(layout.sites.size());
@@ -318,7 +321,7 @@ TEST(OrderKBuilder, SameBitsWhateverTheHeapLayout) {
         OrderKBuilder first({1});
         const OrderKDiagram a = first.build(layout.sites, ConvexPolygon(region), k);
         const OrderKBuildStats stats = first.last_stats();
-        for (int rep = 0; rep < (known && k == 5 ? 24 : 1); ++rep) {
+        for (int rep = 0; rep < (known && k == 5 ? full_or_sanitized(24, 8) : 1); ++rep) {
           for (int b = 0; b < 8; ++b) ballast.emplace_back(std::uniform_int_distribution<int>(16, 4096)(rng));
           OrderKBuilder again({1});
           const OrderKDiagram& d = again.build(layout.sites, ConvexPolygon(region), k);
