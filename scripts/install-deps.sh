@@ -8,6 +8,9 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-dev libboost-math-dev libtbb-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
+  # figures: Cairo for PDF, FFmpeg's libraries for MP4/GIF animations; rsvg-convert and
+  # pdftoppm render the vector figures back to pixels in tests/unit/render
+  libcairo2-dev libavcodec-dev libavformat-dev libswscale-dev librsvg2-bin poppler-utils
   libgtest-dev libgmock-dev libbenchmark-dev
   libjemalloc-dev  # hovcov-sim's and hovcov-bench's allocator (cmake/HovcovDependencies.cmake)
   doxygen

@@ -40,7 +40,8 @@ if(hovcov_io_sources)
     PRIVATE yaml-cpp nlohmann_json::nlohmann_json hovcov_warnings)
 endif()
 
-# hovcov::render: OSMesa off-screen figures written as PNG (+ OSMesa, libpng, FreeType). Files are
+# hovcov::render: figures as scenes, drawn as PNG (OSMesa, libpng, FreeType), PDF (Cairo) and SVG;
+# animations encoded in memory (FFmpeg's libavcodec, libavformat, libswscale). Files are
 # written through hovcov::io's whole-or-nothing output helper.
 file(GLOB_RECURSE hovcov_render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
 if(hovcov_render_sources AND TARGET hovcov_io)
@@ -49,7 +50,8 @@ if(hovcov_render_sources AND TARGET hovcov_io)
   set_target_properties(hovcov_render PROPERTIES OUTPUT_NAME hovcov_render EXPORT_NAME render
     DEFINE_SYMBOL "" VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
   target_link_libraries(hovcov_render PUBLIC hovcov_core
-    PRIVATE hovcov_io PkgConfig::OSMESA PNG::PNG Freetype::Freetype TBB::tbb hovcov_warnings)
+    PRIVATE hovcov_io PkgConfig::OSMESA PkgConfig::CAIRO PkgConfig::FFMPEG PNG::PNG Freetype::Freetype TBB::tbb
+            hovcov_warnings)
   # The label font (fonts-dejavu-core), located now; FigureStyle::font_path overrides it.
   find_file(HOVCOV_RENDER_FONT DejaVuSans.ttf
     PATHS /usr/share/fonts/truetype/dejavu /usr/share/fonts/dejavu /usr/share/fonts/TTF

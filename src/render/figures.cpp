@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The figures: scenes built from the plain data, rasterised by gl_canvas, labelled by text.
+// The figures as scenes: layout (axes, colour bar, title, aspect), then items in drawing order.
 #include "hovcov/render/figures.hpp"
-
-#include "hovcov/geometry/clip_convex.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -11,27 +9,29 @@
 #include <string>
 #include <system_error>
 
-#include <tbb/parallel_for.h>
-
-#include "gl_canvas.hpp"
 #include "hovcov/error.hpp"
 #include "hovcov/io/error.hpp"
 #include "hovcov/render/render_config.hpp"
+#include "plot_parts.hpp"
 #include "text.hpp"
 
 namespace hovcov::render {
 namespace {
 
-using detail::opaque;
-using detail::Rgba8;
-using detail::Scene;
+using detail::Box;
+using detail::ColourRange;
+using detail::Sizes;
+using detail::exponent_label;
+using detail::log_label_width;
+using detail::nice_ticks;
+using detail::tick_label;
+using detail::tick_step;
 
 void check_style(const FigureStyle& style) {
-  if (style.width < 1 || style.height < 1 || style.width > config::max_image_side ||
+  if (style.width < 1 || style.height < 0 || style.width > config::max_image_side ||
       style.height > config::max_image_side) {
-    throw InvalidInput("figure size " + std::to_string(style.width) + "x" +
-                       std::to_string(style.height) + " is out of range 1.." +
-                       std::to_string(config::max_image_side));
+    throw InvalidInput("figure size " + std::to_string(style.width) + "x" + std::to_string(style.height) +
+                       " is out of range 1.." + std::to_string(config::max_image_side) + " (height 0: from the aspect)");
   }
   if (style.supersample < 1 || style.supersample > config::max_supersample) {
     throw InvalidInput("supersample = " + std::to_string(style.supersample) + " is out of range 1.." +
@@ -40,24 +40,21 @@ void check_style(const FigureStyle& style) {
   if (!(style.margin >= 0.0 && style.margin < 0.5)) {
     throw InvalidInput("margin = " + std::to_string(style.margin) + " is out of range [0, 0.5)");
   }
+  if (!(style.dpi > 0.0) || !std::isfinite(style.dpi)) {
+    throw InvalidInput("dpi = " + std::to_string(style.dpi) + " must be > 0");
+  }
 }
 
 // Lengths of the style are for a 1024-pixel picture.
 double length_scale(const FigureStyle& style) {
-  return std::min(style.width, style.height) / config::reference_side;
+  return (style.height > 0 ? std::max(style.width, style.height) : style.width) / config::reference_side;
 }
 
-int effective_supersample(const FigureStyle& style) {
-  const int side = std::max(style.width, style.height);
-  return std::max(1, std::min(style.supersample, config::max_image_side / side));
-}
-
-Image rasterize(const Scene& scene, const FigureStyle& style) {
-  return detail::rasterize(scene, style.width, style.height, effective_supersample(style),
-                           style.background);
-}
-Image rasterize(const Scene& scene, const FigureStyle& style, Rgb clear) {
-  return detail::rasterize(scene, style.width, style.height, effective_supersample(style), clear);
+Sizes sizes_of(const FigureStyle& style) {
+  const double s = length_scale(style);
+  return {std::max(6, static_cast<int>(std::lround(style.font_size * s))),
+          std::max(7, static_cast<int>(std::lround(1.25 * style.font_size * s))), 12.0 * s, 12.0 * s,
+          style.axis_width * s};
 }
 
 Points to_pixels(const Points& world, const WorldFrame& frame) {
@@ -67,106 +64,11 @@ Points to_pixels(const Points& world, const WorldFrame& frame) {
   return out;
 }
 
-// `out` becomes `poly` clipped to the convex ccw `region`; `scratch` is working space.
-void clip_to(const Points& poly, const Points& region, Points& out, Points& scratch) {
-  out = poly;
-  for (std::size_t e = 0; e < region.size() && !out.empty(); ++e) {
-    const Vec2& a = region[e];
-    const Vec2 d = region[(e + 1) % region.size()] - a;
-    clip_convex(out, [&](const Vec2& p) { return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()); },
-                    scratch);
-    out.swap(scratch);
-  }
-}
-
-// `out` becomes the convex ccw `poly` shrunk by distance d: clipped by each edge's line moved
-// inwards by d. `scratch` is working space.
-void inset(const Points& poly, double d, Points& out, Points& scratch) {
-  out = poly;
-  const std::size_t m = poly.size();
-  for (std::size_t e = 0; e < m && out.size() >= 3; ++e) {
-    const Vec2 a = poly[e], dir = poly[(e + 1) % m] - a;
-    const double len = dir.norm();
-    if (!(len > 0.0)) continue;
-    const Vec2 n(-dir.y() / len, dir.x() / len);  // inward for ccw
-    clip_convex(out, [&](const Vec2& p) { return n.dot(p - a) - d; }, scratch);
-    out.swap(scratch);
-  }
-}
-
-// The canvas outside the convex ccw `region` in `colour`: for each edge, the part of the canvas
-// (one pixel larger all round) beyond the edge's line. A point outside a convex polygon is
-// beyond one of its edge lines, so the pieces (which overlap at the corners) leave no gap.
-void outside_region(Scene& scene, const ConvexPolygon& region, const WorldFrame& frame,
-                    const FigureStyle& style, Rgba8 colour, bool painted) {
-  const Points canvas{{-1.0, -1.0}, {style.width + 1.0, -1.0},
-                      {style.width + 1.0, style.height + 1.0}, {-1.0, style.height + 1.0}};
-  const Points r = to_pixels(region.vertices(), frame);  // clockwise: pixel y points down
-  Points piece;
-  for (std::size_t e = 0; e < r.size(); ++e) {
-    const Vec2& a = r[e];
-    const Vec2 d = r[(e + 1) % r.size()] - a;
-    // > 0 beyond the edge: the world's ccw order is clockwise in y-down pixel coordinates.
-    clip_convex(canvas, [&](const Vec2& p) { return d.x() * (p.y() - a.y()) - d.y() * (p.x() - a.x()); },
-                    piece);
-    if (piece.size() < 3) continue;
-    if (painted) {
-      scene.paint_convex(piece, colour);
-    } else {
-      scene.convex_fill(piece, colour);
-    }
-  }
-}
-
-// phi under the region, darker where larger: Gouraud-shaded grid clipped to the region.
-void shade_density(Scene& scene, const Density& density, const ConvexPolygon& region,
-                   const WorldFrame& frame, Rgb background) {
-  Vec2 lo = region.vertices()[0], hi = lo;
-  for (const Vec2& v : region.vertices()) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  const int n = config::density_samples;
-  const Vec2 step = (hi - lo) / n;
-  double phi_max = 0.0;
-  for (int j = 0; j <= n; ++j) {
-    for (int i = 0; i <= n; ++i) {
-      phi_max = std::max(phi_max, density.value(lo + Vec2(i * step.x(), j * step.y())));
-    }
-  }
-  if (!(phi_max > 0.0) || !std::isfinite(phi_max)) return;
-  const Rgb dark{70, 75, 95};
-  auto colour = [&](const Vec2& q) {
-    const double v = std::clamp(density.value(q) / phi_max, 0.0, 1.0) * 0.8;
-    auto mix = [v](std::uint8_t b, std::uint8_t d) {
-      return static_cast<std::uint8_t>(std::lround(b + (d - b) * v));
-    };
-    return Rgba8{mix(background.r, dark.r), mix(background.g, dark.g), mix(background.b, dark.b), 255};
-  };
-  Points quad, piece, scratch;
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      const Vec2 a = lo + Vec2(i * step.x(), j * step.y());
-      quad = {a, a + Vec2(step.x(), 0), a + step, a + Vec2(0, step.y())};
-      clip_to(quad, region.vertices(), piece, scratch);
-      if (piece.size() < 3) continue;
-      for (std::size_t k = 1; k + 1 < piece.size(); ++k) {
-        scene.triangle(frame.to_pixel(piece[0]), frame.to_pixel(piece[k]), frame.to_pixel(piece[k + 1]),
-                       colour(piece[0]), colour(piece[k]), colour(piece[k + 1]));
-      }
-    }
-  }
-}
-
-void draw_trails(Scene& scene, const Trajectories& trajectories, const WorldFrame& frame,
-                 double width, Rgba8 colour) {
-  if (trajectories.positions.empty()) return;
-  const std::size_t agents = trajectories.positions.front().size();
-  Points path;
-  for (std::size_t i = 0; i < agents; ++i) {
-    path.clear();
-    for (const Points& step : trajectories.positions) path.push_back(frame.to_pixel(step[i]));
-    scene.polyline(path, width, colour, false);
+void bounding_box(const Points& v, Vec2& lo, Vec2& hi) {
+  lo = v[0], hi = lo;
+  for (const Vec2& p : v) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
   }
 }
 
@@ -182,68 +84,150 @@ void check_trajectories(const Trajectories& trajectories, const char* what) {
   }
 }
 
-// ---- cost plot --------------------------------------------------------------------------------
-
-std::vector<double> nice_ticks(double lo, double hi, int target) {
-  const double raw = (hi - lo) / target;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = mag;
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    step = m * mag;
-    if (step >= raw) break;
+void add_trails(Scene& scene, const Trajectories& trajectories, const WorldFrame& frame, double width, Rgb colour) {
+  const std::size_t agents = trajectories.positions.front().size();
+  for (std::size_t i = 0; i < agents; ++i) {
+    Path path{{}, width, colour, false};
+    path.points.reserve(trajectories.positions.size());
+    for (const Points& step : trajectories.positions) path.points.push_back(frame.to_pixel(step[i]));
+    scene.add(std::move(path));
   }
-  std::vector<double> ticks;
-  const double first = std::ceil(lo / step - 1e-9);
-  for (double k = first;; k += 1.0) {
-    const double v = k * step;
-    if (v > hi + 1e-9 * step) break;
-    ticks.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
-  }
-  return ticks;
 }
 
-// Fixed-point label with as many decimals as the tick step needs; U+2212 for minus.
-std::string tick_label(double v, double step) {
-  const int decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 12);
-  char buf[64];
-  const bool scientific = std::abs(v) >= 1e6 || decimals > 6;
-  const auto r = scientific
-                     ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 4)
-                     : std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
-  std::string s(buf, r.ptr);
-  if (!s.empty() && s[0] == '-') s = "\u2212" + s.substr(1);
+// The colour bar's place right of the axes' box, and the room its labels take.
+Box colour_bar_box(const RegionLayout& L, const Sizes& z) {
+  const double left = L.right + 1.2 * z.font;
+  return {left, L.top, left + z.font, L.bottom};
+}
+int colour_bar_room(detail::Font& font, const Sizes& z) {
+  return static_cast<int>(std::lround(1.2 * z.font + z.font + z.tick + z.pad / 2)) + font.width("\u22120.000", z.font);
+}
+
+// The data limits of a region picture: the bounding box, padded when there are axes.
+void limits(const ConvexPolygon& region, const FigureStyle& style, Vec2& lo, Vec2& hi) {
+  bounding_box(region.vertices(), lo, hi);
+  if (style.layers.axes) {
+    const double pad = 0.03 * (hi - lo).maxCoeff();
+    lo -= Vec2(pad, pad);
+    hi += Vec2(pad, pad);
+  }
+}
+
+RegionLayout layout(const ConvexPolygon& region, const FigureStyle& style, bool colour_bar, bool title) {
+  check_style(style);
+  Vec2 lo, hi;
+  limits(region, style, lo, hi);
+  const Vec2 ext = hi - lo;
+  const Sizes z = sizes_of(style);
+  RegionLayout L;
+  L.width = style.width;
+  const double base = style.layers.axes ? z.pad : style.margin * (style.height > 0 ? std::min(style.width, style.height) : style.width);
+  double left = base, right = base, top = base, bottom = base;
+  if (style.layers.axes || colour_bar || title) {
+    detail::Font font(style.font_path);
+    if (style.layers.axes) {
+      L.x_ticks = nice_ticks(lo.x(), hi.x(), 6);
+      L.y_ticks = nice_ticks(lo.y(), hi.y(), ext.y() < 0.3 * ext.x() ? 3 : 6);
+      int widest = 0;
+      for (double v : L.y_ticks) widest = std::max(widest, font.width(tick_label(v, tick_step(L.y_ticks, ext.y())), z.font));
+      const int last = L.x_ticks.empty() ? 0 : font.width(tick_label(L.x_ticks.back(), tick_step(L.x_ticks, ext.x())), z.font);
+      left += widest + z.tick + z.pad / 2;
+      bottom += z.tick + z.pad / 2 + 1.25 * z.font;
+      right += last / 2.0;
+      top += 0.5 * z.font;
+    }
+    if (colour_bar) {
+      right = std::max(right, base + colour_bar_room(font, z));
+      top = std::max(top, base + 1.4 * z.font);
+    }
+    if (title) top += 1.5 * z.label;
+  }
+  const double pw = style.width - left - right;
+  if (style.height > 0) {
+    L.height = style.height;
+  } else {
+    const double h = top + bottom + (ext.x() > 0 ? pw * ext.y() / ext.x() : pw);
+    L.height = static_cast<int>(std::clamp(std::round(h), 1.0, 1.0 * config::max_image_side));
+  }
+  const double ph = L.height - top - bottom;
+  if (!(pw >= 2) || !(ph >= 2)) {
+    throw InvalidInput("figure: the picture " + std::to_string(L.width) + "x" + std::to_string(L.height) +
+                       " is too small for its labels");
+  }
+  WorldFrame& f = L.frame;
+  f.scale = std::min(ext.x() > 0 ? pw / ext.x() : ph / ext.y(), ext.y() > 0 ? ph / ext.y() : pw / ext.x());
+  const Vec2 mid = (lo + hi) / 2;
+  f.origin = Vec2(left + pw / 2 - f.scale * mid.x(), top + ph / 2 + f.scale * mid.y());
+  const Vec2 a = f.to_pixel(lo), b = f.to_pixel(hi);
+  L.left = a.x(), L.bottom = a.y(), L.right = b.x(), L.top = b.y();
+  return L;
+}
+
+// The scene of a region picture with its axes (added last, over everything but the text).
+Scene region_scene(const RegionLayout& L, const FigureStyle& style) {
+  Scene scene(L.width, L.height, style.background);
+  scene.set_font_path(style.font_path);
+  return scene;
+}
+void finish_region(Scene& scene, const RegionLayout& L, const ConvexPolygon& region, const FigureStyle& style) {
+  if (!style.layers.axes) return;
+  Vec2 lo, hi;
+  limits(region, style, lo, hi);
+  detail::add_axes(scene, {L.left, L.top, L.right, L.bottom}, lo.x(), hi.x(), lo.y(), hi.y(), L.x_ticks, L.y_ticks,
+                   sizes_of(style), style.axis_colour);
+}
+
+void check_field(const ScalarField& f) {
+  if (f.nx < 1 || f.ny < 1 || f.values.size() != static_cast<std::size_t>(f.nx) * static_cast<std::size_t>(f.ny) ||
+      !(f.lo.x() < f.hi.x() && f.lo.y() < f.hi.y())) {
+    throw InvalidInput("field: " + std::to_string(f.values.size()) + " values for a " + std::to_string(f.nx) + "x" +
+                       std::to_string(f.ny) + " grid, or an empty rectangle");
+  }
+}
+
+// The heat map of a field, row 0 of the image at the top (largest y).
+Raster heat_map(const ScalarField& f, const ColourRange& range, ColourMap map, const WorldFrame& frame,
+                const Points& clip_px) {
+  Image im(f.nx, f.ny);
+  for (int j = 0; j < f.ny; ++j) {
+    for (int i = 0; i < f.nx; ++i) {
+      im.set(i, f.ny - 1 - j, detail::range_colour(map, range, f.values[static_cast<std::size_t>(j) * f.nx + i]));
+    }
+  }
+  const Vec2 a = frame.to_pixel(Vec2(f.lo.x(), f.hi.y())), b = frame.to_pixel(Vec2(f.hi.x(), f.lo.y()));
+  return Raster{std::move(im), a.x(), a.y(), b.x(), b.y(), {clip_px}};
+}
+
+void add_agents(Scene& scene, const Points& sites, const WorldFrame& frame, const FigureStyle& style) {
+  const double s = length_scale(style), r = style.agent_radius * s;
+  if (style.layers.agents) {
+    for (const Vec2& p : sites) scene.add(Marker{frame.to_pixel(p), r, style.agent_colour, 0.0});
+  }
+  if (style.layers.numbers) {
+    const double size = std::max(6.0, std::round(0.6 * style.font_size * s));
+    for (std::size_t i = 0; i < sites.size(); ++i) {
+      const Vec2 at = frame.to_pixel(sites[i]) + Vec2(r + 1, -(r + 1));
+      scene.add(Text{std::to_string(i), at, size, Align::left, style.axis_colour, {}});
+    }
+  }
+}
+
+// The density as a field sampled at grid cell centres over the region's bounding box.
+ScalarField density_field(const Density& density, const ConvexPolygon& region) {
+  return sample_field(region, config::density_samples, [&](const Vec2& q) { return density.value(q); },
+                      "\u03c6");
+}
+
+// The cost plot's style with its height resolved (3/4 of the width if 0).
+FigureStyle cost_style(const FigureStyle& style) {
+  check_style(style);
+  FigureStyle s = style;
+  if (s.height == 0) s.height = std::max(1, static_cast<int>(std::lround(0.75 * s.width)));
   return s;
-}
-
-std::string exponent_label(int e) {
-  std::string s = std::to_string(std::abs(e));
-  return e < 0 ? "\u2212" + s : s;
-}
-
-struct Sizes {
-  int font = 0;      // tick labels
-  int label = 0;     // axis labels
-  double tick = 0;   // tick length
-  double pad = 0;
-};
-Sizes sizes_of(const FigureStyle& style) {
-  const double s = length_scale(style);
-  return {std::max(6, static_cast<int>(std::lround(style.font_size * s))),
-          std::max(7, static_cast<int>(std::lround(1.25 * style.font_size * s))), 12.0 * s, 12.0 * s};
-}
-
-double tick_step(const std::vector<double>& ticks, double fallback) {
-  return ticks.size() >= 2 ? ticks[1] - ticks[0] : fallback;
-}
-
-// Width of a log-axis label 10^e: "10" and the exponent at 0.7 size.
-int log_label_width(detail::Font& font, int e, int size) {
-  return font.width("10", size) + font.width(exponent_label(e), static_cast<int>(std::lround(0.7 * size)));
 }
 
 CostPlotLayout layout_with(detail::Font& font, const CostSeries& cost, const CostPlotOptions& options,
                            const FigureStyle& style) {
-  check_style(style);
   if (cost.t.empty()) throw InvalidInput("cost plot: no samples");
   if (cost.t.size() != cost.H.size()) {
     throw InvalidInput("cost plot: " + std::to_string(cost.t.size()) + " times but " +
@@ -318,22 +302,119 @@ CostPlotLayout layout_with(detail::Font& font, const CostSeries& cost, const Cos
 
 }  // namespace
 
-WorldFrame world_frame(const ConvexPolygon& region, const FigureStyle& style) {
-  check_style(style);
-  Vec2 lo = region.vertices()[0], hi = lo;
-  for (const Vec2& v : region.vertices()) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
+RegionLayout region_layout(const ConvexPolygon& region, const FigureStyle& style, bool colour_bar, bool title) {
+  return layout(region, style, colour_bar, title);
+}
+
+WorldFrame world_frame(const ConvexPolygon& region, const FigureStyle& style, bool colour_bar, bool title) {
+  return layout(region, style, colour_bar, title).frame;
+}
+
+ScalarField sample_field(const ConvexPolygon& region, int n, const std::function<double(const Vec2&)>& f,
+                         std::string label) {
+  if (n < 1) throw InvalidInput("sample_field: n = " + std::to_string(n) + " must be >= 1");
+  ScalarField out;
+  bounding_box(region.vertices(), out.lo, out.hi);
+  const Vec2 ext = out.hi - out.lo;
+  const double longer = ext.maxCoeff();
+  out.nx = std::max(1, static_cast<int>(std::lround(n * ext.x() / longer)));
+  out.ny = std::max(1, static_cast<int>(std::lround(n * ext.y() / longer)));
+  out.label = std::move(label);
+  out.values.reserve(static_cast<std::size_t>(out.nx) * static_cast<std::size_t>(out.ny));
+  for (int j = 0; j < out.ny; ++j) {
+    for (int i = 0; i < out.nx; ++i) {
+      out.values.push_back(f(out.lo + Vec2((i + 0.5) * ext.x() / out.nx, (j + 0.5) * ext.y() / out.ny)));
+    }
   }
-  const double m = style.margin * std::min(style.width, style.height);
-  const double avail_w = style.width - 2 * m, avail_h = style.height - 2 * m;
-  const Vec2 ext = hi - lo;
-  WorldFrame f;
-  f.scale = std::min(ext.x() > 0 ? avail_w / ext.x() : avail_h / ext.y(),
-                     ext.y() > 0 ? avail_h / ext.y() : avail_w / ext.x());
-  const Vec2 mid = (lo + hi) / 2;
-  f.origin = Vec2(style.width / 2.0 - f.scale * mid.x(), style.height / 2.0 + f.scale * mid.y());
-  return f;
+  return out;
+}
+
+std::string title_line(double t, double H) {
+  char a[64], b[64];
+  const auto ra = std::to_chars(a, a + sizeof a, t, std::chars_format::general, 4);
+  const auto rb = std::to_chars(b, b + sizeof b, H, std::chars_format::general, 6);
+  return "t = " + std::string(a, ra.ptr) + "    H = " + std::string(b, rb.ptr);
+}
+
+Scene partition_scene(const OrderKDiagram& diagram, const FigureStyle& style, const PartitionPicture& picture) {
+  if (picture.trail) check_trajectories(*picture.trail, "partition trail");
+  ScalarField sampled;
+  const ScalarField* field = picture.field;
+  if (!field && picture.density && style.layers.heat_map) {
+    sampled = density_field(*picture.density, diagram.region());
+    field = &sampled;
+  }
+  if (field) check_field(*field);
+  const bool heat = field && style.layers.heat_map;
+  const bool bar = heat && style.layers.colour_bar;
+  const bool title = style.layers.title && !picture.title.empty();
+  const RegionLayout L = layout(diagram.region(), style, bar, title);
+  const WorldFrame& frame = L.frame;
+  const double s = length_scale(style);
+  const Sizes z = sizes_of(style);
+  Scene scene = region_scene(L, style);
+  const Points outline = to_pixels(diagram.region().vertices(), frame);
+  ColourRange range;
+  if (heat) {
+    range = detail::colour_range(field->values, field->log_scale);
+    scene.add(heat_map(*field, range, style.colour_map, frame, outline));
+  }
+  if (style.layers.cells) {
+    const std::vector<int> colour = cell_colouring(diagram);
+    for (std::size_t c = 0; c < diagram.cells().size(); ++c) {
+      Shape cell{{to_pixels(diagram.cells()[c].polygon, frame)}, {0, 0, 0, 0}, style.edge_colour, style.edge_width * s,
+                 !heat};
+      if (!heat) cell.fill = with_alpha(pastel_colour(colour[c]));
+      scene.add(std::move(cell));
+    }
+  }
+  if (style.layers.obstacles) {
+    for (const Points& o : picture.obstacles) {
+      if (o.size() >= 3) {
+        scene.add(Shape{{to_pixels(o, frame)}, with_alpha(style.obstacle_colour), style.outline_colour,
+                        style.edge_width * s, false});
+      }
+    }
+  }
+  if (picture.trail) add_trails(scene, *picture.trail, frame, style.trajectory_width * s, style.trajectory_colour);
+  scene.add(Path{outline, style.outline_width * s, style.outline_colour, true});
+  add_agents(scene, diagram.sites(), frame, style);
+  finish_region(scene, L, diagram.region(), style);
+  if (bar) {
+    detail::Font font(style.font_path);
+    detail::add_colour_bar(scene, font, colour_bar_box(L, z), style.colour_map, range, field->label, z,
+                           style.axis_colour);
+  }
+  if (title) {
+    scene.add(Text{picture.title, {(L.left + L.right) / 2, L.top - (bar ? 1.4 * z.font : 0.5 * z.font) - z.pad},
+                   double(z.label), Align::centre, style.axis_colour, {}});
+  }
+  return scene;
+}
+
+Image render_partition(const OrderKDiagram& diagram, const FigureStyle& style, const PartitionPicture& picture) {
+  return draw_png(partition_scene(diagram, style, picture), style.supersample);
+}
+
+Scene trajectories_scene(const ConvexPolygon& region, const Trajectories& trajectories, const FigureStyle& style) {
+  check_trajectories(trajectories, "trajectories");
+  const RegionLayout L = layout(region, style, false, false);
+  const double s = length_scale(style);
+  Scene scene = region_scene(L, style);
+  scene.add(Path{to_pixels(region.vertices(), L.frame), style.outline_width * s, style.outline_colour, true});
+  add_trails(scene, trajectories, L.frame, style.trajectory_width * s, style.trajectory_colour);
+  for (const Vec2& p : trajectories.positions.front()) {
+    scene.add(Marker{L.frame.to_pixel(p), style.start_radius * s, style.agent_colour, 0.0});
+  }
+  for (const Vec2& p : trajectories.positions.back()) {
+    scene.add(Marker{L.frame.to_pixel(p), style.final_radius * s, style.final_colour, style.final_ring_width * s});
+  }
+  finish_region(scene, L, region, style);
+  return scene;
+}
+
+Image render_trajectories(const ConvexPolygon& region, const Trajectories& trajectories, const FigureStyle& style) {
+  return draw_png(trajectories_scene(region, trajectories, style), style.supersample);
 }
 
 Rgb pastel_colour(int index) {
@@ -377,167 +458,95 @@ std::vector<int> cell_colouring(const OrderKDiagram& diagram) {
   return colour;
 }
 
-Image render_partition(const OrderKDiagram& diagram, const FigureStyle& style,
-                       const PartitionPicture& picture) {
-  const WorldFrame frame = world_frame(diagram.region(), style);
-  if (picture.trail) check_trajectories(*picture.trail, "partition trail");
-  const double s = length_scale(style);
-  Scene scene;
-  scene.reserve(picture.density || picture.trail ? 16 * diagram.cells().size() + 64 : 64, diagram.sites().size());
-  if (picture.density) shade_density(scene, *picture.density, diagram.region(), frame, style.background);
-  const std::uint8_t alpha = picture.density
-      ? static_cast<std::uint8_t>(std::lround(255 * std::clamp(style.density_cell_opacity, 0.0, 1.0)))
-      : 255;
-  const std::vector<int> colour = cell_colouring(diagram);
-  const auto& cells = diagram.cells();
-  if (picture.density || picture.trail) {
-    // Translucent fills (or trails between fills and edges): edges as segments on top.
-    std::vector<Points> polygons(cells.size());
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      polygons[c] = to_pixels(cells[c].polygon, frame);
-      scene.convex_fill(polygons[c], opaque(pastel_colour(colour[c]), alpha));
-    }
-    if (picture.trail) draw_trails(scene, *picture.trail, frame, style.trajectory_width * s,
-                                   opaque(style.trajectory_colour));
-    for (const Points& poly : polygons) scene.polyline(poly, style.edge_width * s, opaque(style.edge_colour), true);
-  } else {
-    // Opaque fills: a canvas of the edge colour, the background outside the region, then each
-    // cell inset by half the edge width. What stays uncovered is a band of the edge width
-    // centred on every cell boundary, with mitred corners and no cracks, at a third of the
-    // triangles of drawing edges as segments; and the canvas is covered about once, not twice.
-    // The outside and the cells are painted fills (straight into the canvas: see gl_canvas.hpp;
-    // with the outline and the dots painted too, OpenGL has nothing to draw), the cells built in
-    // fixed chunks, each into a scene of its own, in parallel, appended in order: the
-    // same scene for any thread count.
-    outside_region(scene, diagram.region(), frame, style, opaque(style.background), true);
-    const double half = style.edge_width * s / 2 / frame.scale;
-    constexpr std::size_t chunk = 1024;
-    std::vector<Scene> parts((cells.size() + chunk - 1) / chunk);
-    tbb::parallel_for(std::size_t{0}, parts.size(), [&](std::size_t k) {
-      Points inner, scratch;
-      parts[k].reserve_fills(chunk, 8 * chunk);
-      for (std::size_t c = k * chunk; c < std::min(cells.size(), (k + 1) * chunk); ++c) {
-        inset(cells[c].polygon, half, inner, scratch);
-        if (inner.size() < 3) continue;
-        for (Vec2& q : inner) q = frame.to_pixel(q);
-        parts[k].paint_convex(inner, opaque(pastel_colour(colour[c])));
-      }
-    });
-    for (const Scene& part : parts) scene.append(part);
-  }
-  // The outline on top of the fills: painted too where they are.
-  const Points outline = to_pixels(diagram.region().vertices(), frame);
-  if (picture.density || picture.trail) {
-    scene.polyline(outline, style.outline_width * s, opaque(style.outline_colour), true);
-  } else {
-    scene.paint_polyline(outline, style.outline_width * s, opaque(style.outline_colour), true);
-  }
-  for (const Vec2& p : diagram.sites()) scene.disc(frame.to_pixel(p), style.agent_radius * s, opaque(style.agent_colour));
-  const bool edge_canvas = !(picture.density || picture.trail);
-  return rasterize(scene, style, edge_canvas ? style.edge_colour : style.background);
-}
-
-Image render_trajectories(const ConvexPolygon& region, const Trajectories& trajectories,
-                          const FigureStyle& style) {
-  const WorldFrame frame = world_frame(region, style);
-  check_trajectories(trajectories, "trajectories");
-  const double s = length_scale(style);
-  Scene scene;
-  scene.polyline(to_pixels(region.vertices(), frame), style.outline_width * s, opaque(style.outline_colour), true);
-  draw_trails(scene, trajectories, frame, style.trajectory_width * s, opaque(style.trajectory_colour));
-  for (const Vec2& p : trajectories.positions.front()) {
-    scene.disc(frame.to_pixel(p), style.start_radius * s, opaque(style.agent_colour));
-  }
-  for (const Vec2& p : trajectories.positions.back()) {
-    scene.ring(frame.to_pixel(p), style.final_radius * s, style.final_ring_width * s, opaque(style.final_colour));
-  }
-  return rasterize(scene, style);
-}
-
 Vec2 CostPlotLayout::to_pixel(double t, double H) const {
   const double v = log_scale ? std::log10(H) : H;
   return {left + (t - t_min) / (t_max - t_min) * (right - left),
           bottom - (v - h_min) / (h_max - h_min) * (bottom - top)};
 }
 
-CostPlotLayout cost_plot_layout(const CostSeries& cost, const CostPlotOptions& options,
-                                const FigureStyle& style) {
-  detail::Font font(style.font_path);
-  return layout_with(font, cost, options, style);
+
+CostPlotLayout cost_plot_layout(const CostSeries& cost, const CostPlotOptions& options, const FigureStyle& style) {
+  const FigureStyle st = cost_style(style);
+  detail::Font font(st.font_path);
+  return layout_with(font, cost, options, st);
 }
 
-Image render_cost(const CostSeries& cost, const CostPlotOptions& options, const FigureStyle& style) {
+Scene cost_scene(const CostSeries& cost, const CostPlotOptions& options, const FigureStyle& style_in) {
+  const FigureStyle style = cost_style(style_in);
   detail::Font font(style.font_path);
   const CostPlotLayout L = layout_with(font, cost, options, style);
   const Sizes z = sizes_of(style);
   const double s = length_scale(style);
-  const Rgba8 axis = opaque(style.axis_colour);
+  const Rgb axis = style.axis_colour;
   const double aw = style.axis_width * s;
-
-  Scene scene;
+  Scene scene(style.width, style.height, style.background);
+  scene.set_font_path(style.font_path);
   // Ticks inward on all four sides (as the paper's plot), the box, then the curve on top.
   for (double t : L.t_ticks) {
     const double x = L.left + (t - L.t_min) / (L.t_max - L.t_min) * (L.right - L.left);
-    scene.segment({x, L.bottom}, {x, L.bottom - z.tick}, aw, axis);
-    scene.segment({x, L.top}, {x, L.top + z.tick}, aw, axis);
+    scene.add(Path{{{x, L.bottom}, {x, L.bottom - z.tick}}, aw, axis, false});
+    scene.add(Path{{{x, L.top}, {x, L.top + z.tick}}, aw, axis, false});
   }
   for (double h : L.h_ticks) {
     const double y = L.bottom - (h - L.h_min) / (L.h_max - L.h_min) * (L.bottom - L.top);
-    scene.segment({L.left, y}, {L.left + z.tick, y}, aw, axis);
-    scene.segment({L.right, y}, {L.right - z.tick, y}, aw, axis);
+    scene.add(Path{{{L.left, y}, {L.left + z.tick, y}}, aw, axis, false});
+    scene.add(Path{{{L.right, y}, {L.right - z.tick, y}}, aw, axis, false});
   }
-  scene.polyline({{L.left, L.top}, {L.right, L.top}, {L.right, L.bottom}, {L.left, L.bottom}}, aw, axis, true);
-  Points curve;
-  curve.reserve(cost.t.size());
-  for (std::size_t i = 0; i < cost.t.size(); ++i) curve.push_back(L.to_pixel(cost.t[i], cost.H[i]));
-  scene.polyline(curve, style.curve_width * s, opaque(style.curve_colour), false);
-  Image image = rasterize(scene, style);
+  scene.add(Path{{{L.left, L.top}, {L.right, L.top}, {L.right, L.bottom}, {L.left, L.bottom}}, aw, axis, true});
+  Path curve{{}, style.curve_width * s, style.curve_colour, false};
+  for (std::size_t i = 0; i < cost.t.size(); ++i) curve.points.push_back(L.to_pixel(cost.t[i], cost.H[i]));
+  scene.add(std::move(curve));
 
-  // Labels.
-  const int tick_baseline = static_cast<int>(std::lround(L.bottom + z.pad + z.font));
+  const double tick_baseline = std::round(L.bottom + z.pad + z.font);
   const double t_step = tick_step(L.t_ticks, L.t_max - L.t_min);
   for (double t : L.t_ticks) {
-    const std::string text = tick_label(t, t_step);
     const double x = L.left + (t - L.t_min) / (L.t_max - L.t_min) * (L.right - L.left);
-    font.draw(image, text, static_cast<int>(std::lround(x - font.width(text, z.font) / 2.0)), tick_baseline,
-              z.font, style.axis_colour);
+    scene.add(Text{tick_label(t, t_step), {x, tick_baseline}, double(z.font), Align::centre, axis, {}});
   }
   const double h_step = tick_step(L.h_ticks, L.h_max - L.h_min);
-  const int small = static_cast<int>(std::lround(0.7 * z.font));
   for (double h : L.h_ticks) {
-    const int y = static_cast<int>(std::lround(L.bottom - (h - L.h_min) / (L.h_max - L.h_min) * (L.bottom - L.top) +
-                                               0.36 * z.font));
-    const int right = static_cast<int>(std::lround(L.left - z.pad));
+    const double y = std::round(L.bottom - (h - L.h_min) / (L.h_max - L.h_min) * (L.bottom - L.top) + 0.36 * z.font);
+    const Vec2 at(std::round(L.left - z.pad), y);
     if (options.log_scale) {
-      const int e = static_cast<int>(h);
-      const int x = right - log_label_width(font, e, z.font);
-      font.draw(image, "10", x, y, z.font, style.axis_colour);
-      font.draw(image, exponent_label(e), x + font.width("10", z.font),
-                y - static_cast<int>(std::lround(0.45 * z.font)), small, style.axis_colour);
+      scene.add(Text{"10", at, double(z.font), Align::right, axis, exponent_label(static_cast<int>(h))});
     } else {
-      const std::string text = tick_label(h, h_step);
-      font.draw(image, text, right - font.width(text, z.font), y, z.font, style.axis_colour);
+      scene.add(Text{tick_label(h, h_step), at, double(z.font), Align::right, axis, {}});
     }
   }
-  const int xl_width = font.width(options.x_label, z.label);
-  font.draw(image, options.x_label, static_cast<int>(std::lround((L.left + L.right) / 2 - xl_width / 2.0)),
-            static_cast<int>(std::lround(tick_baseline + 12 * s + 1.2 * z.label)), z.label, style.axis_colour);
-  font.draw(image, options.y_label, static_cast<int>(std::lround(20 * s)),
-            static_cast<int>(std::lround((L.top + L.bottom) / 2 + 0.36 * z.label)), z.label, style.axis_colour);
-  return image;
+  scene.add(Text{options.x_label, {(L.left + L.right) / 2, std::round(tick_baseline + 12 * s + 1.2 * z.label)},
+                 double(z.label), Align::centre, axis, {}});
+  scene.add(Text{options.y_label, {std::round(20 * s), std::round((L.top + L.bottom) / 2 + 0.36 * z.label)},
+                 double(z.label), Align::left, axis, {}});
+  return scene;
+}
+
+Image render_cost(const CostSeries& cost, const CostPlotOptions& options, const FigureStyle& style) {
+  return draw_png(cost_scene(cost, options, style), style.supersample);
 }
 
 void write_run_figures(const std::string& dir, const RunFigures& figures, const FigureStyle& style,
                        const CostPlotOptions& cost_options) {
   if (!figures.initial || !figures.final) throw InvalidInput("write_run_figures: a partition is missing");
   const std::filesystem::path d(dir);
-  PartitionPicture picture;
-  picture.density = figures.density;
-  write_png((d / "partition_initial.png").string(), render_partition(*figures.initial, style, picture));
-  write_png((d / "trajectories.png").string(),
-            render_trajectories(figures.initial->region(), figures.trajectories, style));
-  write_png((d / "partition_final.png").string(), render_partition(*figures.final, style, picture));
-  write_png((d / "cost.png").string(), render_cost(figures.cost, cost_options, style));
+  PartitionPicture first, last;
+  first.density = last.density = figures.density;
+  first.field = figures.field_initial;
+  last.field = figures.field_final;
+  first.obstacles = last.obstacles = figures.obstacles;
+  if (!figures.cost.t.empty()) {
+    first.title = title_line(figures.cost.t.front(), figures.cost.H.front());
+    last.title = title_line(figures.cost.t.back(), figures.cost.H.back());
+  }
+  const Scene scenes[] = {partition_scene(*figures.initial, style, first),
+                          trajectories_scene(figures.initial->region(), figures.trajectories, style),
+                          partition_scene(*figures.final, style, last), cost_scene(figures.cost, cost_options, style)};
+  const char* names[] = {"partition_initial", "trajectories", "partition_final", "cost"};
+  for (FigureFormat format : figures.formats) {
+    for (int i = 0; i < 4; ++i) {
+      write_scene((d / (std::string(names[i]) + "." + extension_of(format))).string(), scenes[i], style.supersample,
+                  style.dpi);
+    }
+  }
 }
 
 std::string frame_file_name(int index) {

@@ -60,13 +60,24 @@ void Scene::triangle(const Vec2& a, const Vec2& b, const Vec2& c, Rgba8 ca, Rgba
 void Scene::append(const Scene& other) {
   xy_.insert(xy_.end(), other.xy_.begin(), other.xy_.end());
   rgba_.insert(rgba_.end(), other.rgba_.begin(), other.rgba_.end());
+  const auto point_offset = static_cast<std::uint32_t>(fill_points_.size());
+  const auto ring_offset = static_cast<std::uint32_t>(ring_sizes_.size());
+  const std::uint32_t offsets[3] = {static_cast<std::uint32_t>(fills_.size()),
+                                    static_cast<std::uint32_t>(rounds_.size()),
+                                    static_cast<std::uint32_t>(pictures_.size())};
   rounds_.insert(rounds_.end(), other.rounds_.begin(), other.rounds_.end());
-  const auto offset = static_cast<std::uint32_t>(fill_points_.size());
   for (Fill f : other.fills_) {
-    f.first += offset;
+    f.first += point_offset;
+    f.ring += ring_offset;
     fills_.push_back(f);
   }
+  for (Picture p : other.pictures_) {
+    if (p.clip >= 0) p.clip += offsets[0];
+    pictures_.push_back(p);
+  }
+  for (Op op : other.ops_) ops_.push_back({op.kind, op.index + offsets[op.kind]});
   fill_points_.insert(fill_points_.end(), other.fill_points_.begin(), other.fill_points_.end());
+  ring_sizes_.insert(ring_sizes_.end(), other.ring_sizes_.begin(), other.ring_sizes_.end());
   translucent_ = translucent_ || other.translucent_;
   shaded_ = shaded_ || other.shaded_;
 }
@@ -113,8 +124,48 @@ void Scene::polyline(const Points& points, double width, Rgba8 colour, bool clos
 
 void Scene::paint_convex(const Points& polygon, Rgba8 colour) {
   if (polygon.size() < 3) return;
+  ops_.push_back({0, static_cast<std::uint32_t>(fills_.size())});
   fills_.push_back({static_cast<std::uint32_t>(fill_points_.size()), static_cast<std::uint32_t>(polygon.size()), colour});
   fill_points_.insert(fill_points_.end(), polygon.begin(), polygon.end());
+}
+
+namespace {
+
+// Appends the rings with at least 3 points as one ring fill; false if none has.
+bool add_rings(const std::vector<Points>& rings, Rgba8 colour, std::vector<Scene::Fill>& fills,
+               std::vector<Vec2>& points, std::vector<std::uint32_t>& sizes) {
+  Scene::Fill f{static_cast<std::uint32_t>(points.size()), 0, colour, static_cast<std::uint32_t>(sizes.size()), 0};
+  for (const Points& r : rings) {
+    if (r.size() < 3) continue;
+    points.insert(points.end(), r.begin(), r.end());
+    sizes.push_back(static_cast<std::uint32_t>(r.size()));
+    f.count += static_cast<std::uint32_t>(r.size());
+    ++f.rings;
+  }
+  if (f.rings == 0) return false;
+  fills.push_back(f);
+  return true;
+}
+
+}  // namespace
+
+void Scene::paint_rings(const std::vector<Points>& rings, Rgba8 colour) {
+  const auto index = static_cast<std::uint32_t>(fills_.size());
+  if (add_rings(rings, colour, fills_, fill_points_, ring_sizes_)) ops_.push_back({0, index});
+}
+
+void Scene::paint_image(const Image& image, double x0, double y0, double x1, double y1,
+                        const std::vector<Points>& clip) {
+  if (image.width() < 1 || !(x1 > x0) || !(y1 > y0)) return;
+  Picture p{&image, x0, y0, x1, y1, -1};
+  if (!clip.empty()) {
+    // The clip is a fill outside ops_: only the picture paints through it.
+    const auto index = static_cast<std::int64_t>(fills_.size());
+    if (!add_rings(clip, {}, fills_, fill_points_, ring_sizes_)) return;
+    p.clip = index;
+  }
+  ops_.push_back({2, static_cast<std::uint32_t>(pictures_.size())});
+  pictures_.push_back(p);
 }
 
 void Scene::paint_segment(const Vec2& a, const Vec2& b, double width, Rgba8 colour) {
@@ -136,12 +187,16 @@ void Scene::paint_polyline(const Points& points, double width, Rgba8 colour, boo
 }
 
 void Scene::disc(const Vec2& centre, double radius, Rgba8 colour) {
-  if (radius > 0.0) rounds_.push_back({centre, radius, 0.0, colour});
+  if (!(radius > 0.0)) return;
+  ops_.push_back({1, static_cast<std::uint32_t>(rounds_.size())});
+  rounds_.push_back({centre, radius, 0.0, colour});
 }
 
 void Scene::ring(const Vec2& centre, double radius, double width, Rgba8 colour) {
   const double outer = radius + width / 2;
-  if (outer > 0.0) rounds_.push_back({centre, outer, std::max(0.0, radius - width / 2), colour});
+  if (!(outer > 0.0)) return;
+  ops_.push_back({1, static_cast<std::uint32_t>(rounds_.size())});
+  rounds_.push_back({centre, outer, std::max(0.0, radius - width / 2), colour});
 }
 
 namespace {
@@ -219,6 +274,95 @@ void paint_fill(const Vec2* points, std::size_t count, Rgba8 colour, int scale, 
     const int i1 = static_cast<int>(std::clamp(std::ceil(right - 0.5), 0.0, 1.0 * cw));
     blend_span(canvas + 4 * static_cast<std::size_t>(cw) * static_cast<std::size_t>(j), i0, i1, colour);
   }
+}
+
+namespace {
+
+// The row spans of a ring fill by the even-odd rule, in canvas pixels: for each canvas row j in
+// [row0, row1) whose centre y = j + 0.5 crosses some edge (each edge counts its lower-y end,
+// not its upper, as in paint_fill), the crossings sorted and paired, span(j, i0, i1) for the
+// columns i0 <= i < i1 whose centres lie between a pair. A convex ring gives paint_fill's spans.
+template <class Span>
+void ring_spans(const Scene& scene, const Scene::Fill& fill, int scale, int cw, int ch, int row0, int row1,
+                const Span& span) {
+  struct Edge {
+    double y0, y1, x0, slope;
+  };
+  std::vector<Edge> edges;
+  edges.reserve(fill.count);
+  const Vec2* pts = scene.fill_points().data() + fill.first;
+  double top = std::numeric_limits<double>::infinity(), bottom = -top;
+  for (std::uint32_t r = 0, start = 0; r < fill.rings; ++r) {
+    const std::uint32_t n = scene.ring_sizes()[fill.ring + r];
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const Vec2& p = pts[start + i];
+      const Vec2& q = pts[start + (i + 1 == n ? 0 : i + 1)];
+      const double px = p.x() * scale, py = p.y() * scale, qx = q.x() * scale, qy = q.y() * scale;
+      if (!std::isfinite(px) || !std::isfinite(py)) return;
+      top = std::min(top, py);
+      bottom = std::max(bottom, py);
+      if (py == qy) continue;
+      edges.push_back(py < qy ? Edge{py, qy, px, (qx - px) / (qy - py)} : Edge{qy, py, qx, (px - qx) / (py - qy)});
+    }
+    start += n;
+  }
+  const int j0 = static_cast<int>(std::clamp(std::ceil(top - 0.5), std::max(0.0, 1.0 * row0), 1.0 * std::min(ch, row1)));
+  const int j1 = static_cast<int>(std::clamp(std::ceil(bottom - 0.5), 1.0 * j0, 1.0 * std::min(ch, row1)));
+  std::vector<double> xs;
+  for (int j = j0; j < j1; ++j) {
+    const double y = j + 0.5;
+    xs.clear();
+    for (const Edge& e : edges) {
+      if (e.y0 <= y && y < e.y1) xs.push_back(e.x0 + (y - e.y0) * e.slope);
+    }
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
+      const int i0 = static_cast<int>(std::clamp(std::ceil(xs[k] - 0.5), 0.0, 1.0 * cw));
+      const int i1 = static_cast<int>(std::clamp(std::ceil(xs[k + 1] - 0.5), 0.0, 1.0 * cw));
+      if (i0 < i1) span(j, i0, i1);
+    }
+  }
+}
+
+// A picture's pixels in canvas rows [row0, row1): the rectangle's (or its clip's) spans, each
+// canvas pixel the image pixel under its centre.
+void paint_picture(const Scene& scene, const Scene::Picture& p, int scale, std::uint8_t* canvas, int cw, int ch,
+                   int row0, int row1) {
+  const Image& im = *p.image;
+  const double s = scale;
+  const double sx = im.width() / ((p.x1 - p.x0) * s), sy = im.height() / ((p.y1 - p.y0) * s);
+  const double rx0 = p.x0 * s, rx1 = p.x1 * s, ry0 = p.y0 * s, ry1 = p.y1 * s;
+  if (!std::isfinite(sx) || !std::isfinite(sy)) return;
+  const int c0 = static_cast<int>(std::clamp(std::ceil(rx0 - 0.5), 0.0, 1.0 * cw));
+  const int c1 = static_cast<int>(std::clamp(std::ceil(rx1 - 0.5), 0.0, 1.0 * cw));
+  auto span = [&](int j, int i0, int i1) {
+    const double y = j + 0.5;
+    if (!(ry0 <= y && y < ry1)) return;
+    const int row = std::min(im.height() - 1, static_cast<int>((y - ry0) * sy));
+    std::uint8_t* out = canvas + 4 * (static_cast<std::size_t>(cw) * static_cast<std::size_t>(j));
+    for (int i = std::max(i0, c0); i < std::min(i1, c1); ++i) {
+      const int col = std::min(im.width() - 1, static_cast<int>((i + 0.5 - rx0) * sx));
+      const Rgb c = im.at(col, row);
+      std::uint8_t* q = out + 4 * static_cast<std::size_t>(i);
+      q[0] = c.r, q[1] = c.g, q[2] = c.b, q[3] = 255;
+    }
+  };
+  if (p.clip >= 0) {
+    ring_spans(scene, scene.fills()[static_cast<std::size_t>(p.clip)], scale, cw, ch, row0, row1, span);
+    return;
+  }
+  const int j0 = static_cast<int>(std::clamp(std::ceil(ry0 - 0.5), std::max(0.0, 1.0 * row0), 1.0 * std::min(ch, row1)));
+  const int j1 = static_cast<int>(std::clamp(std::ceil(ry1 - 0.5), 1.0 * j0, 1.0 * std::min(ch, row1)));
+  for (int j = j0; j < j1; ++j) span(j, c0, c1);
+}
+
+}  // namespace
+
+void paint_ring_fill(const Scene& scene, const Scene::Fill& fill, int scale, std::uint8_t* canvas, int cw, int ch,
+                     int row0, int row1) {
+  ring_spans(scene, fill, scale, cw, ch, row0, row1, [&](int j, int i0, int i1) {
+    blend_span(canvas + 4 * static_cast<std::size_t>(cw) * static_cast<std::size_t>(j), i0, i1, fill.colour);
+  });
 }
 
 void paint_round(const Scene::Round& round, int scale, std::uint8_t* canvas, int cw, int ch, int row0, int row1) {
@@ -361,29 +505,48 @@ void finish(const Scene& scene, std::uint8_t* canvas, int ss, Image& image, cons
     const double b1 = std::clamp(std::floor(hi / block_side + 1e-9), -1.0, blocks - 1.0);
     for (int b = static_cast<int>(b0); b <= static_cast<int>(b1); ++b) in_block[static_cast<std::size_t>(b)].push_back(i);
   };
-  std::vector<std::vector<std::uint32_t>> rounds_in(static_cast<std::size_t>(blocks)),
-      fills_in(static_cast<std::size_t>(blocks));
-  for (std::size_t i = 0; i < rounds.size(); ++i) {
-    const double y = rounds[i].centre.y(), r = rounds[i].outer;
-    bin(y - r, y + r, static_cast<std::uint32_t>(i), rounds_in);
-  }
-  for (std::size_t i = 0; i < fills.size(); ++i) {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (std::uint32_t k = fills[i].first; k < fills[i].first + fills[i].count; ++k) {
+  // Each op's rows [lo, hi] (image pixels).
+  std::vector<std::vector<std::uint32_t>> ops_in(static_cast<std::size_t>(blocks));
+  auto fill_rows = [&](const Scene::Fill& f, double& lo, double& hi) {
+    lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::uint32_t k = f.first; k < f.first + f.count; ++k) {
       lo = std::min(lo, fill_points[k].y());
       hi = std::max(hi, fill_points[k].y());
     }
-    bin(lo, hi, static_cast<std::uint32_t>(i), fills_in);
+  };
+  const std::vector<Scene::Op>& ops = scene.ops();
+  const std::vector<Scene::Picture>& pictures = scene.pictures();
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    double lo = 0, hi = 0;
+    if (ops[i].kind == 0) {
+      fill_rows(fills[ops[i].index], lo, hi);
+    } else if (ops[i].kind == 1) {
+      const double y = rounds[ops[i].index].centre.y(), r = rounds[ops[i].index].outer;
+      lo = y - r, hi = y + r;
+    } else {
+      const Scene::Picture& p = pictures[ops[i].index];
+      lo = p.y0, hi = p.y1;
+    }
+    bin(lo, hi, static_cast<std::uint32_t>(i), ops_in);
   }
-  auto rows = [&](int y0, int y1, const std::vector<std::uint32_t>& my_fills, const std::vector<std::uint32_t>& mine) {
+  auto rows = [&](int y0, int y1, const std::vector<std::uint32_t>& mine) {
     if (clear) {
       for (int y = y0 * ss; y < y1 * ss; ++y) blend_span(canvas + static_cast<std::size_t>(y) * canvas_row, 0, width * ss, *clear);
     }
-    for (std::uint32_t i : my_fills) {
-      paint_fill(fill_points + fills[i].first, fills[i].count, fills[i].colour, ss, canvas, width * ss, height * ss,
-                 y0 * ss, y1 * ss);
+    const int cw = width * ss, ch = height * ss;
+    for (std::uint32_t i : mine) {
+      const Scene::Op op = ops[i];
+      if (op.kind == 1) {
+        paint_round(rounds[op.index], ss, canvas, cw, ch, y0 * ss, y1 * ss);
+      } else if (op.kind == 2) {
+        paint_picture(scene, pictures[op.index], ss, canvas, cw, ch, y0 * ss, y1 * ss);
+      } else if (fills[op.index].rings > 0) {
+        paint_ring_fill(scene, fills[op.index], ss, canvas, cw, ch, y0 * ss, y1 * ss);
+      } else {
+        const Scene::Fill& f = fills[op.index];
+        paint_fill(fill_points + f.first, f.count, f.colour, ss, canvas, cw, ch, y0 * ss, y1 * ss);
+      }
     }
-    for (std::uint32_t i : mine) paint_round(rounds[i], ss, canvas, width * ss, height * ss, y0 * ss, y1 * ss);
     if (ss == 2) {
       std::vector<std::uint16_t> sum;
       for (int y = y0; y < y1; ++y) {
@@ -417,8 +580,7 @@ void finish(const Scene& scene, std::uint8_t* canvas, int ss, Image& image, cons
   };
   tbb::this_task_arena::isolate([&] {
     tbb::parallel_for(0, blocks, [&](int b) {
-      rows(b * block, std::min(height, (b + 1) * block), fills_in[static_cast<std::size_t>(b)],
-           rounds_in[static_cast<std::size_t>(b)]);
+      rows(b * block, std::min(height, (b + 1) * block), ops_in[static_cast<std::size_t>(b)]);
     });
   });
 }

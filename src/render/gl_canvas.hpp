@@ -42,10 +42,18 @@ class Scene {
   void paint_convex(const Points& polygon, Rgba8 colour);
   /// As polyline, of painted fills (the same quads as segment's two triangles).
   void paint_polyline(const Points& points, double width, Rgba8 colour, bool closed);
-  /// The points within `radius` of `centre` (drawn after all triangles).
+  /// Rings (each at least 3 points) painted by the even-odd rule, in scene order with the other
+  /// painted fills and the rounds; the pixel rule of paint_fill.
+  void paint_rings(const std::vector<Points>& rings, Rgba8 colour);
+  /// The image over [x0, x1] x [y0, y1] (scene pixels), each canvas pixel whose centre lies in
+  /// the rectangle (and in `clip` by the even-odd rule, if not empty) taking the colour of the
+  /// image pixel under it; painted in scene order. `image` must outlive the rasterisation.
+  void paint_image(const Image& image, double x0, double y0, double x1, double y1,
+                   const std::vector<Points>& clip);
+  /// The points within `radius` of `centre` (painted after all triangles, in order with the
+  /// painted fills).
   void disc(const Vec2& centre, double radius, Rgba8 colour);
-  /// The points within width/2 of the circle of `radius` about `centre` (drawn after all
-  /// triangles).
+  /// The points within width/2 of the circle of `radius` about `centre` (as disc).
   void ring(const Vec2& centre, double radius, double width, Rgba8 colour);
 
   /// Room for `triangles` more triangles and `rounds` more rounds without reallocating.
@@ -79,13 +87,29 @@ class Scene {
     Rgba8 colour;
   };
   const std::vector<Round>& rounds() const { return rounds_; }
-  /// A painted fill: fill_points()[first, first + count), in pixels.
+  /// A painted fill: fill_points()[first, first + count), in pixels; a convex polygon if
+  /// `rings` is 0, else `rings` rings whose point counts are ring_sizes()[ring, ring + rings).
   struct Fill {
     std::uint32_t first = 0, count = 0;
     Rgba8 colour;
+    std::uint32_t ring = 0, rings = 0;
   };
   const std::vector<Fill>& fills() const { return fills_; }
   const std::vector<Vec2>& fill_points() const { return fill_points_; }
+  const std::vector<std::uint32_t>& ring_sizes() const { return ring_sizes_; }
+  /// A painted image; `clip` indexes fills() (a ring fill) or is -1.
+  struct Picture {
+    const Image* image = nullptr;
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    std::int64_t clip = -1;
+  };
+  const std::vector<Picture>& pictures() const { return pictures_; }
+  /// What is painted after OpenGL, in order: kind (0 fill, 1 round, 2 picture) and index.
+  struct Op {
+    std::uint8_t kind = 0;
+    std::uint32_t index = 0;
+  };
+  const std::vector<Op>& ops() const { return ops_; }
 
  private:
   void vertex(const Vec2& p, Rgba8 c);
@@ -96,9 +120,17 @@ class Scene {
   std::vector<Round> rounds_;
   std::vector<Fill> fills_;
   std::vector<Vec2> fill_points_;
+  std::vector<std::uint32_t> ring_sizes_;
+  std::vector<Picture> pictures_;
+  std::vector<Op> ops_;
   bool translucent_ = false;
   bool shaded_ = false;
 };
+
+/// Paints the rings fill `fill` (Fill::rings > 0) of `scene` as paint_fill would each of its
+/// row spans, by the even-odd rule. Exposed for the tests.
+void paint_ring_fill(const Scene& scene, const Scene::Fill& fill, int scale, std::uint8_t* canvas, int cw, int ch,
+                     int row0 = 0, int row1 = 1 << 30);
 
 /// Paints `round` into an RGBA canvas of cw x ch pixels (row 0 at the top) that is `scale` times
 /// the scene's pixel size, in canvas rows [row0, row1) only: every canvas pixel whose centre, in

@@ -1,7 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// The paper's figures (Fig. 4): a partition, the agents' trajectories, the cost over time.
+/// The paper's figures (Fig. 4): a partition, the agents' trajectories, the cost over time,
+/// and the field view of a cost. Each is built once as a Scene (hovcov/render/scene.hpp), in the
+/// conventions of a matplotlib figure: axes with ticks in Q's units (on by default), the
+/// canvas's aspect ratio from Q's bounding box, a density or field as a heat map under the cell
+/// outlines with a colour bar, obstacles filled, optional agent numbers and a title line; the
+/// `*_scene` functions return the scene for any back end (hovcov/render/backends.hpp), the
+/// `render_*` functions its PNG pixels.
 ///
 /// Each picture is drawn off screen with OSMesa (no display, window system or GPU) at
 /// `supersample` times the requested size and box-filtered down, which antialiases fills, lines
@@ -23,22 +29,44 @@
 /// Errors: InvalidInput (hovcov/error.hpp) for bad arguments, io::IoError for files that cannot
 /// be written, std::runtime_error if OSMesa cannot give a context or the label font cannot be
 /// loaded.
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "hovcov/density/density.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
 #include "hovcov/geometry/vec2.hpp"
+#include "hovcov/render/backends.hpp"
+#include "hovcov/render/colour_map.hpp"
 #include "hovcov/render/image.hpp"
+#include "hovcov/render/scene.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
 
 namespace hovcov::render {
 
+/// Which parts of a figure are drawn (YAML `output.figure.layers`).
+struct FigureLayers {
+  bool cells = true;       ///< cell fills (without a heat map) and outlines
+  bool agents = true;      ///< agent dots
+  bool heat_map = true;    ///< the density (or field) heat map, when there is one
+  bool colour_bar = true;  ///< beside a heat map
+  bool axes = true;        ///< box, ticks and tick labels in Q's units
+  bool numbers = false;    ///< each agent's index beside its dot
+  bool title = true;       ///< the title line (t and H) when the picture has one
+  bool obstacles = true;   ///< obstacles filled
+};
+
 /// Size, colours and lengths of a picture. Lengths are in pixels of a 1024-pixel picture and
-/// scale with min(width, height) / 1024.
+/// scale with max(width, height) / 1024 (width / 1024 when the height follows the aspect).
 struct FigureStyle {
   int width = 1024;   ///< picture width in pixels, 1..16384
-  int height = 1024;  ///< picture height in pixels, 1..16384
+  /// Picture height in pixels, 1..16384; 0: from the aspect ratio of Q's bounding box (region
+  /// pictures; capped at 16384) or 3/4 of the width (the cost plot), as matplotlib's default.
+  int height = 0;
+  double dpi = 100.0;  ///< scene units per inch in SVG and PDF (the page is width/dpi inches)
+  FigureLayers layers;                     ///< what is drawn
+  ColourMap colour_map = ColourMap::viridis;  ///< heat maps and colour bars
+  Rgb obstacle_colour{128, 128, 128};      ///< obstacle fills
   /// Canvas oversampling per axis (1..8); lowered automatically so that the canvas side stays
   /// within 16384.
   int supersample = 2;
@@ -60,7 +88,7 @@ struct FigureStyle {
   double curve_width = 3.0;           ///< the cost curve
   double axis_width = 2.0;            ///< the plot's box and ticks
   double font_size = 28.0;            ///< tick labels; axis labels are 1.25 times this
-  /// Space around the region, as a fraction of min(width, height).
+  /// Space around the region, as a fraction of min(width, height), when there are no axes.
   double margin = 0.04;
   /// Opacity of the cell fills when a density is shaded underneath.
   double density_cell_opacity = 0.55;
@@ -68,20 +96,35 @@ struct FigureStyle {
   std::string font_path;
 };
 
-/// The map from the plane to pixel coordinates of a region picture: the region's bounding box,
-/// with `margin` around it, scaled uniformly to fit and centred; y grows upwards in the plane and
-/// downwards in the image.
+/// The map from the plane to pixel coordinates of a region picture: the region's bounding box
+/// (padded by 3% of its larger side when there are axes), scaled uniformly to fit the plot
+/// rectangle (the picture less the axes' labels, the title line and the colour bar, or less
+/// `margin` without axes) and centred; y grows upwards in the plane and downwards in the image.
 struct WorldFrame {
   double scale = 1.0;        ///< pixels per unit
   Vec2 origin = Vec2::Zero();  ///< pixel position of the plane's point (0, 0)
   /// Continuous pixel coordinates of q; pixel (floor(x), floor(y)) contains it.
   Vec2 to_pixel(const Vec2& q) const { return {origin.x() + scale * q.x(), origin.y() - scale * q.y()}; }
 };
-/// @param region  the region drawn; its bounding box fills the picture less the margin.
-/// @param style   size and margin of the picture.
-/// @return the map used by render_partition and render_trajectories for this region and style.
-/// @throws InvalidInput  for a style whose size, supersampling or margin is out of range.
-WorldFrame world_frame(const ConvexPolygon& region, const FigureStyle& style = {});
+/// Where a region picture puts things.
+struct RegionLayout {
+  int width = 0, height = 0;  ///< the picture's size (height resolved from the aspect if 0)
+  WorldFrame frame;           ///< plane to pixels
+  double left = 0, top = 0, right = 0, bottom = 0;  ///< the axes' box (the padded bounding box), pixels
+  std::vector<double> x_ticks, y_ticks;             ///< tick values, Q's units
+};
+/// @param region      the region drawn.
+/// @param style       size, layers, margin and font of the picture.
+/// @param colour_bar  whether the picture has a colour bar (room is made on the right).
+/// @param title       whether the picture has a title line (room is made at the top).
+/// @return the layout used by the region pictures for these arguments.
+/// @throws InvalidInput  for a style whose size, supersampling or margin is out of range, or a
+///                       picture too small for its labels.  @throws std::runtime_error  no font.
+RegionLayout region_layout(const ConvexPolygon& region, const FigureStyle& style = {}, bool colour_bar = false,
+                           bool title = false);
+/// region_layout(region, style, colour_bar, title).frame.
+WorldFrame world_frame(const ConvexPolygon& region, const FigureStyle& style = {}, bool colour_bar = false,
+                       bool title = false);
 
 /// Greedy graph colouring of the cells over `adjacency()`, in cell order: cell c gets the
 /// smallest colour index not taken by an adjacent cell of lower index. Deterministic; adjacent
@@ -101,23 +144,53 @@ struct Trajectories {
   std::vector<Points> positions;  ///< positions[s][i]: agent i at step s, plane coordinates
 };
 
+/// Values of a scalar field on a grid over the rectangle [lo, hi]: values[j * nx + i] at the
+/// centre of grid cell (i, j), i to the right, j upwards (row 0 at the bottom, lo.y()).
+struct ScalarField {
+  Vec2 lo = Vec2::Zero(), hi = Vec2::Ones();  ///< the rectangle, lo < hi
+  int nx = 0, ny = 0;                          ///< grid cells per side, >= 1
+  std::vector<double> values;                  ///< nx * ny values (NaN: not drawn, lowest colour)
+  std::string label;                           ///< the colour bar's label (UTF-8)
+  bool log_scale = false;                      ///< colour by log10 (values <= 0 take the lowest colour)
+};
+/// @param region  its bounding box is the field's rectangle.
+/// @param n       grid cells along the longer side (the other side in proportion, >= 1).
+/// @param f       the field, called at every grid cell centre (in order, row by row).
+/// @param label   for the colour bar.
+/// @return the sampled field.
+ScalarField sample_field(const ConvexPolygon& region, int n, const std::function<double(const Vec2&)>& f,
+                         std::string label);
+
 /// Options of the partition picture.
 struct PartitionPicture {
-  /// Shades phi under the (then translucent) cells, darker where phi is larger; nullptr: none.
+  /// A heat map of phi under the cell outlines (cells then not filled), with a colour bar;
+  /// nullptr: none.
   const Density* density = nullptr;
+  /// Instead of the density: a field view, e.g. a cost's f(q) (sample_cost_field); nullptr: none.
+  const ScalarField* field = nullptr;
   /// Draws these paths (trajectory colour) under the agents, e.g. for animation frames.
   const Trajectories* trail = nullptr;
+  /// Obstacles, plane coordinates: each a polygon (either orientation), filled with the style's
+  /// obstacle colour over the cells and outlined.
+  std::vector<Points> obstacles;
+  /// The title line above the plot (e.g. title_line(t, H)); empty: none.
+  std::string title;
 };
+/// "t = 12.5    H = 0.0123" (t with up to 4 significant digits, H with 6).
+std::string title_line(double t, double H);
 
-/// Fig. 4 (a)/(c): cells filled by `cell_colouring`, cell edges, the region's outline, the agents
-/// as dots.
+/// Fig. 4 (a)/(c) as a scene: cells filled by `cell_colouring` (or outlined over a heat map),
+/// cell edges, obstacles, the region's outline, the agents as dots, axes, colour bar, title.
 /// @param diagram  the partition; its sites are the agents.
-/// @param style    size, colours and lengths.
-/// @param picture  optional density shading and trail.
-/// @return the style.width x style.height picture.
-/// @throws InvalidInput  for a style out of range, or a trail with no steps or steps of
-///                       differing agent counts.
-/// @throws std::runtime_error  if OSMesa cannot give a context.
+/// @param style    size, colours, lengths and layers.
+/// @param picture  optional heat map, trail, obstacles and title.
+/// @return the scene, region_layout(...).width x height.
+/// @throws InvalidInput  for a style out of range, a trail with no steps or steps of differing
+///                       agent counts, or a field whose size does not match.
+/// @throws std::runtime_error  if the font cannot be loaded.
+Scene partition_scene(const OrderKDiagram& diagram, const FigureStyle& style = {},
+                      const PartitionPicture& picture = {});
+/// draw_png(partition_scene(diagram, style, picture), style.supersample).
 Image render_partition(const OrderKDiagram& diagram, const FigureStyle& style = {},
                        const PartitionPicture& picture = {});
 
@@ -126,9 +199,11 @@ Image render_partition(const OrderKDiagram& diagram, const FigureStyle& style = 
 /// @param region        the region, whose outline is drawn and which sets the frame.
 /// @param trajectories  the paths, at least one step.
 /// @param style         size, colours and lengths.
-/// @return the style.width x style.height picture.
 /// @throws InvalidInput  for no steps, steps of differing agent counts, or a style out of range.
-/// @throws std::runtime_error  if OSMesa cannot give a context.
+/// @throws std::runtime_error  if the font cannot be loaded.
+Scene trajectories_scene(const ConvexPolygon& region, const Trajectories& trajectories,
+                         const FigureStyle& style = {});
+/// draw_png(trajectories_scene(region, trajectories, style), style.supersample).
 Image render_trajectories(const ConvexPolygon& region, const Trajectories& trajectories,
                           const FigureStyle& style = {});
 
@@ -178,9 +253,11 @@ CostPlotLayout cost_plot_layout(const CostSeries& cost, const CostPlotOptions& o
 /// @param cost     the samples.
 /// @param options  axis choices.
 /// @param style    size, colours, lengths and font.
-/// @return the style.width x style.height picture.
+/// @return the scene (style.width x the style's height, 3/4 of the width if 0).
 /// @throws InvalidInput  as cost_plot_layout.
-/// @throws std::runtime_error  if the label font cannot be loaded or OSMesa cannot give a context.
+/// @throws std::runtime_error  if the label font cannot be loaded.
+Scene cost_scene(const CostSeries& cost, const CostPlotOptions& options = {}, const FigureStyle& style = {});
+/// draw_png(cost_scene(cost, options, style), style.supersample).
 Image render_cost(const CostSeries& cost, const CostPlotOptions& options = {},
                   const FigureStyle& style = {});
 
@@ -190,11 +267,16 @@ struct RunFigures {
   const OrderKDiagram* final = nullptr;     ///< partition at the last step
   Trajectories trajectories;                ///< the agents' paths over the run
   CostSeries cost;                          ///< the cost over the run
-  const Density* density = nullptr;         ///< shaded under the partitions if not nullptr
+  const Density* density = nullptr;         ///< heat map under the partitions if not nullptr
+  const ScalarField* field_initial = nullptr;  ///< instead: the field view at t = 0 (and titles' H)
+  const ScalarField* field_final = nullptr;    ///< and at the last step
+  std::vector<Points> obstacles;            ///< filled in the region pictures
+  std::vector<FigureFormat> formats{FigureFormat::png};  ///< each figure in each format
 };
 
-/// Writes `dir`/partition_initial.png, trajectories.png, partition_final.png, cost.png
-/// (docs/output-formats.md), each whole or not at all.
+/// Writes `dir`/partition_initial.EXT, trajectories.EXT, partition_final.EXT, cost.EXT for each
+/// EXT of `figures.formats` (docs/output-formats.md), each whole or not at all; the partitions
+/// titled with t and H.
 /// @param dir           an existing directory.
 /// @param figures       the partitions (both set), trajectories, cost and optional density.
 /// @param style         for all four pictures.

@@ -79,9 +79,12 @@ TEST_P(PartitionPixels, CellsEdgesAndOutsideHaveTheirColours) {
   FigureStyle style;
   style.supersample = supersample;
   const Image im = decode_png(encode_png(render_partition(diagram, style)));
+  // Axes on by default; the height follows the region's aspect (issue 22).
+  const RegionLayout layout = region_layout(region, style);
   ASSERT_EQ(im.width(), 1024);
-  ASSERT_EQ(im.height(), 1024);
-  const WorldFrame frame = world_frame(region, style);
+  ASSERT_EQ(im.height(), layout.height);
+  ASSERT_LT(std::abs(layout.height - 1024 * 0.9), 100);
+  const WorldFrame frame = layout.frame;
   const std::vector<int> colour = cell_colouring(diagram);
   Points sites_px;
   for (const Vec2& p : diagram.sites()) sites_px.push_back(frame.to_pixel(p));
@@ -124,10 +127,12 @@ TEST_P(PartitionPixels, CellsEdgesAndOutsideHaveTheirColours) {
   EXPECT_GE(interiors, static_cast<int>(diagram.cells().size()) / 2);
   EXPECT_GE(edges, static_cast<int>(diagram.cells().size()));
 
-  // Outside the region (clear of the outline's antialiasing): the background.
+  // Outside the region (clear of the outline's antialiasing) and inside the axes' box (clear of
+  // its lines): the background.
   int outside = 0;
-  for (int y = 0; y < im.height(); ++y) {
-    for (int x = 0; x < im.width(); ++x) {
+  const int inner = static_cast<int>(std::ceil(style.axis_width)) + 2;
+  for (int y = static_cast<int>(layout.top) + inner; y < static_cast<int>(layout.bottom) - inner; ++y) {
+    for (int x = static_cast<int>(layout.left) + inner; x < static_cast<int>(layout.right) - inner; ++x) {
       const Vec2 centre_px(x + 0.5, y + 0.5);
       const Vec2 q((centre_px.x() - frame.origin.x()) / frame.scale, (frame.origin.y() - centre_px.y()) / frame.scale);
       if (outside_offset(q, region.vertices()) * frame.scale > style.outline_width / 2 + 1.5) {
@@ -136,7 +141,7 @@ TEST_P(PartitionPixels, CellsEdgesAndOutsideHaveTheirColours) {
       }
     }
   }
-  EXPECT_GT(outside, 100000);
+  EXPECT_GT(outside, 60000);
 }
 
 INSTANTIATE_TEST_SUITE_P(OrdersAndSupersampling, PartitionPixels,
@@ -182,7 +187,9 @@ TEST(PartitionPictureSize, IsConfigurable) {
   EXPECT_THROW(render_partition(diagram, style), InvalidInput);
 }
 
-TEST(PartitionPictureDensity, ShadesUnderTranslucentCells) {
+// The density as a viridis heat map under the cell outlines (issue 22): the peak's colour is
+// the map's top, a far corner's near its bottom; the colour bar runs bottom (low) to top (high).
+TEST(PartitionPictureDensity, HeatMapUnderOutlinesWithColourBar) {
   const ConvexPolygon region({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
   const OrderKDiagram diagram(Points{{0.2, 0.2}, {0.8, 0.25}, {0.5, 0.8}}, region, 1);
   const GaussianMixture phi({{1.0, Vec2(0.3, 0.7), Eigen::Matrix2d::Identity() * 0.01}});
@@ -190,13 +197,23 @@ TEST(PartitionPictureDensity, ShadesUnderTranslucentCells) {
   picture.density = &phi;
   const FigureStyle style;
   const Image im = render_partition(diagram, style, picture);
-  const WorldFrame f = world_frame(region, style);
-  // The same cell is darker at the density's peak than far from it.
-  auto brightness = [&](const Vec2& q) {
-    const Rgb c = pixel_at(im, f.to_pixel(q));
-    return c.r + c.g + c.b;
-  };
-  EXPECT_LT(brightness({0.3, 0.7}) + 60, brightness({0.05, 0.95}));
+  const RegionLayout L = region_layout(region, style, true);
+  ASSERT_EQ(im.height(), L.height);
+  const WorldFrame& f = L.frame;
+  // The sample nearest the peak (256 grid cells a side) is within 1% of the maximum.
+  auto distance = [](Rgb a, Rgb b) { return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b); };
+  EXPECT_LE(distance(pixel_at(im, f.to_pixel({0.3, 0.7})), colour_at(ColourMap::viridis, 1.0)), 12);
+  EXPECT_EQ(pixel_at(im, f.to_pixel({0.98, 0.02})), colour_at(ColourMap::viridis, 0.0));
+  // Colour bar: right of the axes' box, as tall as it.
+  bool found = false;
+  for (int x = static_cast<int>(L.right) + 5; x < im.width() && !found; ++x) {
+    const int y_top = static_cast<int>(L.top) + 4, y_bottom = static_cast<int>(L.bottom) - 4;
+    if (distance(im.at(x, y_top), colour_at(ColourMap::viridis, 1.0)) <= 12 &&
+        distance(im.at(x, y_bottom), colour_at(ColourMap::viridis, 0.0)) <= 12) {
+      found = true;
+    }
+  }
+  EXPECT_TRUE(found) << "no colour bar right of the plot";
 }
 
 TEST(Trajectories, StartDotsFinalRingsAndCurves) {
