@@ -47,6 +47,7 @@ struct PartitionOptions {
   ScenarioArgs in;
   std::string json;  ///< empty: not given
   std::string png;   ///< empty: not given
+  std::string figure;  ///< --figure FILE (.png, .svg, .pdf); empty: not given
 };
 CLI::App* add_partition(CLI::App& app, PartitionOptions& options);
 int run_partition(const PartitionOptions& options);
@@ -69,6 +70,15 @@ struct RunOptions {
 };
 CLI::App* add_run(CLI::App& app, RunOptions& options);
 int run_run(const RunOptions& options);
+
+struct AnimateOptions {
+  std::string dir;    ///< a finished run's directory
+  std::string file;   ///< --file NAME in it; empty: output.animation.file, else run.mp4
+  int fps = 0;        ///< --fps; 0: output.animation.fps
+  int every = 0;      ///< --every; 0: output.animation.every
+};
+CLI::App* add_animate(CLI::App& app, AnimateOptions& options);
+int run_animate(const AnimateOptions& options);
 
 struct SweepOptions {
   ScenarioArgs in;

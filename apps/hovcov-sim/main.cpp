@@ -58,11 +58,13 @@ int run(int argc, char** argv) {
   hovcov::cli::EvaluateOptions evaluate;
   hovcov::cli::RunOptions run_options;
   hovcov::cli::SweepOptions sweep;
+  hovcov::cli::AnimateOptions animate;
   CLI::App* partition_cmd = hovcov::cli::add_partition(app, partition);
   CLI::App* evaluate_cmd = hovcov::cli::add_evaluate(app, evaluate);
   CLI::App* run_cmd = hovcov::cli::add_run(app, run_options);
   CLI::App* sweep_cmd = hovcov::cli::add_sweep(app, sweep);
-  for (CLI::App* cmd : {partition_cmd, evaluate_cmd, run_cmd, sweep_cmd}) cmd->footer(app.get_footer());
+  CLI::App* animate_cmd = hovcov::cli::add_animate(app, animate);
+  for (CLI::App* cmd : {partition_cmd, evaluate_cmd, run_cmd, sweep_cmd, animate_cmd}) cmd->footer(app.get_footer());
   run_options.command.assign(argv, argv + argc);
   sweep.exe = self_path(argv[0]);
 
@@ -76,10 +78,10 @@ int run(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     const bool no_command = !partition_cmd->parsed() && !evaluate_cmd->parsed() &&
-                            !run_cmd->parsed() && !sweep_cmd->parsed();
+                            !run_cmd->parsed() && !sweep_cmd->parsed() && !animate_cmd->parsed();
     if (no_command && argc > 1 && argv[1][0] != '-') {
       return report(std::string("unknown command '") + argv[1] +
-                        "' (expected partition, evaluate, run or sweep; see hovcov-sim --help)",
+                        "' (expected partition, evaluate, run, sweep or animate; see hovcov-sim --help)",
                     exit_usage);
     }
     return report(std::string(e.what()) + " (see hovcov-sim --help)", exit_usage);
@@ -90,6 +92,7 @@ int run(int argc, char** argv) {
     if (evaluate_cmd->parsed()) return hovcov::cli::run_evaluate(evaluate);
     if (run_cmd->parsed()) return hovcov::cli::run_run(run_options);
     if (sweep_cmd->parsed()) return hovcov::cli::run_sweep(sweep);
+    if (animate_cmd->parsed()) return hovcov::cli::run_animate(animate);
     return report("no command given (see hovcov-sim --help)", exit_usage);
   } catch (const hovcov::io::ScenarioError& e) {
     return report(e.what(), exit_usage);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "figure_options.hpp"
 #include "hovcov/cost/sum_sq.hpp"
 #include "hovcov/coverage/evaluate.hpp"
 #include "hovcov/io/output_file.hpp"
@@ -25,7 +26,10 @@ CLI::App* add_partition(CLI::App& app, PartitionOptions& options) {
   cmd->add_option("--json", options.json,
                   "Write the partition as JSON to FILE (- for stdout; the default unless --png is given)")
       ->type_name("FILE|-");
-  cmd->add_option("--png", options.png, "Render the partition to FILE as a 1024x1024 PNG")
+  cmd->add_option("--png", options.png, "Render the partition to FILE as a PNG")
+      ->type_name("FILE");
+  cmd->add_option("--figure", options.figure,
+                  "Draw the partition to FILE: .png, .svg or .pdf by the name (output.figure's options)")
       ->type_name("FILE");
   return cmd;
 }
@@ -57,17 +61,28 @@ std::vector<io::CellMass> cell_masses(const io::Scenario& scenario, const OrderK
 int run_partition(const PartitionOptions& options) {
   const io::Scenario scenario = load(options.in);
   const std::unique_ptr<Density> density = io::make_density(scenario);
-  io::make_cost(scenario);  // not used here, but a bad cost is a bad scenario for every command
+  // A bad cost is a bad scenario for every command; the figure's field view uses it.
+  const std::unique_ptr<CostFunction> cost = io::make_cost(scenario);
   const OrderKDiagram diagram(scenario.agents.positions, scenario.region_polygon(), scenario.order);
   const std::vector<io::CellMass> masses = cell_masses(scenario, diagram, *density);
   // Each file is written whole or not at all (temporary file, then rename): a failure (exit 3)
   // leaves no partial file. A uniform density is not shaded (it would be one flat tone).
-  if (!options.png.empty()) {
+  if (!options.png.empty() || !options.figure.empty()) {
+    if (!options.figure.empty()) render::figure_format(options.figure);  // a bad name before any work
+    const render::FigureStyle style = figure_style(scenario.output.figure);
     render::PartitionPicture picture;
-    if (!density->is_uniform()) picture.density = density.get();
-    render::write_png(options.png, render::render_partition(diagram, {}, picture));
+    render::ScalarField field;
+    if (scenario.output.figure.heat_map == "cost") {
+      field = cost_field(scenario, *cost, scenario.agents.positions);
+      picture.field = &field;
+    } else if (!density->is_uniform()) {
+      picture.density = density.get();
+    }
+    const render::Scene scene = render::partition_scene(diagram, style, picture);
+    if (!options.png.empty()) render::write_png(options.png, render::draw_png(scene, style.supersample));
+    if (!options.figure.empty()) render::write_scene(options.figure, scene, style.supersample, style.dpi);
   }
-  if (!options.json.empty() || options.png.empty()) {
+  if (!options.json.empty() || (options.png.empty() && options.figure.empty())) {
     io::write_output(options.json.empty() ? "-" : options.json,
                      io::partition_json(diagram, masses));
   }

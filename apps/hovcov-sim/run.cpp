@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "figure_options.hpp"
 #include "progress.hpp"
 #include "run_directory.hpp"
 #include "hovcov/control/simulation.hpp"
@@ -323,14 +324,34 @@ void Recorder::write_files(const control::SimulationResult& result, const OrderK
                    io::partition_json(initial, uniform ? std::vector<io::CellMass>{} : initial_masses));
   io::write_output((dir / "partition_final.json").string(),
                    io::partition_json(*final_, uniform ? std::vector<io::CellMass>{} : final_masses_));
-  if (setup_.scenario.output.png) {
+  const io::OutputSpec& out = setup_.scenario.output;
+  if (out.png) {
     render::RunFigures fig;
     fig.initial = &initial;
     fig.final = &*final_;
     fig.trajectories = paths_;
     fig.cost = series_;
-    fig.density = uniform ? nullptr : &density_;
-    render::write_run_figures(dir.string(), fig);
+    fig.formats = figure_formats(out);
+    render::ScalarField first, last;
+    if (out.figure.heat_map == "cost") {
+      first = cost_field(setup_.scenario, *problem_.cost, initial.sites());
+      last = cost_field(setup_.scenario, *problem_.cost, final_->sites());
+      fig.field_initial = &first;
+      fig.field_final = &last;
+    } else {
+      fig.density = uniform ? nullptr : &density_;
+    }
+    render::CostPlotOptions cost_options;
+    cost_options.log_scale = out.figure.log_cost;
+    render::write_run_figures(dir.string(), fig, figure_style(out.figure), cost_options);
+  }
+  if (out.animation) {  // from the steps written, as `hovcov-sim animate` (and so after a resume too)
+    render::FigureStyle style = figure_style(out.figure);
+    style.width = out.animation->width;
+    style.height = 0;
+    render::write_run_animation((dir / out.animation->file).string(), problem_.region, problem_.order, paths_, series_,
+                                style, animation_content(setup_.scenario, density_, *problem_.cost),
+                                out.animation->fps, out.animation->every);
   }
   io::write_output((dir / "summary.json").string(), io::summary_json(setup_.scenario, result, record));
 }

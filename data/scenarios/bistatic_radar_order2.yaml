@@ -26,3 +26,5 @@ output:
   every: 1
   png: true
   frames: false
+  figure:
+    heat_map: cost  # the detection probability map P_D(q) under the cells

@@ -683,12 +683,67 @@ QuadratureSpec read_quadrature(const Reader& r, const Mapping& root) {
   return spec;
 }
 
+// `output.figure:` (docs/scenario-reference.md, "Figures").
+FigureSpec read_figure(const Reader& r, const Value& value) {
+  FigureSpec spec;
+  const Mapping figure(r, value, {"size", "size_inches", "dpi", "layers", "colour_map", "log_cost", "heat_map"});
+  if (const auto dpi = figure.find("dpi")) spec.dpi = r.positive(*dpi);
+  if (figure.has("size") && figure.has("size_inches")) r.fail(figure.self(), "give size or size_inches, not both");
+  if (const auto size = figure.find("size")) {
+    const std::vector<Value> wh = r.sequence(*size, "[width, height] in pixels");
+    if (wh.size() != 2) r.fail_got(*size, "[width, height] in pixels");
+    spec.width = static_cast<int>(r.integer(wh[0], 16, 16384, "an integer 16..16384"));
+    spec.height = static_cast<int>(r.integer(wh[1], 0, 16384, "an integer 0..16384 (0: from the aspect)"));
+  }
+  if (const auto size = figure.find("size_inches")) {
+    const std::vector<Value> wh = r.sequence(*size, "[width, height] in inches");
+    if (wh.size() != 2) r.fail_got(*size, "[width, height] in inches");
+    const double w = r.positive(wh[0]) * spec.dpi, h = r.non_negative(wh[1]) * spec.dpi;
+    if (!(w >= 16 && w <= 16384)) r.fail(*size, "width times dpi must be 16..16384 pixels");
+    if (!(h <= 16384)) r.fail(*size, "height times dpi must be at most 16384 pixels");
+    spec.width = static_cast<int>(std::lround(w));
+    spec.height = static_cast<int>(std::lround(h));
+  }
+  if (const auto layers = figure.find("layers")) {
+    std::vector<std::string_view> names(figure_layer_names().begin(), figure_layer_names().end());
+    spec.layers.clear();
+    for (const Value& v : r.sequence(*layers, "a list of layer names")) spec.layers.emplace_back(names[r.choice(v, names)]);
+  }
+  if (const auto map = figure.find("colour_map")) {
+    std::vector<std::string_view> names(colour_map_names().begin(), colour_map_names().end());
+    spec.colour_map = std::string(names[r.choice(*map, names)]);
+  }
+  if (const auto log = figure.find("log_cost")) spec.log_cost = r.boolean(*log);
+  if (const auto heat = figure.find("heat_map")) spec.heat_map = r.choice(*heat, {"density", "cost"}) == 0 ? "density" : "cost";
+  return spec;
+}
+
+// `output.animation:`; the file is a plain name in the run directory.
+AnimationSpec read_animation(const Reader& r, const Value& value) {
+  AnimationSpec spec;
+  const Mapping animation(r, value, {"file", "fps", "every", "width"});
+  const Value file = animation.require("file");
+  spec.file = r.string(file);
+  std::string lower = spec.file;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const bool known = lower.size() > 4 && (lower.ends_with(".mp4") || lower.ends_with(".gif"));
+  if (!known || spec.file.find('/') != std::string::npos || spec.file.find('\\') != std::string::npos) {
+    r.fail_got(file, "a file name ending in .mp4 or .gif, without a directory");
+  }
+  if (const auto fps = animation.find("fps")) spec.fps = static_cast<int>(r.integer(*fps, 1, 120, "an integer 1..120"));
+  if (const auto every = animation.find("every")) {
+    spec.every = static_cast<int>(r.integer(*every, 1, std::numeric_limits<int>::max(), "an integer >= 1"));
+  }
+  if (const auto width = animation.find("width")) spec.width = static_cast<int>(r.integer(*width, 16, 4096, "an integer 16..4096"));
+  return spec;
+}
+
 OutputSpec read_output(const Reader& r, const Mapping& root, const std::filesystem::path& source) {
   OutputSpec spec;
   spec.dir = std::filesystem::path("out") / source.stem();
   const std::optional<Value> value = root.find("output");
   if (!value) return spec;
-  const Mapping output(r, *value, {"dir", "every", "png", "frames", "checkpoint"});
+  const Mapping output(r, *value, {"dir", "every", "png", "frames", "checkpoint", "formats", "figure", "animation"});
   if (const auto dir = output.find("dir")) spec.dir = r.string(*dir);
   if (const auto every = output.find("every")) {
     spec.every = static_cast<int>(r.integer(*every, 1, std::numeric_limits<int>::max(),
@@ -696,6 +751,17 @@ OutputSpec read_output(const Reader& r, const Mapping& root, const std::filesyst
   }
   if (const auto png = output.find("png")) spec.png = r.boolean(*png);
   if (const auto frames = output.find("frames")) spec.frames = r.boolean(*frames);
+  if (const auto formats = output.find("formats")) {
+    spec.formats.clear();
+    for (const Value& v : r.sequence(*formats, "a list of png, svg, pdf")) {
+      const std::string_view names[] = {"png", "svg", "pdf"};
+      const std::string name(names[r.choice(v, {"png", "svg", "pdf"})]);
+      if (std::find(spec.formats.begin(), spec.formats.end(), name) != spec.formats.end()) r.fail(v, "'" + name + "' twice");
+      spec.formats.push_back(name);
+    }
+  }
+  if (const auto figure = output.find("figure")) spec.figure = read_figure(r, *figure);
+  if (const auto animation = output.find("animation")) spec.animation = read_animation(r, *animation);
   if (const auto checkpoint = output.find("checkpoint")) {
     const Mapping c(r, *checkpoint, {"every", "seconds"});
     if (const auto every = c.find("every")) {

@@ -108,6 +108,20 @@ void output_yaml(std::string& y, const OutputSpec& o) {
        "\n  png: " + (o.png ? "true" : "false") + "\n  frames: " + (o.frames ? "true" : "false") +
        "\n  checkpoint: {every: " + std::to_string(o.checkpoint_every) + ", seconds: " +
        num(o.checkpoint_seconds) + "}\n";
+  auto list = [](const std::vector<std::string>& v) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
+    return out + "]";
+  };
+  const FigureSpec& f = o.figure;
+  y += "  formats: " + list(o.formats) + "\n  figure:\n    size: [" + std::to_string(f.width) + ", " +
+       std::to_string(f.height) + "]\n    dpi: " + num(f.dpi) + "\n    layers: " + list(f.layers) +
+       "\n    colour_map: " + f.colour_map + "\n    log_cost: " + (f.log_cost ? "true" : "false") +
+       "\n    heat_map: " + f.heat_map + "\n";
+  if (o.animation) {
+    y += "  animation: {file: " + quoted(o.animation->file) + ", fps: " + std::to_string(o.animation->fps) +
+         ", every: " + std::to_string(o.animation->every) + ", width: " + std::to_string(o.animation->width) + "}\n";
+  }
 }
 
 }  // namespace

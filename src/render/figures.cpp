@@ -138,7 +138,7 @@ RegionLayout layout(const ConvexPolygon& region, const FigureStyle& style, bool 
     }
     if (colour_bar) {
       right = std::max(right, base + colour_bar_room(font, z));
-      top = std::max(top, base + 1.4 * z.font);
+      top = std::max(top, base + 2.0 * z.font);
     }
     if (title) top += 1.5 * z.label;
   }
@@ -386,7 +386,7 @@ Scene partition_scene(const OrderKDiagram& diagram, const FigureStyle& style, co
                            style.axis_colour);
   }
   if (title) {
-    scene.add(Text{picture.title, {(L.left + L.right) / 2, L.top - (bar ? 1.4 * z.font : 0.5 * z.font) - z.pad},
+    scene.add(Text{picture.title, {(L.left + L.right) / 2, L.top - (bar ? 2.0 * z.font : 0.5 * z.font) - z.pad},
                    double(z.label), Align::centre, style.axis_colour, {}});
   }
   return scene;

@@ -129,7 +129,7 @@ void add_colour_bar(Scene& scene, Font&, const Box& b, ColourMap map, const Colo
     }
   }
   if (!label.empty()) {
-    scene.add(Text{label, {(b.left + b.right) / 2, b.top - z.pad}, double(z.font), Align::centre, colour, {}});
+    scene.add(Text{label, {(b.left + b.right) / 2, b.top - z.pad - 0.5 * z.font}, double(z.font), Align::centre, colour, {}});
   }
 }
 

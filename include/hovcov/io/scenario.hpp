@@ -135,6 +135,36 @@ struct QuadratureSpec {
   double tolerance = 1.0e-10;  ///< relative accuracy of the adaptive quadrature, > 0
 };
 
+/// `output.figure:` how the figures are drawn (docs/scenario-reference.md, "Figures").
+struct FigureSpec {
+  int width = 1024;    ///< pixels, 1..16384 (`size: [w, h]`, or `size_inches` times `dpi`)
+  int height = 0;      ///< pixels, 0..16384; 0: from the aspect of Q's bounding box
+  double dpi = 100.0;  ///< > 0; pixels per inch of `size_inches`, and the vector files' scale
+  /// The layers drawn (`layers: [...]`), in the order of `figure_layer_names`.
+  std::vector<std::string> layers{"cells", "agents", "heat_map", "colour_bar", "axes", "title", "obstacles"};
+  std::string colour_map = "viridis";  ///< one of `colour_map_names`
+  bool log_cost = false;               ///< logarithmic H axis in cost.*
+  std::string heat_map = "density";    ///< `density` or `cost` (the field f(q); P_D for the radar)
+};
+/// `output.animation:` a video of the run (written into the run directory).
+struct AnimationSpec {
+  std::string file;   ///< a plain file name ending in .mp4 or .gif
+  int fps = 25;       ///< 1..120
+  int every = 1;      ///< a frame every N-th written step (and the last), >= 1
+  int width = 800;    ///< frame width in pixels, 16..4096 (height from the aspect)
+};
+/// The layer names `output.figure.layers` accepts.
+inline const std::vector<std::string>& figure_layer_names() {
+  static const std::vector<std::string> names{"cells",      "agents", "numbers", "heat_map",
+                                              "colour_bar", "axes",   "title",   "obstacles"};
+  return names;
+}
+/// The colour map names `output.figure.colour_map` accepts (hovcov/render/colour_map.hpp).
+inline const std::vector<std::string>& colour_map_names() {
+  static const std::vector<std::string> names{"viridis", "magma", "inferno", "plasma", "cividis", "greys"};
+  return names;
+}
+
 /// `output:` of `hovcov-sim run`.
 struct OutputSpec {
   /// As written in the file (not resolved): an output location is relative to the working
@@ -143,6 +173,9 @@ struct OutputSpec {
   int every = 1;        ///< write every N-th step, >= 1
   bool png = true;      ///< write the four Fig. 4 pictures
   bool frames = false;  ///< write frames/frame_NNNNN.png every written step
+  std::vector<std::string> formats{"png"};  ///< the four figures in each of png, svg, pdf
+  FigureSpec figure;                        ///< `figure:`
+  std::optional<AnimationSpec> animation;   ///< `animation:`; none by default
   long checkpoint_every = 100;      ///< steps between checkpoints, >= 1
   double checkpoint_seconds = 5.0;  ///< and at most this much wall time between them, > 0
 };

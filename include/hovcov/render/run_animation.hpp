@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// A run as an animation: one partition frame (the trail so far, title with t and H) every
+/// `every`-th step of the trajectories and at the last, encoded in memory (animation.hpp).
+/// Thread-safety: as render_partition.
+#include <functional>
+#include <string>
+
+#include "hovcov/cost/cost_function.hpp"
+#include "hovcov/render/figures.hpp"
+
+namespace hovcov::render {
+
+/// What the frames show besides the partition.
+struct AnimationContent {
+  const Density* density = nullptr;  ///< heat map of phi (not for a uniform density)
+  /// Or a heat map per frame (e.g. the cost's field at the frame's positions); empty: none.
+  std::function<ScalarField(const Points& positions)> field;
+  std::vector<Points> obstacles;  ///< filled
+  bool trail = true;              ///< the paths so far
+};
+
+/// Writes the animation `path` (.mp4 or .gif), whole or not at all.
+/// @param path          the file.
+/// @param region        Q.
+/// @param order         k.
+/// @param trajectories  the written steps, at least one.
+/// @param cost          t and H of the same steps (as many).
+/// @param style         the frames' style (width; height 0: from the aspect).
+/// @param content       heat map, obstacles, trail.
+/// @param fps           frames per second, 1..120.
+/// @param every         a frame every N-th step (and the last), >= 1.
+/// @return the number of frames.
+/// @throws InvalidInput  for mismatched inputs or out-of-range values.
+/// @throws io::IoError  the file cannot be written.  @throws std::runtime_error  FFmpeg fails.
+int write_run_animation(const std::string& path, const ConvexPolygon& region, int order,
+                        const Trajectories& trajectories, const CostSeries& cost, const FigureStyle& style,
+                        const AnimationContent& content, int fps, int every);
+
+/// The field view of a cost: f(d_1..d_k) at each grid cell centre of Q's bounding box, the d_t
+/// the distances to the k nearest agents (Lemma 1: the cell's agents); `negate` shows -f (the
+/// bistatic radar's f = -P_D then shows P_D).
+/// @param region  Q.
+/// @param sites   the agents, at least k.
+/// @param k       the order.
+/// @param cost    f.
+/// @param n       grid cells along the longer side.
+/// @param negate  show -f.
+/// @param label   the colour bar's label.
+ScalarField sample_cost_field(const ConvexPolygon& region, const Points& sites, int k, const CostFunction& cost, int n,
+                              bool negate, std::string label);
+
+}  // namespace hovcov::render
