@@ -429,7 +429,8 @@ def case_partition_png(cli, a):
     out, _ = cli.expect(0, "partition", scenario, "--png", png)
     check(out == "", "--png alone wrote to stdout")
     width, height, _ = png_info(png)
-    check((width, height) == (1024, 1024), f"size {width}x{height}, expected 1024x1024")
+    # Axes on by default and the height from Q's (square) bounding box: about the width (issue 22).
+    check(width == 1024 and 950 <= height <= 1100, f"size {width}x{height}, expected 1024 x about 1024")
     check(sorted(os.listdir(cli.work)) == ["p.png"], f"files left: {os.listdir(cli.work)}")
     # The same input gives the same bytes; --json - still goes to stdout beside --png.
     png2 = os.path.join(cli.work, "q.png")
@@ -1452,6 +1453,72 @@ def case_full_disk(cli, a):
         check("summary.json" not in names, "summary.json written for a failed run")
     finally:
         subprocess.run(["umount", mnt])
+
+
+FIGURE_SCENARIO = """region:
+  polygon: [[0, 0], [2, 0], [2, 1], [0, 1]]
+order: 2
+agents:
+  random: {count: 12, seed: 3}
+density:
+  type: gaussian_mixture
+  components:
+    - {weight: 1.0, mean: [0.5, 0.5], cov: [[0.05, 0], [0, 0.05]]}
+cost: {type: sum_sq}
+"""
+
+
+def case_figures(cli, a):
+    """partition --figure: the format by the name (SVG parses as XML, one evenodd path per cell;
+    PDF starts %PDF and carries no date); output.figure options; broken names and keys exit 2."""
+    import xml.etree.ElementTree as ET
+    scenario = write_file(cli, "fig.yaml", FIGURE_SCENARIO)
+    svg, pdf, png = (os.path.join(cli.work, "p." + e) for e in ("svg", "pdf", "png"))
+    doc = load_json(cli.expect(0, "partition", scenario, "--json", "-", "--figure", svg)[0], "partition")
+    root = ET.parse(svg).getroot()
+    shapes = [e for e in root.iter("{http://www.w3.org/2000/svg}path") if e.get("fill-rule") == "evenodd"]
+    check(len(shapes) == len(doc["cells"]), f"{len(shapes)} cell paths for {len(doc['cells'])} cells")
+    check(root.find("{http://www.w3.org/2000/svg}image") is not None, "no heat map image in the SVG")
+    cli.expect(0, "partition", scenario, "--figure", pdf)
+    with open(pdf, "rb") as f:
+        head = f.read()
+    check(head.startswith(b"%PDF") and b"CreationDate" not in head, "not a dated-free PDF")
+    cli.expect(0, "partition", scenario, "--figure", png, "--set", "output.figure.size=[300, 200]",
+               "--set", "output.figure.layers=[cells, agents, numbers]")
+    check(png_info(png)[:2] == (300, 200), f"size {png_info(png)[:2]}")
+    cli.expect(2, "partition", scenario, "--figure", os.path.join(cli.work, "p.jpg"), stderr="must end in .png, .svg or .pdf")
+    for key, fragment in (("output.figure.layers=[axes, legend]", "unknown value 'legend'"),
+                          ("output.figure.colour_map=jet", "unknown value 'jet'"),
+                          ("output.figure.size=[10, 10]", "16..16384"),
+                          ("output.formats=[png, png]", "'png' twice"),
+                          ("output.animation={file: a.avi}", ".mp4 or .gif"),
+                          ("output.animation={file: a.gif, fps: 0}", "1..120")):
+        cli.expect(2, "partition", scenario, "--figure", png, "--set", key, stderr=fragment)
+    check(sorted(os.listdir(cli.work)) == ["fig.yaml", "p.pdf", "p.png", "p.svg"], f"files: {os.listdir(cli.work)}")
+
+
+def case_animation(cli, a):
+    """output.animation in a run, and hovcov-sim animate DIR from the run's files: the same bytes;
+    a broken run directory exits 2 or 3 and leaves no animation."""
+    scenario = write_file(cli, "anim.yaml", RUN_SCENARIO % (1.0, "true"))
+    out = os.path.join(cli.work, "out")
+    cli.expect(0, "run", scenario, "--quiet", "--out", out, "--set",
+               "output.animation={file: run.gif, fps: 10, every: 5, width: 200}")
+    with open(os.path.join(out, "run.gif"), "rb") as f:
+        gif = f.read()
+    check(gif.startswith(b"GIF89a"), "run.gif is not a GIF")
+    cli.expect(0, "animate", out, "--file", "again.gif")
+    with open(os.path.join(out, "again.gif"), "rb") as f:
+        check(f.read() == gif, "animate DIR differs from the run's animation")
+    cli.expect(0, "animate", out, "--file", "v.mp4")
+    with open(os.path.join(out, "v.mp4"), "rb") as f:
+        check(f.read(12)[4:8] == b"ftyp", "v.mp4 is not an MP4")
+    cli.expect(2, "animate", out, "--file", "v.avi", stderr=".mp4 or .gif")
+    cli.expect(3, "animate", os.path.join(cli.work, "nothing"), stderr="not a directory")
+    with open(os.path.join(out, "cost.csv"), "a") as f:
+        f.write("oops\n")
+    cli.expect(2, "animate", out, "--file", "broken.gif", stderr="cost.csv")
+    check(not os.path.exists(os.path.join(out, "broken.gif")), "an animation from a broken run")
 
 
 CASES = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}
