@@ -124,7 +124,7 @@ RegionLayout layout(const ConvexPolygon& region, const FigureStyle& style, bool 
   const double base = style.layers.axes ? z.pad : style.margin * (style.height > 0 ? std::min(style.width, style.height) : style.width);
   double left = base, right = base, top = base, bottom = base;
   if (style.layers.axes || colour_bar || title) {
-    detail::Font font(style.font_path);
+    detail::Font& font = detail::thread_font(style.font_path);
     if (style.layers.axes) {
       L.x_ticks = nice_ticks(lo.x(), hi.x(), 6);
       L.y_ticks = nice_ticks(lo.y(), hi.y(), ext.y() < 0.3 * ext.x() ? 3 : 6);
@@ -381,7 +381,7 @@ Scene partition_scene(const OrderKDiagram& diagram, const FigureStyle& style, co
   add_agents(scene, diagram.sites(), frame, style);
   finish_region(scene, L, diagram.region(), style);
   if (bar) {
-    detail::Font font(style.font_path);
+    detail::Font& font = detail::thread_font(style.font_path);
     detail::add_colour_bar(scene, font, colour_bar_box(L, z), style.colour_map, range, field->label, z,
                            style.axis_colour);
   }
@@ -467,13 +467,13 @@ Vec2 CostPlotLayout::to_pixel(double t, double H) const {
 
 CostPlotLayout cost_plot_layout(const CostSeries& cost, const CostPlotOptions& options, const FigureStyle& style) {
   const FigureStyle st = cost_style(style);
-  detail::Font font(st.font_path);
+  detail::Font& font = detail::thread_font(st.font_path);
   return layout_with(font, cost, options, st);
 }
 
 Scene cost_scene(const CostSeries& cost, const CostPlotOptions& options, const FigureStyle& style_in) {
   const FigureStyle style = cost_style(style_in);
-  detail::Font font(style.font_path);
+  detail::Font& font = detail::thread_font(style.font_path);
   const CostPlotLayout L = layout_with(font, cost, options, style);
   const Sizes z = sizes_of(style);
   const double s = length_scale(style);

@@ -174,7 +174,7 @@ Image draw_png(const Scene& scene, int supersample) {
   const auto has_text = std::any_of(scene.items().begin(), scene.items().end(),
                                     [](const Item& it) { return std::holds_alternative<Text>(it); });
   if (!has_text) return image;
-  detail::Font font(scene.font_path());
+  detail::Font& font = detail::thread_font(scene.font_path());
   for (const Item& item : scene.items()) {
     if (const auto* t = std::get_if<Text>(&item)) draw_text(image, font, *t);
   }

@@ -5,6 +5,8 @@
 #include FT_FREETYPE_H
 
 #include <algorithm>
+#include <map>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -37,6 +39,13 @@ std::vector<char32_t> decode_utf8(std::string_view s) {
 }  // namespace
 
 const char* configured_font_path() { return HOVCOV_RENDER_FONT; }
+
+Font& thread_font(const std::string& path) {
+  thread_local std::map<std::string, std::unique_ptr<Font>> fonts;
+  std::unique_ptr<Font>& f = fonts[path];
+  if (!f) f = std::make_unique<Font>(path);
+  return *f;
+}
 
 Font::Font(const std::string& path) {
   const std::string file = path.empty() ? std::string(configured_font_path()) : path;

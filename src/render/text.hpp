@@ -33,4 +33,10 @@ class Font {
   FT_Face face_ = nullptr;
 };
 
+/// This thread's Font of `path` ("" as for Font), loaded on first use and kept for the thread's
+/// life: a figure measures and draws its labels several times, and loading a face costs more
+/// than drawing a label. A Font is not shared between threads (FreeType faces are not).
+/// @throws std::runtime_error  as Font's constructor.
+Font& thread_font(const std::string& path);
+
 }  // namespace hovcov::render::detail

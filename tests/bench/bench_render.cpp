@@ -19,11 +19,18 @@
 //                          of every picture with lines;
 //   BM_EncodeBlank         a blank 1024x1024 picture made and encoded: the floor of any PNG
 //                          picture at these settings.
+// Animations (issue 22):
+//   BM_AnimationFrame/cells  one 1280x720 frame of an animation: render_partition and
+//                            AnimationWriter::add_frame (libx264, MP4), two slightly different
+//                            diagrams in turn so that no frame repeats the one before;
+//   BM_PngFrame/cells        the same frames written as PNG (render_partition, encode_png): the
+//                            peer; the target is at most 2x its time.
 // The first render of a process (context creation, shader JIT) is done before timing.
 #include <benchmark/benchmark.h>
 
 #include <map>
 
+#include "hovcov/render/animation.hpp"
 #include "hovcov/render/figures.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
 #include "bench_sites.hpp"
@@ -114,8 +121,53 @@ void BM_EncodeBlank(benchmark::State& state) {
   state.counters["bytes"] = static_cast<double>(bytes);
 }
 
+// The diagram for `cells` and a copy with every site moved by 0.002: consecutive frames differ.
+const hovcov::OrderKDiagram& moved_diagram_for(int cells) {
+  static std::map<int, hovcov::OrderKDiagram> cache;
+  auto it = cache.find(cells);
+  if (it == cache.end()) {
+    hovcov::Points p = diagram_for(cells).sites();
+    for (hovcov::Vec2& q : p) q = (q + hovcov::Vec2(0.002, 0.001)).cwiseMin(hovcov::Vec2(0.999, 0.999));
+    it = cache.emplace(cells, hovcov::OrderKDiagram(p, unit_square(), kOrder)).first;
+  }
+  return it->second;
+}
+
+hovcov::render::FigureStyle frame_style() {
+  hovcov::render::FigureStyle style;
+  style.width = 1280;
+  style.height = 720;
+  return style;
+}
+
+void BM_AnimationFrame(benchmark::State& state) {
+  const int cells = static_cast<int>(state.range(0));
+  const hovcov::OrderKDiagram* d[2] = {&diagram_for(cells), &moved_diagram_for(cells)};
+  const auto style = frame_style();
+  hovcov::render::AnimationWriter writer("bench.mp4", 1280, 720, 25);
+  writer.add_frame(hovcov::render::render_partition(*d[1], style));  // warm-up
+  long frame = 0;
+  for (auto _ : state) writer.add_frame(hovcov::render::render_partition(*d[frame++ % 2], style));
+  state.counters["cells"] = static_cast<double>(d[0]->cells().size());
+}
+
+void BM_PngFrame(benchmark::State& state) {
+  const int cells = static_cast<int>(state.range(0));
+  const hovcov::OrderKDiagram* d[2] = {&diagram_for(cells), &moved_diagram_for(cells)};
+  const auto style = frame_style();
+  benchmark::DoNotOptimize(hovcov::render::render_partition(*d[1], style));  // warm-up
+  long frame = 0;
+  for (auto _ : state) {
+    const std::string png = hovcov::render::encode_png(hovcov::render::render_partition(*d[frame++ % 2], style));
+    benchmark::DoNotOptimize(png.data());
+  }
+  state.counters["cells"] = static_cast<double>(d[0]->cells().size());
+}
+
 }  // namespace
 
+BENCHMARK(BM_AnimationFrame)->ArgName("cells")->Arg(100)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PngFrame)->ArgName("cells")->Arg(100)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderPartition)->ArgName("cells")->Arg(100)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OrderKBuild)->ArgName("cells")->Arg(100)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderPixels)->ArgName("cells")->Arg(100)->Arg(10000)->Unit(benchmark::kMillisecond);
