@@ -40,6 +40,7 @@ elseif(HOVCOV_BUILD_TESTS)
         endif()
         if(module STREQUAL "render")  # the animation tests decode with FFmpeg's libraries
           target_link_libraries(unit_${module} PRIVATE PkgConfig::FFMPEG)
+          target_compile_definitions(unit_${module} PRIVATE HOVCOV_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
         endif()
         gtest_discover_tests(unit_${module} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
       endif()

@@ -13,6 +13,7 @@ extern "C" {
 #include <array>
 #include <cctype>
 #include <cstring>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -139,7 +140,10 @@ struct AnimationWriter::State {
 void AnimationWriter::State::open() {
   // libx264 reports its settings and statistics at the INFO level on every file; FFmpeg's log
   // level is process-wide, so it is only lowered from FFmpeg's default (a caller's choice stays).
-  if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_ERROR);
+  static std::once_flag quiet;
+  std::call_once(quiet, [] {
+    if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_ERROR);
+  });
   const bool gif = format == AnimationFormat::gif;
   check(avformat_alloc_output_context2(&muxer, nullptr, gif ? "gif" : "mp4", nullptr), "no muxer");
   muxer->flags |= AVFMT_FLAG_BITEXACT;

@@ -16,9 +16,9 @@ struct Rgba8 {
 inline Rgba8 opaque(Rgb c, std::uint8_t alpha = 255) { return {c.r, c.g, c.b, alpha}; }
 
 /// Triangles in the final image's pixel coordinates (x right, y down), drawn in insertion order
-/// (with alpha blending if some colour is translucent), then the painted fills (convex polygons
-/// of one colour) on top of all triangles, in their insertion order, then the rounds (discs and
-/// rings) on top of everything, in their insertion order. Lines are tessellated here, not drawn
+/// (with alpha blending if some colour is translucent), then the painted ops on top of all
+/// triangles, in their insertion order: fills (convex polygons, or rings by the even-odd rule,
+/// of one colour), rounds (discs and rings) and pictures (images over a rectangle, clipped). Lines are tessellated here, not drawn
 /// by OpenGL's line mode, so wide lines look the same on every driver. Fills and rounds are not
 /// triangles: rasterize paints the canvas pixels whose centres lie in the shape straight into the
 /// canvas after OpenGL, one row span per row (an exact circle; on llvmpipe a square cut by a

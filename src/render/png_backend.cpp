@@ -111,7 +111,7 @@ std::size_t lower_shapes(detail::Scene& out, const std::vector<Item>& items, std
   return last;
 }
 
-// The scene's items other than text, in order; true once something has been painted.
+// The scene's items other than text, in order: paths to OpenGL until the first painted item.
 void lower(detail::Scene& out, const Scene& scene) {
   bool painting = false;
   const std::vector<Item>& items = scene.items();

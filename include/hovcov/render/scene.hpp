@@ -84,7 +84,7 @@ using Item = std::variant<Shape, Path, Marker, Raster, Text>;
 /// The figure as data: size, background, font and the items in drawing order.
 class Scene {
  public:
-  /// @param width, height  the canvas in scene units (pixels), 1..16384 each once rounded.
+  /// @param width, height  the canvas in scene units (pixels), 1..16384 each.
   /// @param background     the colour under everything.
   /// @throws InvalidInput  for a size out of range.
   Scene(int width, int height, Rgb background = {255, 255, 255});

@@ -66,8 +66,8 @@ Points axpy(const Points& p, double h, const Points& v) {
 }
 
 TEST(PaperFigure4, WritesTheFourPictures) {
-  const fs::path scenario_file =
-      fs::path(__FILE__).parent_path() / "../../../data/scenarios/paper_order2_50.yaml";
+  // The data directory from the build (__FILE__ is relative when ccache's base_dir is set).
+  const fs::path scenario_file = fs::path(HOVCOV_DATA_DIR) / "scenarios/paper_order2_50.yaml";
   const io::Scenario scenario = io::load_scenario(scenario_file);
   const ConvexPolygon region = scenario.region_polygon();
   const int k = scenario.order;

@@ -17,8 +17,10 @@
 
 #include "hovcov/density/gaussian_mixture.hpp"
 #include "hovcov/error.hpp"
+#include "hovcov/cost/sum_sq.hpp"
 #include "hovcov/render/backends.hpp"
 #include "hovcov/render/figures.hpp"
+#include "hovcov/render/run_animation.hpp"
 #include "hovcov/render/scene.hpp"
 
 namespace hovcov::render {
@@ -112,7 +114,7 @@ TEST(SceneFill, RingsWithHolesAreFilledByTheEvenOddRule) {
         }
       }
       if (near_edge) continue;
-      const bool in = inside(outer, c) != inside(hole, c) != inside(other, c);
+      const bool in = (inside(outer, c) != inside(hole, c)) != inside(other, c);
       ASSERT_EQ(im.at(x, y), in ? fill : scene.background()) << x << "," << y;
     }
   }
@@ -297,6 +299,54 @@ TEST(VectorBackEnds, SvgAndPdfRenderedBackMatchThePng) {
   EXPECT_NE(text.find("H = 0.0123"), std::string::npos) << text;
   EXPECT_NE(text.find("1.5"), std::string::npos) << text;
   EXPECT_EQ(draw_pdf(c.scene), read_file(pdf)) << "the same bytes";
+}
+
+}  // namespace
+}  // namespace hovcov::render
+
+namespace hovcov::render {
+namespace {
+
+// The field view: at every grid cell centre, f of the k nearest agents equals the least f over
+// all k-subsets (Lemma 1, for a cost non-decreasing in every distance), computed here by brute
+// force; `negate` flips the sign; the heat map's colour at the largest sample is the map's top.
+TEST(FieldView, CostFieldIsTheLeastCostOverAllKSubsets) {
+  const ConvexPolygon region({{0, 0}, {3, 0}, {3, 2}, {0, 2}});
+  const Points sites = random_sites(7, 21, region);
+  const SumSqCost cost;
+  const ScalarField f = sample_cost_field(region, sites, 2, cost, 24, false, "f");
+  ASSERT_EQ(f.nx, 24);
+  ASSERT_EQ(f.ny, 16);
+  for (int j = 0; j < f.ny; ++j) {
+    for (int i = 0; i < f.nx; ++i) {
+      const Vec2 q = f.lo + Vec2((i + 0.5) * 3.0 / f.nx, (j + 0.5) * 2.0 / f.ny);
+      double least = 1e300;
+      for (std::size_t a = 0; a < sites.size(); ++a) {
+        for (std::size_t b = a + 1; b < sites.size(); ++b) {
+          least = std::min(least, 0.5 * ((sites[a] - q).squaredNorm() + (sites[b] - q).squaredNorm()));
+        }
+      }
+      EXPECT_NEAR(f.values[static_cast<std::size_t>(j) * f.nx + i], least, 1e-12 * (1 + least)) << i << "," << j;
+    }
+  }
+  const ScalarField g = sample_cost_field(region, sites, 2, cost, 24, true, "-f");
+  EXPECT_EQ(g.values[5], -f.values[5]);
+  EXPECT_THROW(sample_cost_field(region, sites, 8, cost, 24, false, ""), InvalidInput);
+
+  PartitionPicture picture;
+  picture.field = &g;
+  FigureStyle style;
+  style.layers.cells = style.layers.agents = false;
+  const Image im = render_partition(OrderKDiagram(sites, region, 2), style, picture);
+  const RegionLayout L = region_layout(region, style, true);
+  const auto top = std::max_element(g.values.begin(), g.values.end()) - g.values.begin();
+  const int i = static_cast<int>(top) % g.nx, j = static_cast<int>(top) / g.nx;
+  const Vec2 q = g.lo + Vec2((i + 0.5) * 3.0 / g.nx, (j + 0.5) * 2.0 / g.ny);
+  EXPECT_EQ(pixel_at(im, L.frame.to_pixel(q)), colour_at(ColourMap::viridis, 1.0));
+  ScalarField bad = g;
+  bad.values.pop_back();
+  picture.field = &bad;
+  EXPECT_THROW(render_partition(OrderKDiagram(sites, region, 2), style, picture), InvalidInput);
 }
 
 }  // namespace
