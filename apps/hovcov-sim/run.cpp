@@ -42,7 +42,28 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
 
-const char* const trajectory_header = "t,agent,x,y\n";
+// trajectory.csv's header: the agent model's state after x,y (docs/output-formats.md).
+std::string trajectory_header(io::DynamicsType model) {
+  switch (model) {
+    case io::DynamicsType::unicycle: return "t,agent,x,y,theta\n";
+    case io::DynamicsType::double_integrator: return "t,agent,x,y,vx,vy\n";
+    case io::DynamicsType::single_integrator: break;
+  }
+  return "t,agent,x,y\n";
+}
+
+// The model's own columns of one agent's row: the heading or the velocity (empty otherwise).
+struct ModelColumns {
+  std::vector<double> headings;  // unicycle
+  Points velocities;             // double integrator
+  static ModelColumns of(const control::StepState& s, io::DynamicsType model) {
+    ModelColumns m;
+    if (model == io::DynamicsType::unicycle && s.headings != nullptr) m.headings = *s.headings;
+    if (model == io::DynamicsType::double_integrator) m.velocities = s.velocities;
+    return m;
+  }
+  std::string row_tail(std::size_t i) const;
+};
 const char* const cost_header = "t,H,grad_norm,min_separation\n";
 
 // Shortest round-trip form of a double.
@@ -143,6 +164,12 @@ std::optional<Setup> setup_resume(const RunOptions& o) {
   return s;
 }
 
+std::string ModelColumns::row_tail(std::size_t i) const {
+  if (!headings.empty()) return "," + num(headings[i]);
+  if (!velocities.empty()) return "," + num(velocities[i].x()) + "," + num(velocities[i].y());
+  return {};
+}
+
 // The rows so far as the figures need them, read back from the logs (exact: shortest round-trip).
 void rebuild_series(const std::string& trajectory, const std::string& cost, int n,
                     render::Trajectories& paths, render::CostSeries& series) {
@@ -186,7 +213,8 @@ class Recorder {
   Recorder(const Setup& setup, const control::Problem& problem, const Density& density)
       : setup_(setup), problem_(problem), density_(density),
         trajectory_(setup.checkpoint ? RowLog(setup.work / "trajectory.csv.partial", setup.checkpoint->trajectory_bytes)
-                                     : RowLog(setup.work / "trajectory.csv.partial", trajectory_header)),
+                                     : RowLog(setup.work / "trajectory.csv.partial",
+                                              trajectory_header(setup.scenario.agents.dynamics.type))),
         cost_(setup.checkpoint ? RowLog(setup.work / "cost.csv.partial", setup.checkpoint->cost_bytes)
                                : RowLog(setup.work / "cost.csv.partial", cost_header)),
         every_(std::max(1, setup.scenario.output.every)),
@@ -204,8 +232,13 @@ class Recorder {
     // A step 0 checkpoint is the start one (no rows); a later one counts its own step's rows.
     const bool repeated = start_step_ > 0 && s.step == start_step_;
     const bool written = s.step % every_ == 0;
-    if (written && !repeated) write_row(s.t, s.H, s.gradient_norm, s.min_separation, s.positions, s.diagram);
-    if (!written) pending_ = Pending{s.step, s.t, s.H, s.gradient_norm, s.min_separation, s.positions};
+    const io::DynamicsType model = setup_.scenario.agents.dynamics.type;
+    if (written && !repeated) {
+      write_row(s.t, s.H, s.gradient_norm, s.min_separation, s.positions, ModelColumns::of(s, model), s.diagram);
+    }
+    if (!written) {
+      pending_ = Pending{s.step, s.t, s.H, s.gradient_norm, s.min_separation, s.positions, ModelColumns::of(s, model)};
+    }
     if (written) pending_.step = -1;
     if (s.diagram != nullptr) {
       final_.emplace(*s.diagram);
@@ -235,7 +268,7 @@ class Recorder {
   // The last step when it is not a multiple of `every` (always written).
   void write_pending() {
     if (pending_.step < 0) return;
-    write_row(pending_.t, pending_.H, pending_.g, pending_.sep, pending_.positions,
+    write_row(pending_.t, pending_.H, pending_.g, pending_.sep, pending_.positions, pending_.model,
               final_ ? &*final_ : nullptr);
   }
 
@@ -255,13 +288,15 @@ class Recorder {
     long step = -1;
     double t = 0, H = 0, g = 0, sep = 0;
     Points positions;
+    ModelColumns model;
   };
 
-  void write_row(double t, double H, double g, double sep, const Points& p, const OrderKDiagram* diagram) {
+  void write_row(double t, double H, double g, double sep, const Points& p, const ModelColumns& model,
+                 const OrderKDiagram* diagram) {
     const std::string ts = num(t);
     std::string rows;
     for (std::size_t i = 0; i < p.size(); ++i) {
-      rows += ts + "," + std::to_string(i) + "," + num(p[i].x()) + "," + num(p[i].y()) + "\n";
+      rows += ts + "," + std::to_string(i) + "," + num(p[i].x()) + "," + num(p[i].y()) + model.row_tail(i) + "\n";
     }
     trajectory_.append(rows);
     cost_.append(ts + "," + num(H) + "," + num(g) + "," + num(sep) + "\n");
@@ -358,7 +393,9 @@ int simulate_and_write(const RunOptions& o, Setup& setup) {
   const io::Scenario& scenario = setup.scenario;
   const std::unique_ptr<Density> density = io::make_density(scenario);
   const std::unique_ptr<CostFunction> cost = io::make_cost(scenario);
-  const control::Problem problem = io::make_problem(scenario, *density, *cost);
+  const std::unique_ptr<DensityOverTime> moving = io::make_density_over_time(scenario);
+  control::Problem problem = io::make_problem(scenario, *density, *cost);
+  problem.density_over_time = moving.get();
   io::SimulationSetup sim = io::simulation_setup(scenario);
   sim.simulation.threads = o.threads;
   // The initial partition (and the check that phi is not zero on Q) before any file is written.

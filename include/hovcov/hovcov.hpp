@@ -43,6 +43,8 @@
 #include "hovcov/coverage/coverage_config.hpp"
 #include "hovcov/coverage/evaluate.hpp"
 
+#include "hovcov/control/agent_dynamics.hpp"
 #include "hovcov/control/controller.hpp"
 #include "hovcov/control/decentralised.hpp"
 #include "hovcov/control/simulation.hpp"
+#include "hovcov/control/velocity_law.hpp"

@@ -61,6 +61,7 @@ coverage::Evaluation evaluate_released(const OrderKDiagram& diagram, const py::h
 }  // namespace hovcov::python
 
 #include "hovcov/control/simulation.hpp"
+#include "hovcov/density/density_over_time.hpp"
 
 namespace hovcov::python {
 
@@ -72,6 +73,9 @@ struct SimulationRequest {
   std::shared_ptr<const Density> density;
   std::shared_ptr<const CostFunction> cost;
   control::ControllerOptions controller;  ///< the built-in law (when controller_fn is None)
+  control::AgentDynamics dynamics;        ///< the agent model (run(): agents.dynamics)
+  /// A density that moves (run(): a moving gaussian_mixture), else null.
+  std::shared_ptr<const DensityOverTime> density_over_time;
   py::object controller_fn = py::none();  ///< fn(t, positions, evaluation) -> (n, 2), or None
   Points initial;
   control::IntegratorOptions integrator;

@@ -104,6 +104,8 @@ py::object run_py(const py::handle& s_or_path, const py::handle& threads, const 
   // The options hovcov-sim run takes from the scenario (the library's mapping).
   const io::SimulationSetup setup = io::simulation_setup(s);
   q.controller = setup.controller;
+  q.dynamics = io::agent_dynamics(s.agents.dynamics);
+  q.density_over_time = io::make_density_over_time(s);
   q.initial = s.agents.positions;
   q.integrator = setup.integrator;
   q.options = setup.simulation;

@@ -1,16 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// simulate() for Python: the library's closed loop (control::simulate) for the built-in laws,
-// closed_loop.hpp's for a Python control law or a FunctionDensity; a recording observer in C++
-// (no Python per step unless the user gives an observer); the Trajectory class.
+// simulate() for Python: the library's closed loop (control::simulate) for every law: the
+// built-in ones, or a Python control law as a control::VelocityLaw that takes the GIL per call; a
+// FunctionDensity is evaluated in batches through SimulationOptions::evaluator; a recording
+// observer in C++ (no Python per step unless the user gives an observer); the Trajectory class.
 #include <pybind11/stl.h>
-#include <tbb/task_arena.h>
 
 #include <chrono>
 #include <optional>
 
 #include "arrays.hpp"
 #include "bindings.hpp"
-#include "closed_loop.hpp"
 #include "hovcov/config.hpp"
 #include "hovcov/error.hpp"
 
@@ -68,39 +67,28 @@ bool call_observer(const py::object& observer, const control::StepState& s) {
   return r.is_none() || PyObject_IsTrue(r.ptr()) == 1;
 }
 
-Points call_controller(const py::object& fn, double t, const Points& p, const PyEvaluation& e) {
-  py::gil_scoped_acquire gil;
-  const py::object v = fn(t, points_array(p), e);
-  Points velocities = to_points(v, "controller: the returned velocities");
-  if (velocities.size() != p.size()) {
-    throw InvalidInput("controller: the returned velocities: expected shape (" + std::to_string(p.size()) +
-                       ", 2), got (" + std::to_string(velocities.size()) + ", 2)");
+// A Python control law fn(t, positions, evaluation) -> (n, 2) as a library law: called on the
+// thread that runs control::simulate, with the GIL taken for the call. The evaluation handed to
+// Python owns copies of the diagram and evaluation (Python may keep it past the call).
+class PythonLaw final : public control::VelocityLaw {
+ public:
+  explicit PythonLaw(py::object fn) : fn_(std::move(fn)) {}
+  Points velocities(const control::LawInput& in) const override {
+    auto d = std::make_shared<const OrderKDiagram>(in.diagram);
+    auto e = std::make_shared<const coverage::Evaluation>(in.evaluation);
+    py::gil_scoped_acquire gil;
+    const py::object v = fn_(in.t, points_array(in.positions), PyEvaluation{std::move(e), std::move(d)});
+    Points out = to_points(v, "controller: the returned velocities");
+    if (out.size() != in.positions.size()) {
+      throw InvalidInput("controller: the returned velocities: expected shape (" +
+                         std::to_string(in.positions.size()) + ", 2), got (" + std::to_string(out.size()) + ", 2)");
+    }
+    return out;
   }
-  return velocities;
-}
 
-control::SimulationResult run_closed_loop(const SimulationRequest& q, const control::Observer& observer) {
-  control::validate(q.controller);
-  q.cost->check_order(q.order);
-  coverage::EvaluateOptions eval = q.options.evaluate;
-  eval.threads = 0;  // the arena below
-  const RightHandSide rhs = [&](double t, const Points& p) {
-    auto d = std::make_shared<const OrderKDiagram>(p, q.region, q.order);
-    auto e = std::make_shared<const coverage::Evaluation>(evaluate_without_gil(*d, *q.density, *q.cost, eval));
-    Points v = q.controller_fn.is_none() ? control::velocities(q.controller, p, *e)
-                                         : call_controller(q.controller_fn, t, p, PyEvaluation{e, d});
-    return StateDynamics{std::move(d), std::move(e), std::move(v)};
-  };
-  control::SimulationResult result;
-  const auto body = [&] { result = integrate_closed_loop(q.region, q.initial, q.integrator, rhs, observer); };
-  if (q.options.threads == 0) {
-    body();
-  } else {
-    tbb::task_arena arena(q.options.threads);
-    arena.execute(body);
-  }
-  return result;
-}
+ private:
+  py::object fn_;
+};
 
 }  // namespace
 
@@ -131,15 +119,17 @@ Trajectory run_simulation(const SimulationRequest& q) {
     }
     return has_observer ? call_observer(q.observer, s) : true;
   };
+  std::optional<PythonLaw> law;
+  control::Problem problem{q.region, q.order, q.density.get(), q.cost.get(), q.controller};
+  if (!q.controller_fn.is_none()) problem.law = &law.emplace(q.controller_fn);
+  problem.dynamics = q.dynamics;
+  problem.density_over_time = q.density_over_time.get();
+  control::SimulationOptions options = q.options;
+  if (is_function_density(*q.density)) options.evaluator = &evaluate_without_gil;  // batched phi
   const auto start = std::chrono::steady_clock::now();
   {
     py::gil_scoped_release release;
-    if (own_loop) {
-      out.result = run_closed_loop(q, observer);
-    } else {
-      const control::Problem problem{q.region, q.order, q.density.get(), q.cost.get(), q.controller};
-      out.result = control::simulate(problem, q.initial, q.integrator, q.options, observer);
-    }
+    out.result = control::simulate(problem, q.initial, q.integrator, options, observer);
   }
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   recorder.finish();

@@ -26,6 +26,9 @@ void validate(const ControllerOptions& o) {
   if (o.max_speed && (!(*o.max_speed > 0.0) || std::isnan(*o.max_speed))) {
     throw InvalidInput("controller: max_speed must be > 0, got " + std::to_string(*o.max_speed));
   }
+  if (o.tracking_terms < 0 || o.tracking_terms > config::max_tracking_terms) {
+    throw InvalidInput("controller: tracking_terms must be in 0.." + std::to_string(config::max_tracking_terms));
+  }
   if (o.separation) {
     if (!(o.separation->radius > 0.0) || !std::isfinite(o.separation->radius)) {
       throw InvalidInput("controller: separation.radius must be finite and > 0");
@@ -40,7 +43,8 @@ Vec2 law_velocity(const ControllerOptions& o, const Vec2& p, const Vec2& gradien
                   const Vec2& centroid_W) {
   switch (o.law) {
     case Law::gradient: return -o.gain * gradient;
-    case Law::centroid: return o.gain * (centroid_W - p);
+    case Law::centroid:
+    case Law::tracking: return o.gain * (centroid_W - p);
   }
   return Vec2::Zero();
 }
@@ -129,7 +133,8 @@ Points separation_term(const Points& p, const Separation& s) {
   return u;
 }
 
-Points velocities(const ControllerOptions& o, const Points& p, const coverage::Evaluation& e) {
+Points velocities(const ControllerOptions& o, const Points& p, const coverage::Evaluation& e,
+                  const Points* feedforward) {
   const int n = static_cast<int>(p.size());
   Points v(n);
   const Points u = o.separation ? separation_term(p, *o.separation) : Points{};
@@ -137,6 +142,7 @@ Points velocities(const ControllerOptions& o, const Points& p, const coverage::E
     for (int i = begin; i < end; ++i) {
       Vec2 vi = law_velocity(o, p[i], e.gradient[i], e.centroid_W[i]);
       if (o.separation) vi += u[i];
+      if (feedforward != nullptr) vi += (*feedforward)[i];
       v[i] = saturate(vi, o.max_speed);
     }
   });

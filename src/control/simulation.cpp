@@ -11,6 +11,7 @@
 #include <boost/numeric/odeint/external/eigen/eigen.hpp>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -30,9 +31,9 @@ namespace {
 
 using hovcov::detail::with_threads;  // src/coverage/with_threads.hpp
 
-// Every agent projected onto Q (in parallel for many agents; each writes its own entries).
-void project_state(const ConvexPolygon& region, State& x) {
-  const auto n = static_cast<int>(x.size() / 2);
+// Every agent's position (the first 2n entries) projected onto Q (in parallel for many agents;
+// each writes its own entries).
+void project_state(const ConvexPolygon& region, State& x, int n) {
   auto project = [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       const Vec2 q = project_onto(region, Vec2(x[2 * i], x[2 * i + 1]));
@@ -48,8 +49,9 @@ void project_state(const ConvexPolygon& region, State& x) {
                     [&](const tbb::blocked_range<int>& r) { project(r.begin(), r.end()); });
 }
 
-Points to_points(const State& x) {
-  Points p(static_cast<std::size_t>(x.size() / 2));
+// The positions: the state's first 2n entries.
+Points to_points(const State& x, int n) {
+  Points p(static_cast<std::size_t>(n));
   for (std::size_t i = 0; i < p.size(); ++i) p[i] = Vec2(x[2 * i], x[2 * i + 1]);
   return p;
 }
@@ -64,12 +66,19 @@ State to_state(const Points& p) {
 
 void validate(const Problem& problem, const Points& initial, const IntegratorOptions& in,
               const SimulationOptions& o) {
-  if (problem.density == nullptr || problem.cost == nullptr) {
+  if ((problem.density == nullptr && problem.density_over_time == nullptr) || problem.cost == nullptr) {
     throw InvalidInput("simulate: density and cost must be given");
+  }
+  if (o.mode == Mode::decentralised && problem.controller.law == Law::tracking) {
+    throw InvalidInput("simulate: the tracking law runs in centralised mode only");
   }
   validate(problem.controller);
   problem.cost->check_order(problem.order);
   if (initial.size() < 2) throw InvalidInput("simulate: at least 2 agents are needed");
+  validate(problem.dynamics, static_cast<int>(initial.size()));
+  if (o.mode == Mode::decentralised && (problem.law != nullptr || o.evaluator)) {
+    throw InvalidInput("simulate: a law of one's own or an evaluator runs in centralised mode only");
+  }
   for (std::size_t i = 0; i < initial.size(); ++i) {
     if (!initial[i].allFinite() || !problem.region.contains(initial[i])) {
       throw InvalidInput("simulate: initial agent " + std::to_string(i) + " is not inside the region");
@@ -92,11 +101,15 @@ void validate(const Problem& problem, const Points& initial, const IntegratorOpt
         !std::isfinite(r->t) || r->t > in.t_end ||
         (decentralised && r->neighbour_sets.size() != initial.size()) ||
         (!decentralised && !r->neighbour_sets.empty()) ||
-        r->H_window.size() > static_cast<std::size_t>(in.stall_window)) {
+        r->H_window.size() > static_cast<std::size_t>(in.stall_window) ||
+        r->extra_state.size() != static_cast<std::size_t>(extra_per_agent(problem.dynamics.model)) * initial.size()) {
       throw InvalidInput("simulate: the resume state does not belong to this problem");
     }
     for (const auto& p : r->positions) {
       if (!p.allFinite()) throw InvalidInput("simulate: the resume state has a non-finite position");
+    }
+    for (double e : r->extra_state) {
+      if (!std::isfinite(e)) throw InvalidInput("simulate: the resume state has a non-finite model entry");
     }
     for (const auto& set : r->neighbour_sets) {
       for (int j : set) {
@@ -108,19 +121,71 @@ void validate(const Problem& problem, const Points& initial, const IntegratorOpt
   }
 }
 
-// evaluate_dynamics with the diagram from `builder` when given (which reuses its last build's
+// The agent model's entries of the state as the law sees them (velocity_law.hpp, LawInput).
+struct ModelState {
+  std::vector<double> headings;  // unicycle
+  Points agent_velocities;       // double integrator
+};
+
+ModelState model_state(const AgentDynamics& dynamics, const State& x, int n) {
+  ModelState m;
+  if (dynamics.model == AgentModel::unicycle) {
+    m.headings.assign(x.data() + 2 * n, x.data() + 3 * n);
+  } else if (dynamics.model == AgentModel::double_integrator) {
+    m.agent_velocities.resize(n);
+    for (int i = 0; i < n; ++i) m.agent_velocities[i] = Vec2(x[2 * n + 2 * i], x[2 * n + 2 * i + 1]);
+  }
+  return m;
+}
+
+// What one right-hand side needs besides the problem and the positions.
+struct RhsContext {
+  double t = 0.0;
+  const Density* density = nullptr;      // phi at t
+  const ModelState* model = nullptr;
+  const Evaluator* evaluator = nullptr;  // empty or null: coverage::evaluate
+  OrderKBuilder* builder = nullptr;      // null: a fresh diagram
+  double rel_tol = 1e-10;                // the quadrature's tolerance
+};
+
+// The law's commands: a law of one's own, or the built-in law (velocity_law.hpp).
+Points law_commands(const Problem& problem, const Points& positions, const OrderKDiagram& diagram,
+                    const coverage::Evaluation& e, const RhsContext& c) {
+  // The paper's laws on a fixed density: exactly the controller's velocities.
+  if (problem.law == nullptr && problem.density_over_time == nullptr) {
+    return velocities(problem.controller, positions, e);
+  }
+  static const ModelState none;
+  const ModelState& m = c.model != nullptr ? *c.model : none;
+  const LawInput in{c.t, positions, diagram, e, *c.density, *problem.cost, m.headings, m.agent_velocities,
+                    problem.density_over_time, c.rel_tol};
+  if (problem.law == nullptr) return builtin_velocities(problem.controller, in);
+  Points w = problem.law->velocities(in);
+  if (w.size() != positions.size()) {
+    throw InvalidInput("control law: returned " + std::to_string(w.size()) + " commands for " +
+                       std::to_string(positions.size()) + " agents");
+  }
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (!w[i].allFinite()) throw InvalidInput("control law: command " + std::to_string(i) + " is not finite");
+  }
+  return w;
+}
+
+// evaluate_dynamics with the diagram from `c.builder` when given (which reuses its last build's
 // triangulations and recycled storage; the diagram is the same bits as a fresh one).
 Dynamics evaluate_dynamics_with(const Problem& problem, const Points& positions,
-                                const coverage::EvaluateOptions& options, OrderKBuilder* builder) {
+                                const coverage::EvaluateOptions& options, const RhsContext& c) {
   if (options.threads < 0) throw InvalidInput("evaluate_dynamics: threads must be >= 0");
   std::optional<Dynamics> d;
   // One arena for the build, the evaluation and the controller (the build runs in the arena it
   // is called from, so `threads` must hold for it too).
   with_threads(options.threads, [&] {
-    OrderKDiagram diagram = builder != nullptr ? builder->build(positions, problem.region, problem.order)
-                                               : OrderKDiagram(positions, problem.region, problem.order);
-    coverage::Evaluation e = coverage::evaluate(diagram, *problem.density, *problem.cost, options);
-    Points v = velocities(problem.controller, positions, e);
+    OrderKDiagram diagram = c.builder != nullptr ? c.builder->build(positions, problem.region, problem.order)
+                                                 : OrderKDiagram(positions, problem.region, problem.order);
+    coverage::Evaluation e = (c.evaluator != nullptr && *c.evaluator)
+                                 ? (*c.evaluator)(diagram, *c.density, *problem.cost, options)
+                                 : coverage::evaluate(diagram, *c.density, *problem.cost, options);
+    Points v = law_commands(problem, positions, diagram, e, c);
     d.emplace(Dynamics{std::move(diagram), std::move(e), std::move(v)});
   });
   return std::move(*d);
@@ -130,7 +195,13 @@ Dynamics evaluate_dynamics_with(const Problem& problem, const Points& positions,
 struct Record {
   State x;
   Points positions;
-  Points velocities;
+  Points velocities;  // dp_i/dt
+  State rate;         // d/dt of the whole state
+  Points inputs;      // the model's inputs (agent_dynamics.hpp, ModelRate)
+  std::vector<double> headings;  // unicycle
+  double max_rate = 0.0;         // the stop rule's speed
+  double t = 0.0;                // the time it was made at
+  std::shared_ptr<const Density> density;  // phi at t when the density moves
   double H = 0.0;
   double gradient_norm = 0.0;
   std::optional<Dynamics> dynamics;             // centralised
@@ -141,7 +212,7 @@ struct Record {
 class ClosedLoop {
  public:
   ClosedLoop(const Problem& problem, const SimulationOptions& options, const Points& initial)
-      : problem_(problem), options_(options) {
+      : problem_(problem), options_(options), n_(static_cast<int>(initial.size())) {
     eval_options_ = options.evaluate;
     eval_options_.threads = options.threads;
     if (options.mode == Mode::decentralised && options.resume != nullptr) {
@@ -155,19 +226,21 @@ class ClosedLoop {
     }
   }
 
-  // The odeint system: dxdt = controller(x). Every evaluation is kept as the latest record.
-  void operator()(const State& x, State& dxdt, double /*t*/) {
+  // The odeint system: dxdt = model(law(x, t)). Every evaluation is kept as the latest record.
+  void operator()(const State& x, State& dxdt, double t) {
     ++evaluations_;
-    Record r = compute(x);
-    dxdt = to_state(r.velocities);
+    Record r = compute(x, t);
+    dxdt = r.rate;
     replace_last(std::move(r));
   }
 
   // The record at x: the latest evaluation if it was at x with the current sets, else a new one.
-  const Record& at(const State& x) {
-    if (!last_ || last_->x.size() != x.size() || last_->x != x) {
+  // A density that moves makes the time part of the state.
+  const Record& at(const State& x, double t) {
+    const bool moves = problem_.density_over_time != nullptr;
+    if (!last_ || last_->x.size() != x.size() || last_->x != x || (moves && last_->t != t)) {
       ++evaluations_;
-      replace_last(compute(x));
+      replace_last(compute(x, t));
     }
     return *last_;
   }
@@ -191,45 +264,65 @@ class ClosedLoop {
     last_ = std::move(r);
   }
 
-  Record compute(const State& x) {
+  // The agent model turns the law's commands into the state's rate.
+  void apply_model(Record& r, const Points& commands) const {
+    ModelRate m = model_rate(problem_.dynamics, r.x, commands);
+    r.rate = std::move(m.rate);
+    r.velocities = std::move(m.velocities);
+    r.inputs = std::move(m.inputs);
+    r.max_rate = m.max_rate;
+  }
+
+  Record compute(const State& x, double t) {
     Record r;
     r.x = x;
-    r.positions = to_points(x);
-    const int n = static_cast<int>(r.positions.size());
+    r.positions = to_points(x, n_);
+    const int n = n_;
+    ModelState model = model_state(problem_.dynamics, x, n);
+    r.t = t;
+    r.density = problem_.density_over_time != nullptr ? problem_.density_over_time->at(t) : nullptr;
+    const Density* phi = r.density ? r.density.get() : problem_.density;
     if (options_.mode == Mode::centralised) {
       // The builder starts from the latest build's triangulations: consecutive states differ
       // little, so they mostly certify for this one; the diagram is the same bits either way.
-      Dynamics d = evaluate_dynamics_with(problem_, r.positions, eval_options_, &builder_);
+      const RhsContext c{t, phi, &model, &options_.evaluator, &builder_, eval_options_.rel_tol};
+      Dynamics d = evaluate_dynamics_with(problem_, r.positions, eval_options_, c);
       r.H = d.evaluation.H;
       double g2 = 0.0;
       for (const auto& g : d.evaluation.gradient) g2 += g.squaredNorm();
       r.gradient_norm = std::sqrt(g2);
-      r.velocities = d.velocities;
+      apply_model(r, d.velocities);
+      r.headings = std::move(model.headings);
       r.dynamics.emplace(std::move(d));
       return r;
     }
     std::vector<LocalResult> local(n);
     coverage::EvaluateOptions one = eval_options_;
     one.threads = 1;
+    Problem at_t = problem_;  // phi at this time for the agents' local diagrams
+    at_t.density = phi;
     tbb::parallel_for(0, n, [&](int i) {
-      local[i] = local_agent_step(problem_, r.positions, i, sets_[i], one);
+      local[i] = local_agent_step(at_t, r.positions, i, sets_[i], one);
     });
-    r.velocities.resize(n);
+    Points commands(n);
     r.local_neighbours.resize(n);
     double g2 = 0.0;
     for (int i = 0; i < n; ++i) {
-      r.velocities[i] = local[i].velocity;
+      commands[i] = local[i].velocity;
       r.H += local[i].H_share;
       g2 += local[i].gradient.squaredNorm();
       r.local_neighbours[i] = std::move(local[i].neighbours);
     }
     r.gradient_norm = std::sqrt(g2);
+    apply_model(r, commands);
+    r.headings = std::move(model.headings);
     r.used_sets = sets_;
     return r;
   }
 
   const Problem& problem_;
   const SimulationOptions& options_;
+  int n_;
   coverage::EvaluateOptions eval_options_;
   std::vector<std::vector<int>> sets_;
   std::optional<Record> last_;
@@ -267,6 +360,23 @@ class StallWindow {
   std::vector<double> values_;
 };
 
+// The one place where an accepted step's new state becomes the agents' state: every position
+// projected onto Q (the model's own entries, headings or velocities, are kept).
+void apply_step(const Problem& problem, State& x, int n) { project_state(problem.region, x, n); }
+
+// The whole initial state: positions, then the model's entries (agent_dynamics.hpp).
+State initial_state(const Problem& problem, const RunState& carried, bool resumed) {
+  const int n = static_cast<int>(carried.positions.size());
+  const State p = to_state(carried.positions);
+  const State extra = resumed ? State(Eigen::Map<const State>(carried.extra_state.data(),
+                                                              static_cast<Eigen::Index>(carried.extra_state.size())))
+                              : initial_extra_state(problem.dynamics, n);
+  if (extra.size() == 0) return p;
+  State x(p.size() + extra.size());
+  x << p, extra;
+  return x;
+}
+
 SimulationResult run(const Problem& problem, const Points& initial, const IntegratorOptions& in,
                      const SimulationOptions& options, const Observer& observer) {
   using Algebra = odeint::vector_space_algebra;
@@ -283,17 +393,19 @@ SimulationResult run(const Problem& problem, const Points& initial, const Integr
   carried.positions = initial;
   carried.min_separation = std::numeric_limits<double>::infinity();
   if (options.resume != nullptr) carried = *options.resume;
-  State x = to_state(carried.positions);
+  const int n = static_cast<int>(initial.size());
+  State x = initial_state(problem, carried, options.resume != nullptr);
   double t = carried.t, dt = carried.dt;
   result.rejected_steps = carried.rejected_steps;
   StallWindow stall(in, carried.H_window);
   // Ends within a relative rounding of t_end are t_end (fixed steps that do not divide it exactly).
   const double t_eps = 1e-12 * std::max(1.0, in.t_end);
   for (long step = carried.step;; ++step) {
-    const Record* r = &loop.at(x);
+    const Record* r = &loop.at(x, t);
     loop.adopt_neighbours(*r);
     if (options.mode == Mode::decentralised) r = &loop.kept();
     const double speed = max_speed(r->velocities);
+    const bool unicycle = problem.dynamics.model == AgentModel::unicycle;
     const double sep = min_separation(r->positions);
     if (step == 0) carried.H_initial = r->H;
     result.H_initial = carried.H_initial;
@@ -311,17 +423,20 @@ SimulationResult run(const Problem& problem, const Points& initial, const Integr
       if (options.mode == Mode::decentralised) carried.neighbour_sets = r->used_sets;
       carried.rejected_steps = result.rejected_steps;
       carried.H_window = stall.values();
+      carried.extra_state.assign(r->x.data() + 2 * n, r->x.data() + r->x.size());
       const StepState s{step, t, r->positions, r->velocities, r->H, r->gradient_norm, sep, speed,
                         r->dynamics ? &r->dynamics->diagram : nullptr,
                         r->dynamics ? &r->dynamics->evaluation : nullptr,
-                        options.mode == Mode::decentralised ? &r->used_sets : nullptr, &carried};
+                        options.mode == Mode::decentralised ? &r->used_sets : nullptr, &carried,
+                        unicycle ? &r->headings : nullptr, r->inputs.empty() ? nullptr : &r->inputs,
+                        r->density ? r->density.get() : problem.density};
       keep_going = observer(s);
     }
     carried.min_separation = result.min_separation;
     const bool stalled = stall.push(r->H);
-    if (speed < in.tolerance || stalled) {
+    if (r->max_rate < in.tolerance || stalled) {
       result.converged = true;
-      result.stop_reason = speed < in.tolerance ? StopReason::speed : StopReason::stall;
+      result.stop_reason = r->max_rate < in.tolerance ? StopReason::speed : StopReason::stall;
       break;
     }
     if (t >= in.t_end - t_eps) break;
@@ -335,7 +450,7 @@ SimulationResult run(const Problem& problem, const Points& initial, const Integr
       break;
     }
 
-    const State dxdt = to_state(r->velocities);
+    const State dxdt = r->rate;
     const double h = std::min(dt, in.t_end - t);
     switch (in.method) {
       case Method::euler:
@@ -370,9 +485,9 @@ SimulationResult run(const Problem& problem, const Points& initial, const Integr
         break;
       }
     }
-    project_state(problem.region, x);
+    apply_step(problem, x, n);
   }
-  result.final_positions = to_points(x);
+  result.final_positions = to_points(x, n);
   result.rhs_evaluations = loop.evaluations();
   return result;
 }
@@ -392,7 +507,16 @@ std::string_view to_string(StopReason reason) {
 
 Dynamics evaluate_dynamics(const Problem& problem, const Points& positions,
                            const coverage::EvaluateOptions& options) {
-  return evaluate_dynamics_with(problem, positions, options, nullptr);
+  const ModelState at_rest = model_state(problem.dynamics,
+                                         State::Zero(static_cast<Eigen::Index>(positions.size()) *
+                                                     (2 + extra_per_agent(problem.dynamics.model))),
+                                         static_cast<int>(positions.size()));
+  if (problem.density == nullptr && problem.density_over_time == nullptr) {
+    throw InvalidInput("evaluate_dynamics: a density must be given");
+  }
+  const auto phi0 = problem.density_over_time != nullptr ? problem.density_over_time->at(0.0) : nullptr;
+  const RhsContext c{0.0, phi0 ? phi0.get() : problem.density, &at_rest, nullptr, nullptr, options.rel_tol};
+  return evaluate_dynamics_with(problem, positions, options, c);
 }
 
 SimulationResult simulate(const Problem& problem, const Points& initial,

@@ -46,6 +46,12 @@ std::string checkpoint_json(const RunCheckpoint& c) {
   j["cost_bytes"] = c.cost_bytes;
   j["positions"] = positions;
   j["neighbour_sets"] = s.neighbour_sets;
+  // Unicycle headings or double-integrator velocities; absent for single integrators.
+  if (!s.extra_state.empty()) {
+    Json extra = Json::array();
+    for (double e : s.extra_state) extra.push_back(finite(e));
+    j["model_state"] = extra;
+  }
   return j.dump() + "\n";
 }
 
@@ -75,6 +81,7 @@ RunCheckpoint parse_checkpoint(std::string_view text, const std::string& file) {
       s.positions.emplace_back(p[0].get<double>(), p[1].get<double>());
     }
     s.neighbour_sets = j.at("neighbour_sets").get<std::vector<std::vector<int>>>();
+    if (j.contains("model_state")) s.extra_state = j.at("model_state").get<std::vector<double>>();
   } catch (const nlohmann::json::exception& e) {
     throw IoError(file, std::string("not a hovcov checkpoint (") + e.what() + ")");
   }

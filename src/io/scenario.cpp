@@ -36,6 +36,7 @@ std::string_view to_string(ControllerType v) {
   switch (v) {
     case ControllerType::gradient: return "gradient";
     case ControllerType::centroid: return "centroid";
+    case ControllerType::tracking: return "tracking";
   }
   return "?";
 }
@@ -61,6 +62,15 @@ std::string_view to_string(NeighbourSet v) {
   switch (v) {
     case NeighbourSet::two_hop: return "two_hop";
     case NeighbourSet::paper: return "paper";
+  }
+  return "?";
+}
+
+std::string_view to_string(DynamicsType v) {
+  switch (v) {
+    case DynamicsType::single_integrator: return "single_integrator";
+    case DynamicsType::unicycle: return "unicycle";
+    case DynamicsType::double_integrator: return "double_integrator";
   }
   return "?";
 }

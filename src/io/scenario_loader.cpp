@@ -448,8 +448,60 @@ AgentsSpec read_agents_file(const Reader& r, const Value& file, const ConvexPoly
   return spec;
 }
 
+// agents.dynamics (control/agent_dynamics.hpp) for n agents.
+DynamicsSpec read_dynamics(const Reader& r, const Mapping& agents, std::size_t n) {
+  DynamicsSpec spec;
+  const std::optional<Value> value = agents.find("dynamics");
+  if (!value) return spec;
+  const Mapping d(r, *value, {"type", "max_speed", "max_turn_rate", "lookahead", "headings", "max_accel",
+                              "damping", "velocities"});
+  const std::optional<Value> type = d.find("type");
+  if (type) {
+    spec.type = static_cast<DynamicsType>(r.choice(*type, {"single_integrator", "unicycle", "double_integrator"}));
+  }
+  if (const auto v = d.find("max_speed")) spec.max_speed = r.positive(*v);
+  if (const auto v = d.find("max_turn_rate")) spec.max_turn_rate = r.positive(*v);
+  if (const auto v = d.find("lookahead")) spec.lookahead = r.positive(*v);
+  if (const auto v = d.find("headings")) {
+    if (v->node.IsSequence()) {
+      for (const Value& item : r.sequence(*v, "a number or a list of numbers")) spec.headings.push_back(r.number(item));
+      if (spec.headings.size() != n) {
+        r.fail(*v, "expected one heading per agent (" + std::to_string(n) + ") or a single number, got " +
+                       std::to_string(spec.headings.size()));
+      }
+    } else {
+      spec.headings.push_back(r.number(*v));
+    }
+  }
+  if (const auto v = d.find("max_accel")) spec.max_accel = r.positive(*v);
+  if (const auto v = d.find("damping")) spec.damping = r.non_negative(*v);
+  if (const auto v = d.find("velocities")) {
+    spec.velocities = r.points(*v, "a list of velocities [[vx, vy], ...]");
+    if (spec.velocities.size() != n) {
+      r.fail(*v, "expected one velocity per agent (" + std::to_string(n) + "), got " +
+                     std::to_string(spec.velocities.size()));
+    }
+  }
+  const std::string_view chosen = to_string(spec.type);
+  for (const char* key : {"max_speed", "max_turn_rate", "lookahead", "headings"}) {
+    only_for(r, d, key, "type", "unicycle", chosen, !type);
+  }
+  for (const char* key : {"max_accel", "damping", "velocities"}) {
+    only_for(r, d, key, "type", "double_integrator", chosen, !type);
+  }
+  return spec;
+}
+
+AgentsSpec read_agents_positions(const Reader& r, const Mapping& agents, const ConvexPolygon& region);
+
 AgentsSpec read_agents(const Reader& r, const Mapping& root, const ConvexPolygon& region) {
-  const Mapping agents(r, root.require("agents"), {"positions", "random", "file"});
+  const Mapping agents(r, root.require("agents"), {"positions", "random", "file", "dynamics"});
+  AgentsSpec spec = read_agents_positions(r, agents, region);
+  spec.dynamics = read_dynamics(r, agents, spec.positions.size());
+  return spec;
+}
+
+AgentsSpec read_agents_positions(const Reader& r, const Mapping& agents, const ConvexPolygon& region) {
   const std::optional<Value> positions = agents.find("positions");
   const std::optional<Value> random = agents.find("random");
   const std::optional<Value> file = agents.find("file");
@@ -505,6 +557,31 @@ AgentsSpec read_agents(const Reader& r, const Mapping& root, const ConvexPolygon
   return spec;
 }
 
+// density.components[i].velocity / .waypoints: how the component's mean (and weight) move.
+void read_motion(const Reader& r, const Mapping& c, GaussianComponent& g) {
+  const std::optional<Value> velocity = c.find("velocity");
+  const std::optional<Value> waypoints = c.find("waypoints");
+  if (velocity && waypoints) r.fail(*waypoints, "give either velocity or waypoints, not both");
+  if (velocity) g.velocity = r.point(*velocity);
+  if (!waypoints) return;
+  const std::vector<Value> items = r.sequence(*waypoints, "a list of {t, mean, weight}");
+  if (items.size() < 2) r.fail(*waypoints, "needs at least 2 waypoints (got " + std::to_string(items.size()) + ")");
+  for (const Value& item : items) {
+    const Mapping w(r, item, {"t", "mean", "weight"});
+    WaypointSpec p;
+    const Value t = w.require("t");
+    p.t = r.number(t);
+    if (!g.waypoints.empty() && !(p.t > g.waypoints.back().t)) {
+      r.fail_got(t, "a time after the previous waypoint's " + std::to_string(g.waypoints.back().t));
+    }
+    p.mean = r.point(w.require("mean"));
+    p.weight = g.weight;
+    if (const auto weight = w.find("weight")) p.weight = r.non_negative(*weight);
+    g.waypoints.push_back(p);
+  }
+  if (!c.has("mean")) g.mean = g.waypoints.front().mean;
+}
+
 DensitySpec read_density(const Reader& r, const Mapping& root, const Points& region) {
   DensitySpec spec;
   const Bounds box = bounding_box(region);
@@ -526,16 +603,19 @@ DensitySpec read_density(const Reader& r, const Mapping& root, const Points& reg
     spec.components_mark = source_mark(*components);
     const std::vector<Value> items = r.sequence(*components, "a list of {weight, mean, cov}");
     for (const Value& item : items) {
-      const Mapping c(r, item, {"weight", "mean", "cov"});
+      const Mapping c(r, item, {"weight", "mean", "cov", "velocity", "waypoints"});
       GaussianComponent g;
       g.mark = g.weight_mark = source_mark(item);
       if (const auto w = c.find("weight")) {
         g.weight_mark = source_mark(*w);
         g.weight = r.positive(*w);
       }
-      const Value mean = c.require("mean");
-      g.mean_mark = source_mark(mean);
-      g.mean = r.point(mean);
+      // With waypoints the mean is the waypoints' (then `mean` may be left out).
+      const std::optional<Value> mean = c.has("waypoints") ? c.find("mean") : c.require("mean");
+      if (mean) {
+        g.mean_mark = source_mark(*mean);
+        g.mean = r.point(*mean);
+      }
       const Value cov = c.require("cov");
       g.cov_mark = source_mark(cov);
       const std::string expected = "a 2x2 matrix [[a, b], [b, c]]";
@@ -553,6 +633,7 @@ DensitySpec read_density(const Reader& r, const Mapping& root, const Points& reg
       if (!(g.cov(0, 0) > 0.0 && g.cov(0, 0) * g.cov(1, 1) - g.cov(0, 1) * g.cov(1, 0) > 0.0)) {
         r.fail(cov, "must be positive definite");
       }
+      read_motion(r, c, g);
       spec.components.push_back(g);
     }
     if (spec.components.empty()) r.fail(*components, "needs at least one component");
@@ -632,15 +713,22 @@ ControllerSpec read_controller(const Reader& r, const Mapping& root) {
   const std::optional<Value> value = root.find("controller");
   if (!value) return spec;
   const Mapping controller(r, *value,
-                           {"type", "gain", "max_speed", "separation", "mode", "neighbours"});
+                           {"type", "gain", "max_speed", "separation", "mode", "neighbours", "tracking_terms"});
   if (const auto type = controller.find("type")) {
-    spec.type = static_cast<ControllerType>(r.choice(*type, {"gradient", "centroid"}));
+    spec.type = static_cast<ControllerType>(r.choice(*type, {"gradient", "centroid", "tracking"}));
   }
   const std::optional<Value> mode = controller.find("mode");
   if (mode) spec.mode = static_cast<ControlMode>(r.choice(*mode, {"centralised", "decentralised"}));
   only_for(r, controller, "neighbours", "mode", "decentralised", to_string(spec.mode), !mode);
   if (const auto rule = controller.find("neighbours")) {
     spec.neighbours = static_cast<NeighbourSet>(r.choice(*rule, {"two_hop", "paper"}));
+  }
+  if (const auto terms = controller.find("tracking_terms")) {
+    spec.tracking_terms = static_cast<int>(r.integer(*terms, 0, 8, "an integer in 0..8"));
+  }
+  only_for(r, controller, "tracking_terms", "type", "tracking", to_string(spec.type), !controller.has("type"));
+  if (spec.type == ControllerType::tracking && spec.mode == ControlMode::decentralised) {
+    r.fail(*controller.find("type"), "tracking runs in centralised mode only (controller.mode is decentralised)");
   }
   if (const auto gain = controller.find("gain")) spec.gain = r.positive(*gain);
   if (const auto speed = controller.find("max_speed")) spec.max_speed = r.positive(*speed);

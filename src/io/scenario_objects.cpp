@@ -66,6 +66,23 @@ std::unique_ptr<Density> make_mixture(const DensitySpec& spec, const std::filesy
   }
 }
 
+// The moving mixture of components that move (velocity or waypoints).
+std::unique_ptr<DensityOverTime> make_moving_mixture(const DensitySpec& spec, const std::filesystem::path& file) {
+  std::vector<MovingGaussianComponent> components;
+  for (const GaussianComponent& g : spec.components) {
+    MovingGaussianComponent m;
+    m.start = hovcov::GaussianComponent{g.weight, g.mean, g.cov};
+    m.velocity = g.velocity;
+    for (const WaypointSpec& w : g.waypoints) m.waypoints.push_back(GaussianWaypoint{w.t, w.mean, w.weight});
+    components.push_back(std::move(m));
+  }
+  try {
+    return std::make_unique<MovingGaussianMixture>(std::move(components));
+  } catch (const InvalidInput& e) {
+    fail(file, spec.components_mark, "density.components: " + reason(e, "gaussian_mixture: "));
+  }
+}
+
 std::unique_ptr<Density> make_raster(const DensitySpec& spec, const std::filesystem::path& file) {
   if (spec.file.empty()) fail(file, spec.mark, "density.file: required key is missing (type raster)");
   const Vec2& lo = spec.bounds_min;
@@ -93,12 +110,33 @@ std::unique_ptr<Density> make_density(const DensitySpec& spec,
   switch (spec.type) {
     case DensityType::uniform:
       return std::make_unique<UniformDensity>();
-    case DensityType::gaussian_mixture:
-      return make_mixture(spec, scenario_file);
+    case DensityType::gaussian_mixture: {
+      std::unique_ptr<Density> still = make_mixture(spec, scenario_file);
+      // A mixture that moves: phi at t = 0.
+      if (const auto moving = make_density_over_time(spec, scenario_file)) {
+        return std::make_unique<GaussianMixture>(
+            static_cast<const MovingGaussianMixture&>(*moving).components_at(0.0));
+      }
+      return still;
+    }
     case DensityType::raster:
       return make_raster(spec, scenario_file);
   }
   fail(scenario_file, spec.type_mark, "density.type: unknown value");
+}
+
+std::unique_ptr<DensityOverTime> make_density_over_time(const DensitySpec& spec,
+                                                        const std::filesystem::path& scenario_file) {
+  if (spec.type != DensityType::gaussian_mixture) return nullptr;
+  bool moves = false;
+  for (const GaussianComponent& g : spec.components) moves = moves || g.moves();
+  if (!moves) return nullptr;
+  (void)make_mixture(spec, scenario_file);  // the static checks, at their keys
+  return make_moving_mixture(spec, scenario_file);
+}
+
+std::unique_ptr<DensityOverTime> make_density_over_time(const Scenario& scenario) {
+  return make_density_over_time(scenario.density, scenario.source);
 }
 
 std::unique_ptr<CostFunction> make_cost(const CostSpec& spec, int order,

@@ -69,12 +69,44 @@ void density_yaml(std::string& y, const DensitySpec& d) {
     y += "  components:\n";
     for (const GaussianComponent& c : d.components) {
       y += "    - {weight: " + num(c.weight) + ", mean: " + point(c.mean) + ", cov: [" +
-           point(c.cov.row(0).transpose()) + ", " + point(c.cov.row(1).transpose()) + "]}\n";
+           point(c.cov.row(0).transpose()) + ", " + point(c.cov.row(1).transpose()) + "]";
+      if (!c.velocity.isZero(0.0)) y += ", velocity: " + point(c.velocity);
+      if (!c.waypoints.empty()) {
+        y += ", waypoints: [";
+        for (std::size_t j = 0; j < c.waypoints.size(); ++j) {
+          const WaypointSpec& w = c.waypoints[j];
+          y += std::string(j ? ", " : "") + "{t: " + num(w.t) + ", mean: " + point(w.mean) + ", weight: " + num(w.weight) + "}";
+        }
+        y += "]";
+      }
+      y += "}\n";
     }
   }
   if (d.type == DensityType::raster) {
     y += "  file: " + quoted(std::filesystem::absolute(d.file).lexically_normal().string()) + "\n";
     y += "  bounds: [" + point(d.bounds_min) + ", " + point(d.bounds_max) + "]\n";
+  }
+}
+
+// agents.dynamics, written only for a model other than the default (a single-integrator run's
+// scenario.yaml is that of before the models).
+void dynamics_yaml(std::string& y, const DynamicsSpec& d) {
+  if (d.type == DynamicsType::single_integrator) return;
+  y += "  dynamics:\n    type: " + std::string(to_string(d.type)) + "\n";
+  if (d.type == DynamicsType::unicycle) {
+    if (d.max_speed) y += "    max_speed: " + num(*d.max_speed) + "\n";
+    if (d.max_turn_rate) y += "    max_turn_rate: " + num(*d.max_turn_rate) + "\n";
+    y += "    lookahead: " + num(d.lookahead) + "\n";
+    if (d.headings.size() == 1) y += "    headings: " + num(d.headings[0]) + "\n";
+    if (d.headings.size() > 1) {
+      y += "    headings: [";
+      for (std::size_t i = 0; i < d.headings.size(); ++i) y += (i ? ", " : "") + num(d.headings[i]);
+      y += "]\n";
+    }
+  } else {
+    if (d.max_accel) y += "    max_accel: " + num(*d.max_accel) + "\n";
+    y += "    damping: " + num(d.damping) + "\n";
+    if (!d.velocities.empty()) y += "    velocities: " + points(d.velocities) + "\n";
   }
 }
 
@@ -90,6 +122,7 @@ void controller_yaml(std::string& y, const ControllerSpec& c) {
   if (c.separation) {
     y += "  separation: {radius: " + num(c.separation->radius) + ", gain: " + num(c.separation->gain) + "}\n";
   }
+  if (c.type == ControllerType::tracking) y += "  tracking_terms: " + std::to_string(c.tracking_terms) + "\n";
   y += "  mode: " + std::string(to_string(c.mode)) + "\n";
   if (c.mode == ControlMode::decentralised) y += "  neighbours: " + std::string(to_string(c.neighbours)) + "\n";
 }
@@ -124,6 +157,7 @@ std::string scenario_yaml(const Scenario& s) {
   } else {
     y += "agents:\n  positions: " + points(s.agents.positions) + "\n";
   }
+  dynamics_yaml(y, s.agents.dynamics);
   density_yaml(y, s.density);
   cost_yaml(y, s.cost);
   controller_yaml(y, s.controller);

@@ -2,12 +2,19 @@
 // The scenario's specs as control options (simulation_setup.hpp).
 #include "hovcov/io/simulation_setup.hpp"
 
+#include <limits>
+
 namespace hovcov::io {
 
 control::ControllerOptions controller_options(const ControllerSpec& spec) {
   control::ControllerOptions c;
-  c.law = spec.type == ControllerType::gradient ? control::Law::gradient : control::Law::centroid;
+  switch (spec.type) {
+    case ControllerType::gradient: c.law = control::Law::gradient; break;
+    case ControllerType::centroid: c.law = control::Law::centroid; break;
+    case ControllerType::tracking: c.law = control::Law::tracking; break;
+  }
   c.gain = spec.gain;
+  c.tracking_terms = spec.tracking_terms;
   c.max_speed = spec.max_speed;
   if (spec.separation) c.separation = control::Separation{spec.separation->radius, spec.separation->gain};
   return c;
@@ -42,9 +49,29 @@ SimulationSetup simulation_setup(const Scenario& scenario) {
   return setup;
 }
 
+control::AgentDynamics agent_dynamics(const DynamicsSpec& spec) {
+  control::AgentDynamics d;
+  constexpr double none = std::numeric_limits<double>::infinity();
+  switch (spec.type) {
+    case DynamicsType::single_integrator: d.model = control::AgentModel::single_integrator; break;
+    case DynamicsType::unicycle: d.model = control::AgentModel::unicycle; break;
+    case DynamicsType::double_integrator: d.model = control::AgentModel::double_integrator; break;
+  }
+  d.max_speed = spec.max_speed.value_or(none);
+  d.max_turn_rate = spec.max_turn_rate.value_or(none);
+  d.lookahead = spec.lookahead;
+  d.initial_headings = spec.headings;
+  d.max_accel = spec.max_accel.value_or(none);
+  d.damping = spec.damping;
+  d.initial_velocities = spec.velocities;
+  return d;
+}
+
 control::Problem make_problem(const Scenario& scenario, const Density& density, const CostFunction& cost) {
-  return control::Problem{scenario.region_polygon(), scenario.order, &density, &cost,
-                          controller_options(scenario.controller)};
+  control::Problem p{scenario.region_polygon(), scenario.order, &density, &cost,
+                     controller_options(scenario.controller)};
+  p.dynamics = agent_dynamics(scenario.agents.dynamics);
+  return p;
 }
 
 }  // namespace hovcov::io

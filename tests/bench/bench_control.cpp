@@ -111,3 +111,30 @@ void BM_StepDiagram(benchmark::State& state) {
 BENCHMARK(BM_StepDiagram)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
+
+// BM_ModelStep/model: time per step of the paper scenario (50 agents, order 2, rk4, dt 0.05,
+// gradient law) for 100 steps (t to 5), per agent model: 0 single integrator (the peer), 1
+// unicycle (max_speed 0.5, max_turn_rate 4), 2 double integrator (damping 1). Counter
+// "step_ms": wall time per step. Issue 23 asks each model within 1.2x of the single integrator.
+void BM_ModelStep(benchmark::State& state) {
+  const auto agents = hovcov::io::random_points_in(square(), 50, 20150701);
+  hovcov::control::IntegratorOptions in;
+  in.t_end = 5.0;
+  in.tolerance = 1e-300;  // all 100 steps in every model
+  hovcov::control::SimulationOptions o;
+  o.threads = 1;
+  auto p = problem();
+  p.dynamics.model = static_cast<hovcov::control::AgentModel>(state.range(0));
+  p.dynamics.max_speed = 0.5;
+  p.dynamics.max_turn_rate = 4.0;
+  long steps = 0;
+  for (auto _ : state) {
+    const auto r = hovcov::control::simulate(p, agents, in, o);
+    steps = r.steps;
+    benchmark::DoNotOptimize(r.H_final);
+  }
+  state.counters["step_ms"] = benchmark::Counter(static_cast<double>(steps) * 1e-3,
+                                                 benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ModelStep)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -777,7 +777,9 @@ def read_csv(path):
 def check_run_dir(out, agents, expect_interrupted=False, order=2, monotone=True, uniform=True):
     """trajectory.csv, cost.csv and summary.json parse with standard readers and agree."""
     header, traj = read_csv(os.path.join(out, "trajectory.csv"))
-    check(header == ["t", "agent", "x", "y"], f"trajectory.csv header {header}")
+    # The agent model's state follows x,y (unicycle: theta; double integrator: vx,vy).
+    check(header in (["t", "agent", "x", "y"], ["t", "agent", "x", "y", "theta"],
+                     ["t", "agent", "x", "y", "vx", "vy"]), f"trajectory.csv header {header}")
     header, cost = read_csv(os.path.join(out, "cost.csv"))
     check(header == ["t", "H", "grad_norm", "min_separation"], f"cost.csv header {header}")
     with open(os.path.join(out, "summary.json")) as f:
@@ -903,7 +905,8 @@ def case_run_scenario(cli, a):
     cli.expect(0, "run", path, "--quiet", "--out", os.path.join(cli.work, "out"))
     # trajectory.csv, cost.csv, summary.json and the partitions read back with csv and json.
     uniform = scenario_density(os.path.join(a.data, a.arg)) == "uniform"
-    monotone = "separation" not in text  # the repulsion is not part of H
+    # The repulsion is not part of H; a moving density and inertia make H rise legitimately.
+    monotone = not any(word in text for word in ("separation", "velocity:", "waypoints:", "double_integrator"))
     summary = check_run_dir(os.path.join(cli.work, "out"), len(json.loads(
         cli.expect(0, "partition", path, "--json", "-")[0])["sites"]), order=scenario_order(path),
         monotone=monotone, uniform=uniform)

@@ -101,3 +101,24 @@ def test_output_every_is_followed(hovcov_sim, scenarios, tmp_path):
     cost = read_csv(tmp_path / "out" / "cost.csv")
     assert np.array_equal(cost, np.column_stack([r.t, r.H, r.grad_norm, r.min_separation]))
     assert r.t[-1] == 3.0 and len(r.t) == len(range(0, r.steps + 1, 7)) + (r.steps % 7 != 0)
+
+
+@pytest.mark.parametrize("name", ["unicycles_order2", "double_integrators_order2", "target_crossing_order2"])
+def test_agent_models_and_moving_density_run_equal_cli(hovcov_sim, scenarios, tmp_path, name):
+    """run() takes agents.dynamics and a moving density from the scenario as the CLI does: the
+    positions (and H) are the CLI's bits; the CLI's extra columns hold the model's state."""
+    yaml = (scenarios / f"{name}.yaml").read_text().replace("png: true", "png: false")
+    yaml = yaml.replace("t_end: 30", "t_end: 1").replace("t_end: 12", "t_end: 0.5")
+    local = tmp_path / f"{name}.yaml"
+    local.write_text(yaml)
+    cli(hovcov_sim, "run", local, "--out", tmp_path / "out", "--quiet")
+    r = hovcov.run(local)
+    n = r.positions.shape[1]
+    header = (tmp_path / "out" / "trajectory.csv").read_text().splitlines()[0]
+    expected = {"unicycles_order2": "t,agent,x,y,theta", "double_integrators_order2": "t,agent,x,y,vx,vy",
+                "target_crossing_order2": "t,agent,x,y"}[name]
+    assert header == expected
+    trajectory = read_csv(tmp_path / "out" / "trajectory.csv")
+    assert np.array_equal(trajectory[:, 2:4].reshape(-1, n, 2), r.positions)
+    cost = read_csv(tmp_path / "out" / "cost.csv")
+    assert np.array_equal(cost[:, 1], r.H)

@@ -14,4 +14,11 @@ inline constexpr int control_parallel_min_agents = 2048;
 /// Agents per task in those loops once they run in parallel.
 inline constexpr int control_parallel_grain = 512;
 
+/// The largest ControllerOptions::tracking_terms.
+inline constexpr int max_tracking_terms = 8;
+
+/// Central-difference step of the tracking law's Jacobian products, times the region's diameter
+/// over the largest entry of the direction.
+inline constexpr double tracking_jacobian_step = 1e-5;
+
 }  // namespace hovcov::config

@@ -42,6 +42,9 @@ namespace hovcov::control {
 enum class Law {
   gradient,  ///< dp_i/dt = -gain dH/dp_i
   centroid,  ///< dp_i/dt =  gain (C_{W_i} - p_i)
+  /// dp_i/dt = gain (C_{W_i} - p_i) + dC_{W_i}/dt: the centroid law with the feed-forward of a
+  /// moving density (tracking.hpp); the same as `centroid` for a density that does not move.
+  tracking,
 };
 
 /// The anti-collocation term (see the file comment).
@@ -56,6 +59,10 @@ struct ControllerOptions {
   double gain = 1.0;                    ///< kappa or K, > 0
   std::optional<double> max_speed;      ///< > 0; none: unsaturated
   std::optional<Separation> separation; ///< none: no anti-collocation term
+  /// Law::tracking: terms of the Neumann series of (I - dC/dP)^-1 taken beyond the first
+  /// (tracking.hpp): 0 = the local zeroth-order law, m = m Jacobian products (each two extra
+  /// diagrams and evaluations), in 0..config::max_tracking_terms.
+  int tracking_terms = 0;
 };
 
 /// Checks the options.
@@ -85,13 +92,15 @@ Points separation_term(const Points& positions, const Separation& separation);
 /// @return v, scaled down to the cap if it exceeds it
 Vec2 saturate(const Vec2& v, const std::optional<double>& max_speed);
 
-/// The full controller: law + separation, then saturation.
-/// @param[in] options     the controller
-/// @param[in] positions   \#n by 2
-/// @param[in] evaluation  the coverage evaluation at `positions` (\#n gradients and C_W)
+/// The full controller: law + separation (+ feed-forward), then saturation.
+/// @param[in] options      the controller
+/// @param[in] positions    \#n by 2
+/// @param[in] evaluation   the coverage evaluation at `positions` (\#n gradients and C_W)
+/// @param[in] feedforward  null, or \#n by 2 added to the law before saturation (the tracking
+///                         law's dC_{W_i}/dt)
 /// @return \#n by 2: dp_i/dt
 Points velocities(const ControllerOptions& options, const Points& positions,
-                  const coverage::Evaluation& evaluation);
+                  const coverage::Evaluation& evaluation, const Points* feedforward = nullptr);
 
 /// The nearest point of the closed convex region (q itself when q is in Q). The result is
 /// guaranteed to satisfy region.contains() (rounding outwards is corrected towards the centroid).

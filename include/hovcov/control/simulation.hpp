@@ -7,18 +7,25 @@
 /// In: the problem (region Q, order k, density phi, cost f, controller), the initial positions
 /// (\#n by 2, inside Q), `IntegratorOptions`, `SimulationOptions`, an observer. Out: `SimulationResult`.
 ///
-/// The state is an Eigen::VectorXd of 2n entries (x_0, y_0, x_1, y_1, ...). Steppers
+/// The state is an Eigen::VectorXd of 2n entries (x_0, y_0, x_1, y_1, ...), followed by the
+/// agent model's own entries (headings, velocities: agent_dynamics.hpp). Right-hand side at
+/// (state, t): the diagram of the positions, the coverage evaluation, the control law's commands
+/// w (`Problem::law`, else the built-in law of `Problem::controller`: velocity_law.hpp), and the
+/// agent model's rate (`Problem::dynamics`). Steppers
 /// (boost::numeric::odeint, vector_space_algebra over Eigen):
 ///   - euler:  fixed step dt (explicit Euler);
 ///   - rk4:    fixed step dt (classical Runge-Kutta 4);
 ///   - dopri5: controlled Dormand-Prince 5(4), absolute and relative error tolerance `tolerance`,
 ///             first trial step dt; rejected trials are retried with the step odeint proposes.
 /// Every step ends exactly at t_end at the latest (the last step is shortened). After each
-/// accepted step every agent is projected onto Q (controller.hpp, `project_onto`).
+/// accepted step every agent's position is projected onto Q (controller.hpp, `project_onto`):
+/// this is the one place where a step's new state becomes the agents' positions
+/// (`apply_step` in simulation.cpp).
 ///
 /// Stop rule: at every step (t = 0 included) the right-hand side is evaluated at the current state
 /// (it is also the first Runge-Kutta stage of the next step, so it costs nothing extra); the run
-/// stops as `converged` when the largest agent speed max_i |dp_i/dt| is below `tolerance`, or
+/// stops as `converged` when the largest agent speed max_i |dp_i/dt| is below `tolerance` (for a
+/// unicycle or double integrator the rate of its whole state, agent_dynamics.hpp), or
 /// (when `stall_window` > 0) when H changed by at most `stall_rel_change` |H| over the last
 /// `stall_window` steps, |H(s - w) - H(s)| <= stall_rel_change |H(s - w)|; else at t_end, else when
 /// the observer returns false (`interrupted`), else after `max_steps`.
@@ -51,10 +58,13 @@
 #include <string_view>
 #include <vector>
 
+#include "hovcov/control/agent_dynamics.hpp"
 #include "hovcov/control/controller.hpp"
+#include "hovcov/control/velocity_law.hpp"
 #include "hovcov/cost/cost_function.hpp"
 #include "hovcov/coverage/evaluate.hpp"
 #include "hovcov/density/density.hpp"
+#include "hovcov/density/density_over_time.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
 
@@ -103,6 +113,9 @@ struct RunState {
   double min_separation = 0.0;  ///< smallest over the steps before this one (+inf at step 0)
   long rejected_steps = 0;      ///< dopri5 trials rejected so far
   std::vector<double> H_window; ///< H of the last stall_window steps before this one, oldest first
+  /// The agent model's entries of the state (agent_dynamics.hpp's layout); empty for the single
+  /// integrator.
+  std::vector<double> extra_state;
 };
 
 /// Who computes the velocities.
@@ -116,6 +129,11 @@ enum class NeighbourRule {
   two_hop,  ///< S_i = N_i and the N_j of its neighbours (decentralised.hpp)
 };
 
+/// coverage::evaluate or a replacement of the same contract (e.g. one that calls a Python phi in
+/// batches); empty = coverage::evaluate.
+using Evaluator = std::function<coverage::Evaluation(const OrderKDiagram&, const Density&,
+                                                     const CostFunction&, const coverage::EvaluateOptions&)>;
+
 /// How `simulate` runs (speed and mode; the trajectory does not depend on `threads`).
 struct SimulationOptions {
   /// Worker threads: 0 = oneTBB's default, n >= 1 a task_arena of n threads. Speed only.
@@ -127,15 +145,25 @@ struct SimulationOptions {
   /// Continue from this state (an observer's `StepState::state` of an earlier run of the same
   /// problem, initial positions and options) instead of t = 0; borrowed for the call. null: start.
   const RunState* resume = nullptr;
+  /// Centralised mode: what evaluates the cost on each diagram (empty: coverage::evaluate).
+  Evaluator evaluator;
 };
 
-/// What the closed loop is: Q, k, phi, f and the controller. phi and f are borrowed.
+/// What the closed loop is: Q, k, phi, f, the control law and the agent model. phi, f and a
+/// law of one's own are borrowed.
 struct Problem {
   ConvexPolygon region;                ///< Q
   int order = 1;                       ///< k, 1 <= k <= n-1
   const Density* density = nullptr;    ///< phi (borrowed, must outlive the call)
   const CostFunction* cost = nullptr;  ///< f (borrowed, must outlive the call)
-  ControllerOptions controller;        ///< the control law and its options
+  ControllerOptions controller;        ///< the built-in law and its options (when `law` is null)
+  /// A control law of one's own (velocity_law.hpp; borrowed; centralised mode only); null: the
+  /// built-in law of `controller`.
+  const VelocityLaw* law = nullptr;
+  AgentDynamics dynamics{};            ///< the agent model (default: single integrator)
+  /// A density that moves (borrowed): when set, phi(., t) is taken from it at every state and
+  /// `density` is not used (may be null).
+  const DensityOverTime* density_over_time = nullptr;
 };
 
 /// One step as the observer sees it. References are valid during the call only.
@@ -158,6 +186,12 @@ struct StepState {
   /// The state this step starts from: SimulationOptions::resume with it repeats this call and
   /// continues (file comment, "Resume").
   const RunState* state = nullptr;
+  /// Unicycles: the headings theta_i (\#n); else nullptr.
+  const std::vector<double>* headings = nullptr;
+  /// Unicycles: (v_i, omega_i); double integrators: the accelerations u_i; single: nullptr.
+  const Points* inputs = nullptr;
+  /// phi at this state's time (Problem::density, or Problem::density_over_time at t).
+  const Density* density = nullptr;
 };
 
 /// Return false to stop the run (reported as interrupted). Called on the thread that called
@@ -188,7 +222,9 @@ struct SimulationResult {
 /// @param[in] observer    called once per step (may be empty)
 /// @return the final state and counts
 /// @throws InvalidInput  bad options, null density/cost, a cost rejecting k, fewer than 2 agents,
-///                       an initial agent outside Q, a resume state of another size or mode;
+///                       an initial agent outside Q, a resume state of another size or mode,
+///                       bad agent dynamics, a law of one's own or an evaluator in decentralised
+///                       mode, a law returning the wrong number of commands;
 ///                       whatever the observer throws is passed on.
 /// Thread-safety: may be called concurrently (it only reads `problem`; phi and f must allow
 /// concurrent calls, as their concepts require).
@@ -196,14 +232,15 @@ SimulationResult simulate(const Problem& problem, const Points& initial,
                           const IntegratorOptions& integrator, const SimulationOptions& options = {},
                           const Observer& observer = {});
 
-/// The controller's velocities at `positions` (centralised), with the diagram and evaluation.
+/// The control law's commands at `positions` (centralised), with the diagram and evaluation.
 struct Dynamics {
   OrderKDiagram diagram;            ///< the order-k diagram of the positions
   coverage::Evaluation evaluation;  ///< H, gradient, M_W, C_W on it
-  Points velocities;                ///< \#n by 2: dp_i/dt
+  Points velocities;                ///< \#n by 2: the law's w_i (dp_i/dt of single integrators)
 };
 
-/// One centralised right-hand side: build, evaluate, controller, all with `options.threads`
+/// One centralised right-hand side at t = 0 (agents at rest, heading 0): build, evaluate, the law
+/// (`problem.law` or the built-in one), all with `options.threads`
 /// worker threads (0: the current arena or oneTBB's default; n: a task_arena of n, unless the
 /// caller already runs in one of that size).
 /// @param[in] problem    Q, k, phi, f, controller

@@ -33,6 +33,21 @@ struct SourceMark {
 /// How the initial agent positions were given.
 enum class AgentSource { positions, random, file };
 
+/// `agents.dynamics.type` (control/agent_dynamics.hpp).
+enum class DynamicsType { single_integrator, unicycle, double_integrator };
+
+/// `agents.dynamics:` the agent model (default single integrator). A limit left out is none.
+struct DynamicsSpec {
+  DynamicsType type = DynamicsType::single_integrator;  ///< `agents.dynamics.type`
+  std::optional<double> max_speed;      ///< unicycle: |v| limit, > 0
+  std::optional<double> max_turn_rate;  ///< unicycle: |omega| limit, > 0
+  double lookahead = 0.05;              ///< unicycle: the controlled point's distance ahead, > 0
+  std::vector<double> headings;         ///< unicycle: initial theta (radians): none, one, or n
+  std::optional<double> max_accel;      ///< double integrator: |u| limit, > 0
+  double damping = 1.0;                 ///< double integrator: >= 0
+  Points velocities;                    ///< double integrator: initial velocities, none or n
+};
+
 /// `agents:` either explicit `positions`, `random: {count, seed}` (uniform in the region, see
 /// random_agents.hpp) or `file: positions.csv` (header x,y, see positions_csv.hpp). `positions`
 /// always holds the initial positions (n by 2), inside the region.
@@ -42,12 +57,21 @@ struct AgentsSpec {
   std::uint64_t seed = 0;   ///< random: generator seed
   Points positions;         ///< n by 2 initial positions, inside the region
   std::filesystem::path file;  ///< file: the CSV (resolved against the scenario's directory)
+  DynamicsSpec dynamics;       ///< `agents.dynamics`
 };
 
 /// `density.type`.
 enum class DensityType { uniform, gaussian_mixture, raster };
 
-/// One term `weight * N(q; mean, cov)` of a Gaussian mixture.
+/// `density.components[i].waypoints[j]`: where the component's mean is at time t.
+struct WaypointSpec {
+  double t = 0.0;            ///< increasing along the list
+  Vec2 mean = Vec2::Zero();  ///< the mean at t
+  double weight = 1.0;       ///< the weight at t (default: the component's weight)
+};
+
+/// One term `weight * N(q; mean, cov)` of a Gaussian mixture; its mean may move
+/// (density/density_over_time.hpp): at constant `velocity`, or along `waypoints`.
 struct GaussianComponent {
   double weight = 1.0;                                  ///< > 0
   Vec2 mean = Vec2::Zero();                             ///< region units
@@ -56,6 +80,10 @@ struct GaussianComponent {
   SourceMark weight_mark;  ///< `weight` (the component's mark when defaulted)
   SourceMark mean_mark;    ///< `mean`
   SourceMark cov_mark;     ///< `cov`
+  Vec2 velocity = Vec2::Zero();         ///< `velocity`: dm/dt, region units per time unit
+  std::vector<WaypointSpec> waypoints;  ///< `waypoints`: none, or >= 2 with increasing t
+  /// True when the mean or weight changes in time.
+  bool moves() const { return !velocity.isZero(0.0) || !waypoints.empty(); }
 };
 
 /// `density:` (default uniform, phi = 1).
@@ -91,7 +119,7 @@ struct CostSpec {
 };
 
 /// `controller.type`.
-enum class ControllerType { gradient, centroid };
+enum class ControllerType { gradient, centroid, tracking };
 
 /// `controller.separation:` the anti-collocation term.
 struct SeparationSpec {
@@ -113,6 +141,7 @@ struct ControllerSpec {
   std::optional<SeparationSpec> separation; ///< none = no separation term
   ControlMode mode = ControlMode::centralised;     ///< `controller.mode`
   NeighbourSet neighbours = NeighbourSet::two_hop; ///< `controller.neighbours` (decentralised)
+  int tracking_terms = 0;  ///< `controller.tracking_terms` (type tracking): Neumann terms, 0..8
 };
 
 /// `integrator.method`.
@@ -191,5 +220,7 @@ std::string_view to_string(IntegratorMethod v);
 std::string_view to_string(ControlMode v);
 /// The scenario file's name of the value.
 std::string_view to_string(NeighbourSet v);
+/// The scenario file's name of the value.
+std::string_view to_string(DynamicsType v);
 
 }  // namespace hovcov::io

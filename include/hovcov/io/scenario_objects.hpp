@@ -26,6 +26,7 @@
 
 #include "hovcov/cost/cost_function.hpp"
 #include "hovcov/density/density.hpp"
+#include "hovcov/density/density_over_time.hpp"
 #include "hovcov/io/error.hpp"
 #include "hovcov/io/scenario.hpp"
 
@@ -58,6 +59,15 @@ std::unique_ptr<CostFunction> make_cost(const CostSpec& spec, int order,
 /// @param[in] mass      the integral of phi over Q (e.g. the sum of an evaluation's cell masses)
 /// @throws ScenarioError  mass is not > 0
 void check_density_mass(const Scenario& scenario, double mass);
+
+/// phi(q, t) of `density:` when it moves (a gaussian_mixture with a component's `velocity` or
+/// `waypoints`), else null (then make_density is the whole story). make_density gives phi at
+/// t = 0 of a moving mixture (what `partition` and `evaluate` use).
+/// @throws ScenarioError  as make_density; waypoints whose weights are all zero at some time
+std::unique_ptr<DensityOverTime> make_density_over_time(const DensitySpec& spec,
+                                                        const std::filesystem::path& scenario_file);
+/// make_density_over_time(scenario.density, scenario.source).
+std::unique_ptr<DensityOverTime> make_density_over_time(const Scenario& scenario);
 
 /// make_density(scenario.density, scenario.source).
 std::unique_ptr<Density> make_density(const Scenario& scenario);

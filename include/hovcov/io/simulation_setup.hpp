@@ -25,6 +25,9 @@ namespace hovcov::io {
 /// `controller:` as control options (law, gain, saturation, separation).
 control::ControllerOptions controller_options(const ControllerSpec& spec);
 
+/// `agents.dynamics:` as the agent model (limits left out are none, +inf).
+control::AgentDynamics agent_dynamics(const DynamicsSpec& spec);
+
 /// `integrator:` as integrator options (method, dt, t_end, tolerance, the stall rule).
 control::IntegratorOptions integrator_options(const IntegratorSpec& spec);
 
@@ -39,7 +42,7 @@ struct SimulationSetup {
 /// The options of `scenario` (see the file comment).
 SimulationSetup simulation_setup(const Scenario& scenario);
 
-/// The problem (Q, k, phi, f, controller) of `scenario`; `density` and `cost` are borrowed and
+/// The problem (Q, k, phi, f, controller, agent model) of `scenario`; `density` and `cost` are borrowed and
 /// must outlive its use (normally make_density(scenario) and make_cost(scenario)).
 control::Problem make_problem(const Scenario& scenario, const Density& density, const CostFunction& cost);
 

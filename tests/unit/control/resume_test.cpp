@@ -107,6 +107,18 @@ TEST(Resume, StallWindowCarriesOver) {
   expect_resumes_bitwise(paper_problem(), in, {});
 }
 
+TEST(Resume, AgentModelsCarryTheirHeadingsAndVelocities) {
+  control::Problem unicycles = paper_problem();
+  unicycles.dynamics.model = control::AgentModel::unicycle;
+  unicycles.dynamics.max_speed = 0.3;
+  unicycles.dynamics.initial_headings = {1.0};
+  expect_resumes_bitwise(unicycles, short_run(control::Method::rk4), {});
+  control::Problem inertia = paper_problem();
+  inertia.dynamics.model = control::AgentModel::double_integrator;
+  inertia.dynamics.damping = 2.0;
+  expect_resumes_bitwise(inertia, short_run(control::Method::dopri5), {});
+}
+
 TEST(Resume, RejectsAStateOfAnotherRun) {
   const control::Problem problem = paper_problem();
   const Points initial = paper_agents(7, 16);
