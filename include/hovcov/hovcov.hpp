@@ -46,5 +46,6 @@
 #include "hovcov/control/agent_dynamics.hpp"
 #include "hovcov/control/controller.hpp"
 #include "hovcov/control/decentralised.hpp"
+#include "hovcov/control/events.hpp"
 #include "hovcov/control/simulation.hpp"
 #include "hovcov/control/velocity_law.hpp"
