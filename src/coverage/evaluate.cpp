@@ -15,6 +15,7 @@
 
 #include "cell_pieces.hpp"
 #include "hovcov/error.hpp"
+#include "hovcov/quadrature/distance_moments.hpp"
 #include "hovcov/quadrature/fan_triangulation.hpp"
 #include "hovcov/quadrature/polygon_moments.hpp"
 #include "hovcov/quadrature/raster_clipping.hpp"
@@ -38,6 +39,7 @@ struct Element {
   double jacobian; // 2 |abc|
   double s0, s1, v0, v1;
   double phi;
+  int level = 1;   // its rules: Context::ladder[level] (kept), ladder[level - 1] (estimate)
 };
 
 // Gauss-Legendre on [0, 1] with n nodes (exact to degree 2n - 1), used as a tensor rule on the
@@ -75,8 +77,9 @@ struct Context {
   Integrand integrand;
   int k;
   int m;                          // components of the integrand
-  const LineRule* low;
-  const LineRule* high;
+  // Tensor rules of increasing degree; an element at level L keeps ladder[L] and estimates its
+  // error by |ladder[L] - ladder[L-1]|. The last two are the options' low and high rules.
+  std::vector<const LineRule*> ladder;
   const RasterGrid* raster;       // pixel pieces when set
   const RasterRowSums* row_sums;  // its prefix sums, when the density keeps them
   double uniform_phi;             // NaN unless phi is uniform
@@ -163,7 +166,7 @@ void fan_piece(const Context& ctx, const CellFrame& frame, const Points& piece, 
       }
   for (const Triangle& t : fan_triangulation(piece, apex)) {
     const Vec2 e1 = t[1] - t[0], e2 = t[2] - t[0];
-    out.push_back({t[0], e1, e2, std::abs(e1.x() * e2.y() - e1.y() * e2.x()), 0, 1, 0, 1, phi});
+    out.push_back({t[0], e1, e2, std::abs(e1.x() * e2.y() - e1.y() * e2.x()), 0, 1, 0, 1, phi, 1});
   }
 }
 
@@ -275,7 +278,7 @@ void prepare_cell(const Context& ctx, const OrderKCell& cell, CellWork& work, do
   work.high.resize(work.tris.size() * static_cast<std::size_t>(ctx.m));
   for (std::size_t i = 0; i < work.tris.size(); ++i) {
     double* v = &work.high[i * static_cast<std::size_t>(ctx.m)];
-    integrate_element(ctx, b.frame, *ctx.high, work.tris[i], v, b.scratch);
+    integrate_element(ctx, b.frame, *ctx.ladder[1], work.tris[i], v, b.scratch);
     for (int j = 0; j < ctx.m; ++j) pilot[j] += v[j];
   }
 }
@@ -295,8 +298,152 @@ double bbox_diameter(const Points& p) {
   return (hi - lo).norm();
 }
 
-// Pass 2: global adaptive refinement of one cell (see the header for the scales), from `work`
-// (pass 1's triangles and high values, released here) and its pilot sums P[0..m).
+// The scales s_q of a cell's quantities (see the header), from its pilot sums P[0..m).
+void cell_scales(const Context& ctx, const OrderKCell& cell, const double* P, const Magnitudes& mag,
+                 std::vector<double>& scale) {
+  const auto M = static_cast<std::size_t>(ctx.m);
+  const double share = cell.area / ctx.diagram.region().area();
+  const double L = std::max(bbox_diameter(cell.polygon), kTiny);
+  scale.assign(M, 0.0);
+  scale[0] = std::max({std::abs(P[0]), mag.H * share, kTiny});
+  scale[1] = std::max({std::abs(P[1]), mag.mass * share, kTiny});
+  scale[2] = scale[3] = std::max({std::abs(P[2]), std::abs(P[3]), scale[1] * L});
+  if (ctx.integrand == Integrand::general) {
+    double g = 0;
+    for (std::size_t j = 4; j < M; ++j) g = std::max(g, std::abs(P[j]));
+    g = std::max({g, scale[0] / L, mag.gradient * share, kTiny});
+    for (std::size_t j = 4; j < M; ++j) scale[j] = g;
+  }
+}
+
+// Global adaptive refinement of one cell in h and p: `b.tris` and `b.high` hold the start
+// elements (level 1) and their kept sums. While the summed scaled estimate exceeds rel_tol, the
+// element of largest estimate is raised to the next rule of the ladder (its kept sum becomes
+// the new estimate's lower rule, so a raise costs only the new rule) or, at the top, split in
+// four in (s, v), the children at the top level. Cheap smooth elements (far pixels, wedges away
+// from any kink) stop at a low rule; only where the integrand is sharp are the costly rules and
+// splits spent. value/err[0..m) = the sums over the final elements.
+void refine_cell(const Context& ctx, const CellFrame& frame, CellBuffers& b, CellResult& res) {
+  Scratch& s = b.scratch;
+  const auto M = static_cast<std::size_t>(ctx.m);
+  const int top = static_cast<int>(ctx.ladder.size()) - 1;
+  std::vector<Element>& tris = b.tris;
+  std::vector<double>& high = b.high;
+  std::vector<double>& errs = b.errs;
+  std::vector<double>& keys = b.keys;
+  std::vector<char>& alive = b.alive;
+  const std::vector<double>& scale = b.scale;
+  errs.assign(high.size(), 0.0);
+  keys.assign(tris.size(), 0.0);
+  alive.assign(tris.size(), 1);
+  // Estimate and key of element i from its kept sums (in place) and its lower rule's (s.lo).
+  auto set_key = [&](std::size_t i) {
+    double key = 0;
+    for (std::size_t j = 0; j < M; ++j) {
+      const double e = std::abs(high[i * M + j] - s.lo[j]);
+      errs[i * M + j] = e;
+      key = std::max(key, e / scale[j]);
+    }
+    keys[i] = key;
+  };
+  // Both rules of element i's level.
+  auto assess = [&](std::size_t i) {
+    const int L = tris[i].level;
+    integrate_element(ctx, frame, *ctx.ladder[static_cast<std::size_t>(L) - 1], tris[i], s.lo.data(), s);
+    set_key(i);
+    res.evaluations += static_cast<long>(ctx.ladder[static_cast<std::size_t>(L) - 1]->size());
+  };
+  // Element i one rule up: the kept sums become the estimate's lower rule.
+  auto raise = [&](std::size_t i) {
+    const int L = ++tris[i].level;
+    std::copy(&high[i * M], &high[i * M] + M, s.lo.begin());
+    integrate_element(ctx, frame, *ctx.ladder[static_cast<std::size_t>(L)], tris[i], &high[i * M], s);
+    set_key(i);
+    res.evaluations += static_cast<long>(ctx.ladder[static_cast<std::size_t>(L)]->size());
+  };
+  using Entry = std::pair<double, std::size_t>;
+  // A max-heap on the key; equal keys: the older element first (deterministic).
+  auto less = [](const Entry& x, const Entry& y) {
+    return x.first < y.first || (x.first == y.first && x.second > y.second);
+  };
+  std::vector<Entry>& heap = b.heap;
+  heap.clear();
+  auto push = [&](std::size_t i) {
+    heap.emplace_back(keys[i], i);
+    std::push_heap(heap.begin(), heap.end(), less);
+  };
+  double total = 0;
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    assess(i);
+    res.evaluations += static_cast<long>(ctx.ladder[1]->size());  // pass 1's kept sums
+    total += keys[i];
+    push(i);
+  }
+  auto exact_total = [&] {
+    double t = 0;
+    for (std::size_t i = 0; i < tris.size(); ++i)
+      if (alive[i]) t += keys[i];
+    return t;
+  };
+  const double target = ctx.options.rel_tol;
+  long live = static_cast<long>(tris.size());
+  while (!heap.empty()) {
+    if (!(total > target)) {
+      total = exact_total();  // running sums drift; decide on the exact one
+      if (!(total > target)) break;
+    }
+    const std::size_t i = heap.front().second;
+    if (tris[i].level < top) {
+      std::pop_heap(heap.begin(), heap.end(), less);
+      heap.pop_back();
+      total -= keys[i];
+      raise(i);
+      total += keys[i];
+      push(i);
+      continue;
+    }
+    if (live + 3 > ctx.options.max_elements_per_cell) break;
+    std::pop_heap(heap.begin(), heap.end(), less);
+    heap.pop_back();
+    alive[i] = 0;
+    total -= keys[i];
+    const Element t = tris[i];
+    const double sm = 0.5 * (t.s0 + t.s1), vm = 0.5 * (t.v0 + t.v1);
+    for (const Element& child : {Element{t.a, t.e1, t.e2, t.jacobian, t.s0, sm, t.v0, vm, t.phi, top},
+                                 Element{t.a, t.e1, t.e2, t.jacobian, t.s0, sm, vm, t.v1, t.phi, top},
+                                 Element{t.a, t.e1, t.e2, t.jacobian, sm, t.s1, t.v0, vm, t.phi, top},
+                                 Element{t.a, t.e1, t.e2, t.jacobian, sm, t.s1, vm, t.v1, t.phi, top}}) {
+      const std::size_t c = tris.size();
+      tris.push_back(child);
+      high.resize(high.size() + M);
+      errs.resize(errs.size() + M);
+      keys.push_back(0);
+      alive.push_back(1);
+      integrate_element(ctx, frame, *ctx.ladder[static_cast<std::size_t>(top)], child, &high[c * M], s);
+      res.evaluations += static_cast<long>(ctx.ladder[static_cast<std::size_t>(top)]->size());
+      assess(c);
+      total += keys[c];
+      push(c);
+    }
+    live += 3;
+    total = std::max(total, 0.0);
+  }
+  res.converged = !(exact_total() > target);
+  res.elements = live;
+
+  std::fill(b.value.begin(), b.value.end(), 0.0);
+  std::fill(b.err.begin(), b.err.end(), 0.0);
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    if (!alive[i]) continue;
+    for (std::size_t j = 0; j < M; ++j) {
+      b.value[j] += high[i * M + j];
+      b.err[j] += errs[i * M + j];
+    }
+  }
+}
+
+// Pass 2: adaptive refinement of one cell (see the header for the scales), from `work`
+// (pass 1's start elements and kept sums, released here) and its pilot sums P[0..m).
 // gradient[t] and gradient_error[t] (per coordinate), t in T, are the cell's parts of dH/dp_t.
 void integrate_cell(const Context& ctx, const OrderKCell& cell, CellWork& work, const double* P,
                     const Magnitudes& mag, CellResult& res, Vec2* gradient, Vec2* gradient_error) {
@@ -304,7 +451,6 @@ void integrate_cell(const Context& ctx, const OrderKCell& cell, CellWork& work, 
   CellBuffers& b = *borrowed;
   make_frame(ctx, cell, b);
   const CellFrame& frame = b.frame;
-  Scratch& s = b.scratch;
   const int m = ctx.m, k = ctx.k;
   const auto M = static_cast<std::size_t>(m);
   std::vector<double>& value = b.value;
@@ -315,111 +461,15 @@ void integrate_cell(const Context& ctx, const OrderKCell& cell, CellWork& work, 
   if (cell.polygon.size() < 3) {
     // Narrower than the rounding: one point, the exact area at the exact centroid.
     accumulate(ctx, frame, cell.centroid, ctx.density.value(cell.centroid), cell.area,
-               value.data(), s);
+               value.data(), b.scratch);
     res.evaluations = 1;
   } else {
-    const double share = cell.area / ctx.diagram.region().area();
-    const double L = std::max(bbox_diameter(cell.polygon), kTiny);
-    std::vector<double>& scale = b.scale;
-    scale.assign(M, 0.0);
-    scale[0] = std::max({std::abs(P[0]), mag.H * share, kTiny});
-    scale[1] = std::max({std::abs(P[1]), mag.mass * share, kTiny});
-    scale[2] = scale[3] = std::max({std::abs(P[2]), std::abs(P[3]), scale[1] * L});
-    if (ctx.integrand == Integrand::general) {
-      double g = 0;
-      for (std::size_t j = 4; j < M; ++j) g = std::max(g, std::abs(P[j]));
-      g = std::max({g, scale[0] / L, mag.gradient * share, kTiny});
-      for (std::size_t j = 4; j < M; ++j) scale[j] = g;
-    }
-
-    std::vector<Element>& tris = b.tris;
-    std::vector<double>& high = b.high;
-    tris.assign(work.tris.begin(), work.tris.end());
-    high.assign(work.high.begin(), work.high.end());
+    cell_scales(ctx, cell, P, mag, b.scale);
+    b.tris.assign(work.tris.begin(), work.tris.end());
+    b.high.assign(work.high.begin(), work.high.end());
     res.pieces = work.pieces;
     work = CellWork{};  // the last reader: freed here, in parallel
-    std::vector<double>& errs = b.errs;
-    std::vector<double>& keys = b.keys;
-    std::vector<char>& alive = b.alive;
-    errs.assign(high.size(), 0.0);
-    keys.assign(tris.size(), 0.0);
-    alive.assign(tris.size(), 1);
-    // Low rule, error and key of triangle i, whose high values are in place.
-    auto assess = [&](std::size_t i) {
-      integrate_element(ctx, frame, *ctx.low, tris[i], s.lo.data(), s);
-      double key = 0;
-      for (std::size_t j = 0; j < M; ++j) {
-        const double e = std::abs(high[i * M + j] - s.lo[j]);
-        errs[i * M + j] = e;
-        key = std::max(key, e / scale[j]);
-      }
-      keys[i] = key;
-      res.evaluations += static_cast<long>(ctx.low->size() + ctx.high->size());
-    };
-    using Entry = std::pair<double, std::size_t>;
-    // A max-heap on the key; equal keys: the older triangle first (deterministic).
-    auto less = [](const Entry& x, const Entry& y) {
-      return x.first < y.first || (x.first == y.first && x.second > y.second);
-    };
-    std::vector<Entry>& heap = b.heap;
-    heap.clear();
-    auto push = [&](std::size_t i) {
-      heap.emplace_back(keys[i], i);
-      std::push_heap(heap.begin(), heap.end(), less);
-    };
-    double total = 0;
-    for (std::size_t i = 0; i < tris.size(); ++i) {
-      assess(i);
-      total += keys[i];
-      push(i);
-    }
-    auto exact_total = [&] {
-      double t = 0;
-      for (std::size_t i = 0; i < tris.size(); ++i)
-        if (alive[i]) t += keys[i];
-      return t;
-    };
-    const double target = ctx.options.rel_tol;
-    long live = static_cast<long>(tris.size());
-    while (!heap.empty() && live + 3 <= ctx.options.max_elements_per_cell) {
-      if (!(total > target)) {
-        total = exact_total();  // running sums drift; decide on the exact one
-        if (!(total > target)) break;
-      }
-      std::pop_heap(heap.begin(), heap.end(), less);
-      const std::size_t i = heap.back().second;
-      heap.pop_back();
-      alive[i] = 0;
-      total -= keys[i];
-      const Element t = tris[i];
-      const double sm = 0.5 * (t.s0 + t.s1), vm = 0.5 * (t.v0 + t.v1);
-      for (const Element& child : {Element{t.a, t.e1, t.e2, t.jacobian, t.s0, sm, t.v0, vm, t.phi},
-                                   Element{t.a, t.e1, t.e2, t.jacobian, t.s0, sm, vm, t.v1, t.phi},
-                                   Element{t.a, t.e1, t.e2, t.jacobian, sm, t.s1, t.v0, vm, t.phi},
-                                   Element{t.a, t.e1, t.e2, t.jacobian, sm, t.s1, vm, t.v1, t.phi}}) {
-        const std::size_t c = tris.size();
-        tris.push_back(child);
-        high.resize(high.size() + M);
-        errs.resize(errs.size() + M);
-        keys.push_back(0);
-        alive.push_back(1);
-        integrate_element(ctx, frame, *ctx.high, child, &high[c * M], s);
-        assess(c);
-        total += keys[c];
-        push(c);
-      }
-      live += 3;
-      total = std::max(total, 0.0);
-    }
-    res.converged = !(exact_total() > target);
-    res.elements = live;
-    for (std::size_t i = 0; i < tris.size(); ++i) {
-      if (!alive[i]) continue;
-      for (std::size_t j = 0; j < M; ++j) {
-        value[j] += high[i * M + j];
-        err[j] += errs[i * M + j];
-      }
-    }
+    refine_cell(ctx, frame, b, res);
   }
 
   res.H = value[0];
@@ -477,6 +527,66 @@ void closed_form_cell(const Context& ctx, const OrderKCell& cell, CellResult& re
     gradient[t] = mom.area * rel - mom.first;
   }
   res.H = 0.5 * H;
+  res.mass = mom.area;
+  res.first = mom.first + mom.area * o;
+}
+
+// Exact distance integrals (sum, max; uniform or raster phi): on each piece where the partials
+// c_t = df/dd_t are constant (the cell for sum, its bisector pieces for max) and phi is constant
+// (the piece, or its pixel pieces), H += phi sum_t c_t integral |q - p_t| and the cell's part of
+// dH/dp_t += phi c_t integral (p_t - q)/|p_t - q|; moments as closed_form_cell.
+void distance_form_cell(const Context& ctx, const OrderKCell& cell, CellResult& res,
+                        Vec2* gradient) {
+  const Vec2 o = cell.centroid;
+  const auto K = static_cast<std::size_t>(ctx.k);
+  Points sites;
+  for (int i : cell.sites) sites.push_back(ctx.diagram.sites()[static_cast<std::size_t>(i)]);
+  std::vector<double> d(K), c(K);
+  // c = df/dd at q; returns f.
+  const auto partials_at = [&](const Vec2& q) {
+    for (std::size_t t = 0; t < K; ++t) d[t] = (sites[t] - q).norm();
+    return ctx.cost.value_and_gradient(std::span<const double>(d), std::span<double>(c));
+  };
+  for (std::size_t t = 0; t < K; ++t) gradient[t] = Vec2::Zero();
+  PolygonMoments mom;
+  double H = 0;
+  if (cell.polygon.size() < 3) {
+    // A point mass at the centroid (as closed_form_cell and the adaptive path).
+    const double w = ctx.density.value(o) * cell.area;
+    mom.area = w;
+    H = w * partials_at(o);
+    for (std::size_t t = 0; t < K; ++t)
+      if (d[t] > 0) gradient[t] = (w * c[t] / d[t]) * (sites[t] - o);
+  } else {
+    const auto add = [&](const Points& piece, double phi) {
+      if (phi == 0) return;
+      ++res.pieces;
+      mom += polygon_moments(piece, 0, o).scaled(phi);
+      for (std::size_t t = 0; t < K; ++t) {
+        if (c[t] == 0) continue;
+        const DistanceMoments D = distance_moments(piece, sites[t]);
+        H += phi * c[t] * D.distance;
+        gradient[t] += (phi * c[t]) * D.towards;
+      }
+    };
+    std::vector<Points> pieces;
+    if (ctx.cost.linear_form() == CostFunction::LinearForm::between_bisectors)
+      pieces = detail::cut_by_bisectors(canonical_outline(cell.polygon), sites);
+    else
+      pieces.push_back(canonical_outline(cell.polygon));
+    for (const Points& piece : pieces) {
+      Vec2 inside = Vec2::Zero();
+      for (const Vec2& v : piece) inside += v;
+      partials_at(inside / static_cast<double>(piece.size()));  // constant on the piece
+      if (ctx.raster)
+        for_each_raster_piece(*ctx.raster, piece, [&](int row, int col, const Points& pixel_piece) {
+          add(pixel_piece, ctx.raster->at(row, col));
+        });
+      else
+        add(piece, ctx.uniform_phi);
+    }
+  }
+  res.H = H;
   res.mass = mom.area;
   res.first = mom.first + mom.area * o;
 }
@@ -566,6 +676,9 @@ void validate(const OrderKDiagram& diagram, const CostFunction& cost, const Eval
     throw InvalidInput("coverage::evaluate: max_elements_per_cell = " +
                        std::to_string(o.max_elements_per_cell) + " must be >= 1");
   const int max_degree = config::max_triangle_rule_degree;
+  if (o.start_degree < 1 || o.start_degree > max_degree)
+    throw InvalidInput("coverage::evaluate: start_degree " + std::to_string(o.start_degree) +
+                       " is out of range 1.." + std::to_string(max_degree));
   if (o.low_degree < 1 || o.low_degree > max_degree || o.high_degree < 1 ||
       o.high_degree > max_degree ||
       line_rule(o.high_degree).degree <= line_rule(o.low_degree).degree)
@@ -575,12 +688,28 @@ void validate(const OrderKDiagram& diagram, const CostFunction& cost, const Eval
                        std::to_string(max_degree) + ")");
 }
 
+// The tensor rules of the refinement, cheapest first: Gauss-Legendre with n nodes per
+// coordinate from start_degree's up to low_degree's, each about 2/3 of the next one's nodes, and
+// high_degree's on top (5, 8, 11 nodes by default). start_degree >= low_degree
+// leaves the options' pair alone.
+std::vector<const LineRule*> rule_ladder(const EvaluateOptions& o) {
+  const auto nodes = [](int degree) { return static_cast<std::size_t>((degree + 2) / 2); };
+  std::vector<const LineRule*> down{&line_rule(o.high_degree), &line_rule(o.low_degree)};
+  const std::size_t bottom = nodes(o.start_degree);
+  for (std::size_t n = nodes(o.low_degree); n > bottom;) {
+    n = std::max(bottom, std::min(n - 1, 2 * n / 3));
+    down.push_back(&line_rule(2 * static_cast<int>(n) - 1));
+  }
+  return {down.rbegin(), down.rend()};
+}
+
 }  // namespace
 
 const char* to_string(Quadrature method) {
   switch (method) {
     case Quadrature::polygon_moments: return "polygon_moments";
     case Quadrature::raster_moments: return "raster_moments";
+    case Quadrature::distance_moments: return "distance_moments";
     case Quadrature::adaptive: return "adaptive";
   }
   return "adaptive";
@@ -628,9 +757,11 @@ Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const 
   Quadrature method = Quadrature::adaptive;
   if (options.closed_forms && cost.is_sum_sq() && uniform) method = Quadrature::polygon_moments;
   if (options.closed_forms && cost.is_sum_sq() && raster) method = Quadrature::raster_moments;
+  if (options.closed_forms && cost.linear_form() != CostFunction::LinearForm::none &&
+      (uniform || raster))
+    method = Quadrature::distance_moments;
   const bool adaptive = method == Quadrature::adaptive;
   const Integrand integrand = cost.is_sum_sq() ? Integrand::moments : Integrand::general;
-  const LineRule &low = line_rule(options.low_degree), &high = line_rule(options.high_degree);
   const Context ctx{diagram,
                     density,
                     cost,
@@ -639,8 +770,7 @@ Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const 
                     integrand,
                     k,
                     integrand == Integrand::moments ? 4 : 4 + 2 * k,
-                    &low,
-                    &high,
+                    rule_ladder(options),
                     raster,
                     raster ? density.raster_row_sums() : nullptr,
                     uniform ? density.value(diagram.region().centroid()) : kNaN};
@@ -685,7 +815,10 @@ Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const 
         CellTotals totals;
         for (std::size_t c = begin; c < end; ++c) {
           CellResult r;
-          closed_form_cell(ctx, cells[c], r, &grad[c * K]);
+          if (ctx.method == Quadrature::distance_moments)
+            distance_form_cell(ctx, cells[c], r, &grad[c * K]);
+          else
+            closed_form_cell(ctx, cells[c], r, &grad[c * K]);
           finish_cell(c, r, totals);
         }
         cell_totals[j] = totals;

@@ -39,6 +39,12 @@ class CostFunction {
   virtual double value_and_gradient(std::span<const double> d, std::span<double> df_dd) const = 0;
   /// True for f = 1/2 sum d_t^2 (hook for the closed forms with polygon moments).
   virtual bool is_sum_sq() const { return false; }
+  /// Where f is linear in the distances with constant partials (hook for the exact distance
+  /// integrals, `distance_moments`): nowhere, everywhere (sum), or on each region where the
+  /// order of the distances is fixed, i.e. between the bisectors of the sites (max).
+  enum class LinearForm { none, everywhere, between_bisectors };
+  /// @return how f is linear in the distances (default: not)
+  virtual LinearForm linear_form() const { return LinearForm::none; }
 
  protected:
   /// @cond INTERNAL

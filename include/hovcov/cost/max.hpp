@@ -15,6 +15,7 @@ namespace hovcov {
 class MaxCost final : public CostFunction {
  public:
   std::string name() const override { return "max"; }
+  LinearForm linear_form() const override { return LinearForm::between_bisectors; }
   double value(std::span<const double> d) const override {
     double m = d.empty() ? 0.0 : d[0];
     for (double x : d) m = x > m ? x : m;

@@ -10,6 +10,7 @@ namespace hovcov {
 class SumCost final : public CostFunction {
  public:
   std::string name() const override { return "sum"; }
+  LinearForm linear_form() const override { return LinearForm::everywhere; }
   double value(std::span<const double> d) const override {
     double s = 0;
     for (double x : d) s += x;

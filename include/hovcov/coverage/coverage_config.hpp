@@ -19,6 +19,12 @@ inline constexpr int coverage_default_max_elements_per_cell = 20000;
 /// degrees pay off: at 1e-13 on distance costs they need ~30x fewer elements than 7/11.
 inline constexpr int coverage_default_low_degree = 15;   ///< 8 x 8 nodes
 inline constexpr int coverage_default_high_degree = 21;  ///< 11 x 11 nodes
+/// Degree of the ladder's cheapest rule (5 x 5 nodes): the ladder is then 5, 8, 11 nodes per
+/// coordinate; an element starts with 8 x 8 kept against 5 x 5 and is raised to 11 x 11 against
+/// 8 x 8 only while its estimate is the largest (see rule_ladder in src/coverage/evaluate.cpp).
+/// Starting lower (3: 2, 3, 5, 8, 11 nodes) is cheaper still, but a sharp integrand (the radar's
+/// ring on a raster pixel) fooled its 2 x 2 / 3 x 3 pair in tests; 9 passes them all.
+inline constexpr int coverage_default_start_degree = 9;
 
 /// Closed-form cells are cheap: below this many cells the evaluation runs on the calling thread
 /// (the results are the same either way).

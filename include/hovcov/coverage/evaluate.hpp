@@ -19,6 +19,12 @@
 ///     formulas; whole pixels from the density's per-row prefix sums and only the pixels the
 ///     boundary crosses clipped (`raster_moments_about`) when the density keeps the sums
 ///     (`RasterDensity` does), else every pixel clipped (`for_each_raster_piece`).
+///   - distance_moments: sum or max (costs linear in the distances where their order is fixed,
+///     `CostFunction::linear_form`) under a uniform or raster density: the cell is cut along the
+///     bisectors among its own sites (max only), a raster cell further into pixel pieces, and on
+///     each piece H and the gradient parts are sums of c_t times the exact integrals of |q - p_t|
+///     and of its unit vector (`distance_moments`), c_t = df/dd_t on the piece; masses and
+///     centroids from the exact polygon moments. Exact up to rounding (see distance_moments.hpp).
 ///   - adaptive: everything else. Each cell is cut along the bisectors among its own sites
 ///     (inside each piece the order of the k distances is fixed, so max-type costs are smooth
 ///     there), a raster cell is further clipped against the pixels (phi constant on each piece),
@@ -27,7 +33,9 @@
 ///     q = a + s ((1-v)(b-a) + v (c-a)), with tensor Gauss-Legendre rules: the cone singularity
 ///     |q - p_t| at the apex is smooth in (s, v). Refinement is global per cell (as QUADPACK:
 ///     split the element of largest scaled error in four in (s, v)), so every element keeps the
-///     apex as its collapsed side, until the estimated error |high - low| meets `rel_tol`
+///     apex as its collapsed side, until the estimated error |high - low| meets `rel_tol`; an element
+///     first climbs a ladder of rules (`start_degree` up to the low/high pair, each raise costing
+///     only the new rule) before it is split, so smooth elements stop at a cheap rule
 ///     (below). sum_sq with a smooth density skips
 ///     the cuts (its integrand is a polynomial times phi) and integrates H, mass and first
 ///     moment only; the gradient follows from M (p_t - C).
@@ -74,6 +82,7 @@ namespace hovcov::coverage {
 enum class Quadrature {
   polygon_moments,  ///< sum_sq, uniform density: exact
   raster_moments,   ///< sum_sq, raster density: exact (prefix sums + boundary pixel clipping)
+  distance_moments, ///< sum or max, uniform or raster density: exact distance integrals
   adaptive,         ///< Gauss rules on the (cut, fanned) triangles, refined to rel_tol
 };
 
@@ -91,6 +100,10 @@ struct EvaluateOptions {
   /// 1 <= low < high <= config::max_triangle_rule_degree (n = floor(degree/2) + 1 nodes each way).
   int low_degree = config::coverage_default_low_degree;    ///< the error estimate's rule
   int high_degree = config::coverage_default_high_degree;  ///< the rule whose result is kept
+  /// Degree of the cheapest rule an element starts with (1..config::max_triangle_rule_degree):
+  /// elements climb a ladder of rules from it to low/high before any split (see the file
+  /// comment); start_degree >= low_degree starts every element at the low/high pair.
+  int start_degree = config::coverage_default_start_degree;
   int max_elements_per_cell = config::coverage_default_max_elements_per_cell;  ///< >= 1
 };
 
@@ -137,7 +150,7 @@ struct Evaluation {
 Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const CostFunction& cost,
                     const EvaluateOptions& options = {});
 
-/// "polygon_moments", "raster_moments" or "adaptive".
+/// "polygon_moments", "raster_moments", "distance_moments" or "adaptive".
 const char* to_string(Quadrature method);
 
 }  // namespace hovcov::coverage

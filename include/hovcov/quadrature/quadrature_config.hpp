@@ -16,6 +16,11 @@ inline constexpr double fan_point_inside_rel_tol = 1e-12;
 /// point lies on that edge).
 inline constexpr double fan_triangle_min_rel_area = 1e-14;
 
+/// `distance_moments` takes a polygon farther from the point than this many diameters from its
+/// centroid: there the edge terms cancel by about this ratio (~1e-15 x ratio relative), while
+/// the centroid's relative error is below the ratio's inverse squared; both <= ~2e-10 here.
+inline constexpr double distance_moments_far_ratio = 1e5;
+
 /// Defaults of the adaptive integrator (`AdaptiveOptions`).
 inline constexpr double adaptive_default_rel_tol = 1e-10;
 inline constexpr int adaptive_default_low_degree = 7;         ///< the error estimate's rule

@@ -38,7 +38,9 @@ TEST(ConstantRaster, EqualsUniformDensity) {
         SCOPED_TRACE(to_string(ck) + " k=" + std::to_string(k) + (r == &on_q ? " raster on Q" : " larger raster"));
         const auto e = coverage::evaluate(diagram, *r, *cost, o);
         EXPECT_EQ(e.stats.method, ck == CostKind::sum_sq ? coverage::Quadrature::raster_moments
-                                                         : coverage::Quadrature::adaptive);
+                                  : ck == CostKind::sum || ck == CostKind::max
+                                      ? coverage::Quadrature::distance_moments
+                                      : coverage::Quadrature::adaptive);
         EXPECT_NEAR(e.H, u.H, 1e-11 * std::abs(u.H));
         EXPECT_LT(max_abs_diff(e.gradient, u.gradient), 1e-11 * max_abs(u.gradient));
         EXPECT_LT(max_abs_diff(e.centroid_W, u.centroid_W), 1e-12);
