@@ -7,7 +7,6 @@
 #include <tbb/task_arena.h>
 
 #include <atomic>
-#include <charconv>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -32,6 +31,7 @@
 #include "hovcov/io/scenario_yaml.hpp"
 #include "hovcov/io/simulation_setup.hpp"
 #include "hovcov/io/summary_json.hpp"
+#include "hovcov/io/text_buffer.hpp"
 #include "hovcov/render/figures.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
 
@@ -44,13 +44,6 @@ extern "C" void on_signal(int) { g_stop.store(true); }
 
 const char* const trajectory_header = "t,agent,x,y\n";
 const char* const cost_header = "t,H,grad_norm,min_separation\n";
-
-// Shortest round-trip form of a double.
-std::string num(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 std::vector<io::CellMass> cell_masses(const coverage::Evaluation& e) {
   std::vector<io::CellMass> m(e.cell_mass.size());
@@ -258,13 +251,21 @@ class Recorder {
   };
 
   void write_row(double t, double H, double g, double sep, const Points& p, const OrderKDiagram* diagram) {
-    const std::string ts = num(t);
-    std::string rows;
+    // Through the one buffered writer (std::to_chars shortest round trip, no temporaries).
+    rows_.clear();  // keeps its capacity from step to step
     for (std::size_t i = 0; i < p.size(); ++i) {
-      rows += ts + "," + std::to_string(i) + "," + num(p[i].x()) + "," + num(p[i].y()) + "\n";
+      rows_.plain_number(t) << ',';
+      rows_.integer(static_cast<long long>(i)) << ',';
+      rows_.plain_number(p[i].x()) << ',';
+      rows_.plain_number(p[i].y()) << '\n';
     }
-    trajectory_.append(rows);
-    cost_.append(ts + "," + num(H) + "," + num(g) + "," + num(sep) + "\n");
+    trajectory_.append(rows_.view());
+    rows_.clear();
+    rows_.plain_number(t) << ',';
+    rows_.plain_number(H) << ',';
+    rows_.plain_number(g) << ',';
+    rows_.plain_number(sep) << '\n';
+    cost_.append(rows_.view());
     paths_.times.push_back(t);
     paths_.positions.push_back(p);
     series_.t.push_back(t);
@@ -296,6 +297,7 @@ class Recorder {
   const control::Problem& problem_;
   const Density& density_;
   RowLog trajectory_, cost_;
+  io::TextBuffer rows_;  // one step's rows, formatted before they are appended
   int every_;
   render::Trajectories paths_;
   render::CostSeries series_;

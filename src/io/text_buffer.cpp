@@ -70,6 +70,13 @@ TextBuffer& TextBuffer::integer(long long v) {
   return *this;
 }
 
+TextBuffer& TextBuffer::plain_number(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  text_.append(buf, r.ptr);
+  return *this;
+}
+
 TextBuffer& TextBuffer::number(double v, std::string_view what) {
   if (!std::isfinite(v)) throw InvalidInput(std::string(what) + " is not finite");
   char buf[48];

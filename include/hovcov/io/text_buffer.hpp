@@ -42,10 +42,16 @@ class TextBuffer {
   /// Appends a finite double in shortest round-trip form.
   /// @throws InvalidInput for NaN or infinity (named by `what`).
   TextBuffer& number(double v, std::string_view what = "a number");
+  /// Appends a double exactly as std::to_chars writes its shortest round-trip form ("0", "0.1",
+  /// "1e-05", "nan"): the form of the CSV outputs (trajectory.csv, cost.csv), unlike `number`'s
+  /// JSON layout; non-finite values are written, not refused.
+  TextBuffer& plain_number(double v);
   /// Appends "[x,y]".
   TextBuffer& point(const Vec2& p, std::string_view what = "a point");
   /// The document so far.
   std::string_view view() const { return text_; }
+  /// Empties the document, keeping its storage (one buffer reused for many documents).
+  void clear() { text_.clear(); }
   /// Moves the document out.
   std::string take() { return std::move(text_); }
 

@@ -195,3 +195,36 @@ TEST(TextBuffer, ShortestRoundTripInNlohmannLayout) {
 
 }  // namespace
 }  // namespace hovcov::io
+
+namespace hovcov::io {
+namespace {
+
+// plain_number writes std::to_chars' own shortest form (the CSV outputs' bytes), reads back
+// to the same double, and keeps non-finite values; clear() starts a new document.
+TEST(TextBuffer, PlainNumberIsToCharsShortest) {
+  std::mt19937_64 rng(13);
+  TextBuffer b;
+  for (int i = 0; i < 2000; ++i) {
+    double v = std::ldexp(std::uniform_real_distribution<double>(-1, 1)(rng), static_cast<int>(rng() % 80) - 40);
+    if (i == 0) v = 0.0;
+    if (i == 1) v = 1e-5;
+    b.clear();
+    b.plain_number(v);
+    const std::string text(b.view());
+    char expected[32];
+    const auto r = std::to_chars(expected, expected + sizeof expected, v);
+    ASSERT_EQ(text, std::string(expected, r.ptr));
+    double back = 1;
+    std::from_chars(text.data(), text.data() + text.size(), back);
+    ASSERT_EQ(back, v) << text;
+  }
+  b.clear();
+  b.plain_number(0.0) << ',';
+  b.plain_number(1e-5) << ',';
+  b.plain_number(std::nan("")) << ',';
+  b.integer(42);
+  EXPECT_EQ(b.view(), "0,1e-05,nan,42");
+}
+
+}  // namespace
+}  // namespace hovcov::io
