@@ -7,6 +7,9 @@
 /// At d = 0 (all distances zero) f = 0 and the partials are taken along the diagonal,
 /// df/dd_t = k^(-(p-1)/p) (1 for p = 1): finite, symmetric, and the limit of the formula as
 /// all d_t -> 0 together. (p -> inf gives `max`; use `MaxCost` for it.)
+/// Integral p <= 16 (the usual 2, 3, 4) takes the powers by multiplication and the root by
+/// sqrt or cbrt where it can (the quadrature's hot path: std::pow was 2k + 1 calls a point);
+/// p = 1 is `sum` and says so (`linear_form`), so it gets the exact distance integrals.
 /// @throws InvalidInput for p < 1, NaN or infinite p.
 /// Thread-safety: immutable, const calls concurrent.
 #include "hovcov/cost/cost_function.hpp"
@@ -21,11 +24,18 @@ class PNormCost final : public CostFunction {
   /// The exponent p.
   double p() const { return p_; }
   std::string name() const override { return "pnorm"; }
+  LinearForm linear_form() const override {
+    return p_ == 1.0 ? LinearForm::everywhere : LinearForm::none;
+  }
   double value(std::span<const double> d) const override;
   double value_and_gradient(std::span<const double> d, std::span<double> df_dd) const override;
 
  private:
+  double power(double x) const;         // x^p
+  double power_less_one(double x) const;  // x^(p-1)
+  double root(double s) const;          // s^(1/p)
   double p_;
+  int integral_p_ = 0;  // p when it is an integer <= 16, else 0
 };
 
 }  // namespace hovcov
