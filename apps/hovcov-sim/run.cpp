@@ -7,7 +7,6 @@
 #include <tbb/task_arena.h>
 
 #include <atomic>
-#include <charconv>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -33,6 +32,7 @@
 #include "hovcov/io/scenario_yaml.hpp"
 #include "hovcov/io/simulation_setup.hpp"
 #include "hovcov/io/summary_json.hpp"
+#include "hovcov/io/text_buffer.hpp"
 #include "hovcov/render/figures.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
 
@@ -63,16 +63,9 @@ struct ModelColumns {
     if (model == io::DynamicsType::double_integrator) m.velocities = s.velocities;
     return m;
   }
-  std::string row_tail(std::size_t i) const;
+  void append_tail(io::TextBuffer& out, std::size_t i) const;
 };
 const char* const cost_header = "t,H,grad_norm,min_separation\n";
-
-// Shortest round-trip form of a double.
-std::string num(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 std::vector<io::CellMass> cell_masses(const coverage::Evaluation& e) {
   std::vector<io::CellMass> m(e.cell_mass.size());
@@ -165,10 +158,16 @@ std::optional<Setup> setup_resume(const RunOptions& o) {
   return s;
 }
 
-std::string ModelColumns::row_tail(std::size_t i) const {
-  if (!headings.empty()) return "," + num(headings[i]);
-  if (!velocities.empty()) return "," + num(velocities[i].x()) + "," + num(velocities[i].y());
-  return {};
+void ModelColumns::append_tail(io::TextBuffer& out, std::size_t i) const {
+  if (!headings.empty()) {
+    out << ',';
+    out.plain_number(headings[i]);
+  }
+  if (!velocities.empty()) {
+    out << ',';
+    out.plain_number(velocities[i].x()) << ',';
+    out.plain_number(velocities[i].y());
+  }
 }
 
 // The rows so far as the figures need them, read back from the logs (exact: shortest round-trip).
@@ -294,13 +293,23 @@ class Recorder {
 
   void write_row(double t, double H, double g, double sep, const Points& p, const ModelColumns& model,
                  const OrderKDiagram* diagram) {
-    const std::string ts = num(t);
-    std::string rows;
+    // Through the one buffered writer (std::to_chars shortest round trip, no temporaries).
+    rows_.clear();  // keeps its capacity from step to step
     for (std::size_t i = 0; i < p.size(); ++i) {
-      rows += ts + "," + std::to_string(i) + "," + num(p[i].x()) + "," + num(p[i].y()) + model.row_tail(i) + "\n";
+      rows_.plain_number(t) << ',';
+      rows_.integer(static_cast<long long>(i)) << ',';
+      rows_.plain_number(p[i].x()) << ',';
+      rows_.plain_number(p[i].y());
+      model.append_tail(rows_, i);
+      rows_ << '\n';
     }
-    trajectory_.append(rows);
-    cost_.append(ts + "," + num(H) + "," + num(g) + "," + num(sep) + "\n");
+    trajectory_.append(rows_.view());
+    rows_.clear();
+    rows_.plain_number(t) << ',';
+    rows_.plain_number(H) << ',';
+    rows_.plain_number(g) << ',';
+    rows_.plain_number(sep) << '\n';
+    cost_.append(rows_.view());
     paths_.times.push_back(t);
     paths_.positions.push_back(p);
     series_.t.push_back(t);
@@ -332,6 +341,7 @@ class Recorder {
   const control::Problem& problem_;
   const Density& density_;
   RowLog trajectory_, cost_;
+  io::TextBuffer rows_;  // one step's rows, formatted before they are appended
   int every_;
   render::Trajectories paths_;
   render::CostSeries series_;

@@ -294,7 +294,7 @@ void bind_coverage(py::module_& m) {
 The coverage cost and its derivatives at one configuration (coverage::evaluate).
 H; gradient (n, 2) dH/dp_i; mass_W (n,) and centroid_W (n, 2) of each agent's W_i; per cell
 (aligned with the diagram's cells) cell_H, cell_mass, cell_mass_centroid; error (estimated
-absolute errors), method ('polygon_moments', 'raster_moments' or 'adaptive'), converged;
+absolute errors), method ('polygon_moments', 'raster_moments', 'distance_moments' or 'adaptive'), converged;
 diagram, the OrderKDiagram it was made on.)doc")
       .def_property_readonly("H", [](const PyEvaluation& e) { return e.value->H; })
       .def_property_readonly("gradient", [](const PyEvaluation& e) { return points_array(e.value->gradient); })
