@@ -95,7 +95,9 @@ TEST(DoubleIntegrator, AccelerationIsTheDampedForceInsideItsLimit) {
       EXPECT_LE(r.inputs[i].norm(), d.max_accel * (1 + 1e-15));
       EXPECT_EQ(r.velocities[i], v);                         // dp/dt = v
       EXPECT_NEAR(r.inputs[i].x() * u.y() - r.inputs[i].y() * u.x(), 0.0, 1e-13);  // along u
-      if (u.norm() <= d.max_accel) EXPECT_EQ(r.inputs[i], u);
+      if (u.norm() <= d.max_accel) {
+        EXPECT_EQ(r.inputs[i], u);
+      }
     }
   }
 }

@@ -38,7 +38,7 @@ MovingGaussianMixture two_movers() {
 TEST(MovingGaussianMixture, RateIsTheTimeDerivativeOfPhi) {
   const MovingGaussianMixture phi = two_movers();
   for (double t : {0.3, 1.4, 2.5}) {
-    for (const Vec2 q : {Vec2(0.2, 0.3), Vec2(0.55, 0.6), Vec2(0.9, 0.1)}) {
+    for (const Vec2& q : {Vec2(0.2, 0.3), Vec2(0.55, 0.6), Vec2(0.9, 0.1)}) {
       const double h = 1e-5;
       const double fd = (phi.at(t + h)->value(q) - phi.at(t - h)->value(q)) / (2 * h);
       EXPECT_NEAR(phi.rate(q, t), fd, 1e-7 * (1 + std::abs(fd))) << "t " << t;

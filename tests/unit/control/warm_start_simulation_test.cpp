@@ -20,10 +20,10 @@ TEST(WarmStartSimulation, EveryStepsDiagramIsTheFreshBuildsBits) {
   control::SimulationOptions options;
   options.threads = 1;
   long steps = 0, warm_steps = 0;
-  OrderKBuilder builder({1});  // one build per step (simulate's builds also include rk4 stages)
+  OrderKBuilder builder(OrderKOptions{1, {}});  // one build per step (simulate's builds also include rk4 stages)
   const auto res = control::simulate(
       problem, paper_agents(), integrator, options, [&](const control::StepState& s) {
-        const OrderKDiagram fresh(s.positions, problem.region, problem.order, {1});
+        const OrderKDiagram fresh(s.positions, problem.region, problem.order, OrderKOptions{1, {}});
         EXPECT_TRUE(bit_identical(fresh, *s.diagram)) << "step " << s.step;
         const OrderKDiagram again = builder.build(s.positions, problem.region, problem.order);
         EXPECT_TRUE(bit_identical(fresh, again)) << "step " << s.step;

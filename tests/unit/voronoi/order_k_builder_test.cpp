@@ -318,12 +318,12 @@ TEST(OrderKBuilder, SameBitsWhateverTheHeapLayout) {
       const int n = static_cast<int>(layout.sites.size());
       const bool known = kind == RegionKind::triangle && layout.name == "coincident_pairs+perturbed";
       for (int k = 1; k <= 5 && k < n; ++k) {
-        OrderKBuilder first({1});
+        OrderKBuilder first(OrderKOptions{1, {}});
         const OrderKDiagram a = first.build(layout.sites, ConvexPolygon(region), k);
         const OrderKBuildStats stats = first.last_stats();
         for (int rep = 0; rep < (known && k == 5 ? full_or_sanitized(24, 8) : 1); ++rep) {
           for (int b = 0; b < 8; ++b) ballast.emplace_back(std::uniform_int_distribution<int>(16, 4096)(rng));
-          OrderKBuilder again({1});
+          OrderKBuilder again(OrderKOptions{1, {}});
           const OrderKDiagram& d = again.build(layout.sites, ConvexPolygon(region), k);
           ASSERT_TRUE(bit_identical(a, d)) << to_string(kind) << " " << layout.name << " k=" << k;
           ASSERT_EQ(again.last_stats().certified_levels, stats.certified_levels)

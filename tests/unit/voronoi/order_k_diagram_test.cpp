@@ -17,6 +17,7 @@
 #include "hovcov/geometry/convex_polygon.hpp"
 #include "support/brute_force_oracle.hpp"
 #include "support/configurations.hpp"
+#include "support/test_budget.hpp"
 
 namespace hovcov::test {
 namespace {
@@ -24,7 +25,9 @@ namespace {
 // Keeps each oracle run short (the oracle visits all C(n,k) subsets).
 constexpr std::size_t kRandomSubsetCap = 1500;
 constexpr std::size_t kDegenerateSubsetCap = 3000;
-constexpr std::size_t kDegenerateSquareSubsetCap = 13000;  // lets the 5x5 grid reach k = 4
+// Lets the 5x5 grid reach k = 4 (12,650 subsets); the sanitizer builds stop at k = 3 there (the
+// same code paths, a fifth of the oracle's work: that case alone took 95 s under ASan).
+constexpr std::size_t kDegenerateSquareSubsetCap = full_or_sanitized<std::size_t>(13000, 3000);
 
 std::string describe(const std::string& what, const Points& sites, const Points& region, int k) {
   return what + "\n  k = " + std::to_string(k) + "\n  sites = " + points_string(sites) +
