@@ -181,14 +181,27 @@ Points canonical_outline(const Points& polygon) {
   return out;
 }
 
+// The convex parts a cell is integrated over: its polygon, or (a cell cut by the boundary of a
+// region that is not convex) its triangles.
+std::vector<Points> convex_parts(const OrderKCell& cell) {
+  if (!cell.triangles.empty()) return cell.triangles;
+  return {canonical_outline(cell.polygon)};
+}
+
+// Narrower than the rounding: integrated as one point (see the header).
+bool one_point(const OrderKCell& cell) { return cell.triangles.empty() && cell.polygon.size() < 3; }
+
 // The start triangles of a cell: bisector cuts (general integrand), pixel pieces (raster), fans.
 long start_triangles(const Context& ctx, const OrderKCell& cell, const CellFrame& frame,
                      std::vector<Element>& out) {
   std::vector<Points> pieces;
-  if (ctx.integrand == Integrand::general)
-    pieces = detail::cut_by_bisectors(canonical_outline(cell.polygon), frame.sites);
-  else
-    pieces.push_back(canonical_outline(cell.polygon));
+  for (const Points& part : convex_parts(cell)) {
+    if (ctx.integrand == Integrand::general) {
+      for (Points& p : detail::cut_by_bisectors(part, frame.sites)) pieces.push_back(std::move(p));
+    } else {
+      pieces.push_back(part);
+    }
+  }
   long count = 0;
   for (const Points& piece : pieces) {
     if (ctx.raster) {
@@ -267,7 +280,7 @@ void prepare_cell(const Context& ctx, const OrderKCell& cell, CellWork& work, do
   CellBuffers& b = *borrowed;
   make_frame(ctx, cell, b);
   std::fill(pilot, pilot + ctx.m, 0.0);
-  if (cell.polygon.size() < 3) return;  // one-point cell, see integrate_cell
+  if (one_point(cell)) return;  // see integrate_cell
   // Fanned into the thread's buffer, then copied once at its final size (no growth per cell).
   b.tris.clear();
   work.pieces = start_triangles(ctx, cell, b.frame, b.tris);
@@ -295,6 +308,13 @@ double bbox_diameter(const Points& p) {
   return (hi - lo).norm();
 }
 
+double cell_diameter(const OrderKCell& cell) {
+  if (cell.triangles.empty()) return bbox_diameter(cell.polygon);
+  Points corners;
+  for (const Points& t : cell.triangles) corners.insert(corners.end(), t.begin(), t.end());
+  return bbox_diameter(corners);
+}
+
 // Pass 2: global adaptive refinement of one cell (see the header for the scales), from `work`
 // (pass 1's triangles and high values, released here) and its pilot sums P[0..m).
 // gradient[t] and gradient_error[t] (per coordinate), t in T, are the cell's parts of dH/dp_t.
@@ -312,14 +332,14 @@ void integrate_cell(const Context& ctx, const OrderKCell& cell, CellWork& work, 
   value.assign(M, 0.0);
   err.assign(M, 0.0);
 
-  if (cell.polygon.size() < 3) {
+  if (one_point(cell)) {
     // Narrower than the rounding: one point, the exact area at the exact centroid.
     accumulate(ctx, frame, cell.centroid, ctx.density.value(cell.centroid), cell.area,
                value.data(), s);
     res.evaluations = 1;
   } else {
-    const double share = cell.area / ctx.diagram.region().area();
-    const double L = std::max(bbox_diameter(cell.polygon), kTiny);
+    const double share = cell.area / ctx.diagram.domain().area();
+    const double L = std::max(cell_diameter(cell), kTiny);
     std::vector<double>& scale = b.scale;
     scale.assign(M, 0.0);
     scale[0] = std::max({std::abs(P[0]), mag.H * share, kTiny});
@@ -444,6 +464,29 @@ void integrate_cell(const Context& ctx, const OrderKCell& cell, CellWork& work, 
   }
 }
 
+// Moments about o of phi over one convex polygon (pixel pieces for a raster), started at its
+// corner `first`; `pieces` counts what was integrated.
+PolygonMoments closed_form_moments(const Context& ctx, const Points& polygon, std::size_t first, const Vec2& o,
+                                   long& pieces) {
+  PolygonMoments mom;
+  if (ctx.raster && ctx.row_sums) {
+    long count = 0;
+    mom = raster_moments_about(*ctx.raster, *ctx.row_sums, canonical_outline(polygon), o, &count);
+    pieces += count;
+  } else if (ctx.raster) {
+    for_each_raster_piece(*ctx.raster, canonical_outline(polygon), [&](int row, int col, const Points& piece) {
+      const double phi = ctx.raster->at(row, col);
+      if (phi == 0) return;
+      mom += polygon_moments(piece, 0, o).scaled(phi);
+      ++pieces;
+    });
+  } else {
+    mom = polygon_moments(polygon, first, o).scaled(ctx.uniform_phi);
+    ++pieces;
+  }
+  return mom;
+}
+
 // Closed forms: moments of the cell about its centroid (polygon or pixel pieces), then
 // H = 1/2 sum_t integral |q - p_t|^2 phi, gradient_t = M (p_t - o) - first about o.
 // gradient[t], t in T: the cell's part of dH/dp_t (exact: no error estimate).
@@ -451,24 +494,13 @@ void closed_form_cell(const Context& ctx, const OrderKCell& cell, CellResult& re
                       Vec2* gradient) {
   const Vec2 o = cell.centroid;
   PolygonMoments mom;
-  if (cell.polygon.size() < 3) {
+  if (one_point(cell)) {
     const double phi = ctx.density.value(o);
     mom.area = phi * cell.area;  // a point mass at the centroid
+  } else if (!cell.triangles.empty()) {
+    for (const Points& t : cell.triangles) mom += closed_form_moments(ctx, t, 0, o, res.pieces);
   } else {
-    if (ctx.raster && ctx.row_sums) {
-      mom = raster_moments_about(*ctx.raster, *ctx.row_sums, canonical_outline(cell.polygon), o,
-                                 &res.pieces);
-    } else if (ctx.raster) {
-      for_each_raster_piece(*ctx.raster, canonical_outline(cell.polygon), [&](int row, int col, const Points& piece) {
-        const double phi = ctx.raster->at(row, col);
-        if (phi == 0) return;
-        mom += polygon_moments(piece, 0, o).scaled(phi);
-        ++res.pieces;
-      });
-    } else {
-      mom = polygon_moments(cell.polygon, canonical_first(cell.polygon), o).scaled(ctx.uniform_phi);
-      res.pieces = 1;
-    }
+    mom = closed_form_moments(ctx, cell.polygon, canonical_first(cell.polygon), o, res.pieces);
   }
   double H = 0;
   for (int t = 0; t < ctx.k; ++t) {

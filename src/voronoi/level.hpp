@@ -142,6 +142,10 @@ struct KSetCell {
   Points polygon;          // exact vertices rounded to double, ccw, no collinear vertices
   // area and centroid of the exact polygon, for cells too small for the rounded one
   std::optional<std::pair<double, Vec2>> moments;
+  // Q not convex (region_cut.hpp): the pieces of V(T) ∩ Q and, for a cell cut by Q's boundary
+  // (polygon then empty), their triangles
+  std::vector<CellPiece> pieces;
+  std::vector<Points> triangles;
 };
 
 // The triangulations of a build, kept as a warm start for a later one: the sites' grouping into

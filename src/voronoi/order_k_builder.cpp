@@ -24,7 +24,17 @@ OrderKBuilder& OrderKBuilder::operator=(OrderKBuilder&&) noexcept = default;
 OrderKDiagram OrderKBuilder::build(Points sites, ConvexPolygon region, int order) {
   if (!state_) state_ = std::make_unique<State>();  // moved from: start afresh
   detail::validate_build(sites, order, options_);
-  OrderKDiagram diagram(std::move(sites), std::move(region), order, OrderKDiagram::Unbuilt{});
+  return build_into(OrderKDiagram(std::move(sites), std::move(region), order, OrderKDiagram::Unbuilt{}));
+}
+
+OrderKDiagram OrderKBuilder::build(Points sites, const Region& region, int order) {
+  if (!state_) state_ = std::make_unique<State>();  // moved from: start afresh
+  detail::validate_build(sites, order, options_);
+  return build_into(OrderKDiagram(std::move(sites), region, order, OrderKDiagram::Unbuilt{}));
+}
+
+OrderKDiagram OrderKBuilder::build_into(OrderKDiagram diagram) {
+  const int order = diagram.order_;
   // A recycled diagram's lists go to the construction (cells' T and polygons, adjacency) and to
   // the new diagram (cells, cells_of, N_i), so that their capacity is reused.
   detail::KSetResult storage;
@@ -35,6 +45,8 @@ OrderKDiagram OrderKBuilder::build(Points sites, ConvexPolygon region, int order
     for (std::size_t c = 0; c < storage.cells.size(); ++c) {
       storage.cells[c].sites = std::move(old.cells_[c].sites);
       storage.cells[c].polygon = std::move(old.cells_[c].polygon);
+      old.cells_[c].pieces.clear();
+      old.cells_[c].triangles.clear();
     }
     storage.adjacency = std::move(old.adjacency_);
     diagram.cells_ = std::move(old.cells_);

@@ -12,6 +12,7 @@
 #include "diagram_build.hpp"
 #include "for_chunks.hpp"
 #include "k_set_construction.hpp"
+#include "region_cut.hpp"
 
 namespace hovcov {
 namespace {
@@ -86,7 +87,16 @@ BuildSettings settings_of(const OrderKOptions& options) {
 }  // namespace detail
 
 OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order, const OrderKOptions& options)
-    : sites_(std::move(sites)), region_(std::move(region)), order_(order) {
+    : sites_(std::move(sites)), region_(std::move(region)), domain_(region_), order_(order) {
+  detail::validate_build(sites_, order_, options);
+  const detail::BuildSettings settings = detail::settings_of(options);
+  detail::in_arena(options.threads, [&] {
+    finish(detail::build_order_k(sites_, region_.vertices(), order_, settings), settings.parallel);
+  });
+}
+
+OrderKDiagram::OrderKDiagram(Points sites, const Region& region, int order, const OrderKOptions& options)
+    : OrderKDiagram(std::move(sites), region, order, Unbuilt{}) {
   detail::validate_build(sites_, order_, options);
   const detail::BuildSettings settings = detail::settings_of(options);
   detail::in_arena(options.threads, [&] {
@@ -95,10 +105,15 @@ OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order, cons
 }
 
 OrderKDiagram::OrderKDiagram(Points sites, ConvexPolygon region, int order, Unbuilt)
-    : sites_(std::move(sites)), region_(std::move(region)), order_(order) {}
+    : sites_(std::move(sites)), region_(std::move(region)), domain_(region_), order_(order) {}
+
+OrderKDiagram::OrderKDiagram(Points sites, const Region& region, int order, Unbuilt)
+    : sites_(std::move(sites)), region_(region.hull()), domain_(region), order_(order) {}
 
 void OrderKDiagram::finish(detail::KSetResult&& raw, const detail::Parallelism& par) {
   using detail::for_chunks;
+  // Q not convex: the cells of its hull, cut exactly to Q.
+  if (!domain_.is_convex()) detail::cut_to_region(raw, sites_, domain_, par);
   const int num_cells = static_cast<int>(raw.cells.size());
   // The cells come sorted by T, with their adjacency lists.
   cells_.resize(num_cells);
@@ -124,6 +139,9 @@ void OrderKDiagram::finish(detail::KSetResult&& raw, const detail::Parallelism& 
         cell.area = ac.area;
         cell.centroid = ac.centroid;
       }
+      cell.pieces = std::move(src.pieces);
+      cell.triangles = std::move(src.triangles);
+      if (!domain_.is_convex() && cell.pieces.empty()) cell.pieces.push_back({cell.polygon, {}});
     }
   });
   adjacency_ = std::move(raw.adjacency);
@@ -212,63 +230,89 @@ double OrderKDiagram::area_W(int agent) const {
   return a;
 }
 
+// One cell's invariants; adds the rounding slack of its area to `slack`.
+void OrderKDiagram::check_cell(std::size_t c, double tol, double rounding, double& slack,
+                               ValidityReport& report) const {
+  auto problem = [&](const std::string& s) { report.problems.push_back(s); };
+  const int n = num_sites();
+  const OrderKCell& cell = cells_[c];
+  const std::string name = "cell " + std::to_string(c);
+  if (static_cast<int>(cell.sites.size()) != order_) problem(name + ": |T| != k");
+  for (std::size_t i = 0; i < cell.sites.size(); ++i) {
+    if (cell.sites[i] < 0 || cell.sites[i] >= n) problem(name + ": site index out of range");
+    if (i > 0 && cell.sites[i] <= cell.sites[i - 1]) problem(name + ": T not ascending/distinct");
+  }
+  if (c > 0 && !(cells_[c - 1].sites < cell.sites)) problem(name + ": cells not sorted by T");
+  if (!domain_.is_convex() && cell.pieces.empty()) problem(name + ": no pieces in a region that is not convex");
+  if (!cell.triangles.empty()) {
+    // Cut by Q's boundary: the triangles cover it.
+    double area = 0.0, perimeter = 0.0;
+    for (const Points& t : cell.triangles) {
+      area += polygon_area_centroid(t).area;
+      perimeter += polygon_perimeter(t);
+    }
+    slack = rounding * perimeter;
+    if (!(cell.area > 0.0)) problem(name + ": area not positive");
+    if (std::abs(area - cell.area) > tol + slack) problem(name + ": area differs from its triangles'");
+    for (const Points& t : cell.triangles)
+      for (const Vec2& p : t)
+        if (!domain_.contains(p) && (nearest_point_in(domain_, p) - p).norm() > rounding)
+          problem(name + ": a triangle's corner lies outside the region");
+    return;
+  }
+  if (cell.polygon.empty()) problem(name + ": no vertices");
+  if (!(cell.area >= 0.0)) {
+    problem(name + ": area negative or NaN");
+  } else if (cell.area == 0.0) {
+    // Allowed only for a cell whose exact area is positive but thinner than the rounding of
+    // its corners (e.g. sites a subnormal distance off a co-circular grid): its rounded
+    // polygon has collapsed to a point or a segment, in any direction (along a slanted edge
+    // of Q too: regressions/order_k_diagram/subnormal_sliver_on_slanted_edge). Its width is
+    // the least, over its edges, of the farthest vertex from the edge's line.
+    if (polygon_width(cell.polygon) > rounding) problem(name + ": zero area but wider than the rounding");
+  }
+  // Areas come from corners rounded within `rounding`, so each may be off by up to `rounding`
+  // times the cell's perimeter: for a thin Q far from the origin that outgrows the relative
+  // tolerance (regressions/order_k_diagram/offset_thin_triangle_area_sum).
+  slack = rounding * polygon_perimeter(cell.polygon);
+  const AreaCentroid ac = polygon_area_centroid(cell.polygon);
+  if (std::abs(ac.area - cell.area) > tol + slack) problem(name + ": area differs from its polygon's");
+  // Convex and counter-clockwise: no right turn beyond the rounding of the vertices.
+  const std::size_t m = cell.polygon.size();
+  for (std::size_t i = 0; m >= 3 && i < m; ++i) {
+    const Vec2 a = cell.polygon[i], b = cell.polygon[(i + 1) % m], d = cell.polygon[(i + 2) % m];
+    const Vec2 u = b - a, v = d - b;
+    const double cross = u.x() * v.y() - u.y() * v.x();
+    if (cross < -(1e-9 * u.norm() * v.norm() + rounding * (u.norm() + v.norm())))
+      problem(name + ": not convex counter-clockwise at vertex " + std::to_string((i + 1) % m));
+  }
+  // In Q, up to the rounding of the corners (a corner of Q itself may be reported `rounding`
+  // off it: regressions/order_k_diagram/offset_octagon_corner_rounding).
+  for (const Vec2& p : cell.polygon) {
+    bool inside = true;
+    const auto& q = region_.vertices();
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const Vec2 e = q[(i + 1) % q.size()] - q[i], w = p - q[i];
+      if (e.x() * w.y() - e.y() * w.x() < -e.norm() * (1e-9 * (1.0 + w.norm()) + rounding)) inside = false;
+    }
+    if (!inside) problem(name + ": vertex outside the region");
+  }
+}
+
 ValidityReport OrderKDiagram::check() const {
   ValidityReport report;
   auto problem = [&](const std::string& s) { report.problems.push_back(s); };
-  const double q_area = region_.area();
+  const double q_area = domain_.area();
   const double tol = config::validity_area_rel_tol * q_area;
   const double scale = largest_abs_coordinate(region_.vertices());
   const double rounding = 4.0 * config::vertex_rounding_rel_precision * scale;
   double total = 0.0, rounding_slack = 0.0;
   const int n = num_sites();
   for (std::size_t c = 0; c < cells_.size(); ++c) {
-    const OrderKCell& cell = cells_[c];
-    const std::string name = "cell " + std::to_string(c);
-    if (static_cast<int>(cell.sites.size()) != order_) problem(name + ": |T| != k");
-    for (std::size_t i = 0; i < cell.sites.size(); ++i) {
-      if (cell.sites[i] < 0 || cell.sites[i] >= n) problem(name + ": site index out of range");
-      if (i > 0 && cell.sites[i] <= cell.sites[i - 1]) problem(name + ": T not ascending/distinct");
-    }
-    if (c > 0 && !(cells_[c - 1].sites < cell.sites)) problem(name + ": cells not sorted by T");
-    if (cell.polygon.empty()) problem(name + ": no vertices");
-    if (!(cell.area >= 0.0)) {
-      problem(name + ": area negative or NaN");
-    } else if (cell.area == 0.0) {
-      // Allowed only for a cell whose exact area is positive but thinner than the rounding of
-      // its corners (e.g. sites a subnormal distance off a co-circular grid): its rounded
-      // polygon has collapsed to a point or a segment, in any direction (along a slanted edge
-      // of Q too: regressions/order_k_diagram/subnormal_sliver_on_slanted_edge). Its width is
-      // the least, over its edges, of the farthest vertex from the edge's line.
-      if (polygon_width(cell.polygon) > rounding) problem(name + ": zero area but wider than the rounding");
-    }
-    // Areas come from corners rounded within `rounding`, so each may be off by up to `rounding`
-    // times the cell's perimeter: for a thin Q far from the origin that outgrows the relative
-    // tolerance (regressions/order_k_diagram/offset_thin_triangle_area_sum).
-    const double slack = rounding * polygon_perimeter(cell.polygon);
+    double slack = 0.0;
+    check_cell(c, tol, rounding, slack, report);
     rounding_slack += slack;
-    const AreaCentroid ac = polygon_area_centroid(cell.polygon);
-    if (std::abs(ac.area - cell.area) > tol + slack) problem(name + ": area differs from its polygon's");
-    // Convex and counter-clockwise: no right turn beyond the rounding of the vertices.
-    const std::size_t m = cell.polygon.size();
-    for (std::size_t i = 0; m >= 3 && i < m; ++i) {
-      const Vec2 a = cell.polygon[i], b = cell.polygon[(i + 1) % m], d = cell.polygon[(i + 2) % m];
-      const Vec2 u = b - a, v = d - b;
-      const double cross = u.x() * v.y() - u.y() * v.x();
-      if (cross < -(1e-9 * u.norm() * v.norm() + rounding * (u.norm() + v.norm())))
-        problem(name + ": not convex counter-clockwise at vertex " + std::to_string((i + 1) % m));
-    }
-    // In Q, up to the rounding of the corners (a corner of Q itself may be reported `rounding`
-    // off it: regressions/order_k_diagram/offset_octagon_corner_rounding).
-    for (const Vec2& p : cell.polygon) {
-      bool inside = true;
-      const auto& q = region_.vertices();
-      for (std::size_t i = 0; i < q.size(); ++i) {
-        const Vec2 e = q[(i + 1) % q.size()] - q[i], w = p - q[i];
-        if (e.x() * w.y() - e.y() * w.x() < -e.norm() * (1e-9 * (1.0 + w.norm()) + rounding)) inside = false;
-      }
-      if (!inside) problem(name + ": vertex outside the region");
-    }
-    total += cell.area;
+    total += cells_[c].area;
   }
   if (std::abs(total - q_area) > tol + rounding_slack) {
     std::ostringstream s;

@@ -2,6 +2,7 @@
 #include "support/brute_force_oracle.hpp"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_2_algorithms.h>
 
 #include <algorithm>
 #include <cmath>
@@ -275,7 +276,19 @@ bool convex_polygons_touch(const Points& a, const Points& b) {
   return touch_exact(ea, eb);
 }
 
-OracleDiagram brute_force_order_k(const Points& sites, const Points& region_ccw, int k) {
+namespace {
+// Every k-subset's exact cell V(T) ∩ Q of positive area, in lexicographic order of T (the
+// body of brute_force_order_k before rounding).
+struct ExactCells {
+  std::vector<std::vector<int>> subsets;
+  std::vector<std::vector<EPoint>> cells;
+};
+ExactCells enumerate_exact_cells(const Points& sites, const std::vector<EPoint>& region, int k);
+}  // namespace
+
+namespace {
+ExactCells enumerate_exact_cells(const Points& sites, const std::vector<EPoint>& region, int k) {
+
   const int n = static_cast<int>(sites.size());
   if (n < 2 || k < 1 || k > n - 1) {
     throw std::invalid_argument("brute_force_order_k: need n >= 2 and 1 <= k <= n-1, got n = " +
@@ -286,7 +299,6 @@ OracleDiagram brute_force_order_k(const Points& sites, const Points& region_ccw,
       throw std::invalid_argument("brute_force_order_k: site is not finite");
     }
   }
-  const std::vector<EPoint> region = clean_region(region_ccw);
   const int m = static_cast<int>(region.size());
 
   // Lines 0..m-1: Q's edges (edge i from corner i to i+1). Line m + v*n + w: the bisector
@@ -330,9 +342,7 @@ OracleDiagram brute_force_order_k(const Points& sites, const Points& region_ccw,
     region_double.vertices.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
   }
 
-  OracleDiagram result;
-  std::vector<std::vector<EPoint>> exact_cells;
-  FT area_sum = 0;
+  ExactCells result;
 
   std::vector<int> subset(static_cast<std::size_t>(k));
   for (int i = 0; i < k; ++i) subset[static_cast<std::size_t>(i)] = i;
@@ -406,15 +416,8 @@ OracleDiagram brute_force_order_k(const Points& sites, const Points& region_ccw,
         std::vector<EPoint> verts = poly.vertices;
         drop_collinear(verts);
         if (verts.size() >= 3) {
-          const ExactAreaCentroid ac = exact_area_centroid(verts);
-          area_sum += ac.area;
-          OracleCell cell;
-          cell.sites = subset;
-          for (const EPoint& p : verts) cell.polygon.emplace_back(rounded(p.x()), rounded(p.y()));
-          cell.area = rounded(ac.area);
-          cell.centroid = Vec2(rounded(ac.cx), rounded(ac.cy));
-          result.cells.push_back(std::move(cell));
-          exact_cells.push_back(std::move(verts));
+          result.subsets.push_back(subset);
+          result.cells.push_back(std::move(verts));
         }
       }
     }
@@ -429,6 +432,27 @@ OracleDiagram brute_force_order_k(const Points& sites, const Points& region_ccw,
     }
   }
 
+  return result;
+}
+}  // namespace
+
+OracleDiagram brute_force_order_k(const Points& sites, const Points& region_ccw, int k) {
+  const std::vector<EPoint> region = clean_region(region_ccw);
+  const ExactCells all = enumerate_exact_cells(sites, region, k);
+  OracleDiagram result;
+  const std::vector<std::vector<EPoint>>& exact_cells = all.cells;
+  FT area_sum = 0;
+  for (std::size_t c = 0; c < exact_cells.size(); ++c) {
+    const std::vector<EPoint>& verts = exact_cells[c];
+    const ExactAreaCentroid ac = exact_area_centroid(verts);
+    area_sum += ac.area;
+    OracleCell cell;
+    cell.sites = all.subsets[c];
+    for (const EPoint& p : verts) cell.polygon.emplace_back(rounded(p.x()), rounded(p.y()));
+    cell.area = rounded(ac.area);
+    cell.centroid = Vec2(rounded(ac.cx), rounded(ac.cy));
+    result.cells.push_back(std::move(cell));
+  }
   // Adjacency: interval bounding boxes (guaranteed to contain the exact polygons) filter out
   // far pairs; the rest are decided by the exact separating-edge test.
   const std::size_t num = exact_cells.size();
@@ -451,6 +475,126 @@ OracleDiagram brute_force_order_k(const Points& sites, const Points& region_ccw,
   for (auto& list : result.adjacency) std::sort(list.begin(), list.end());
 
   result.exact_areas_tile_region = area_sum == exact_area_centroid(region).area;
+  return result;
+}
+
+namespace {
+
+// Twice the signed area and twice-area-weighted first moments (times 3) of a closed chain.
+struct ExactMoments {
+  FT twice_area = 0, mx = 0, my = 0;
+};
+ExactMoments chain_moments(const std::vector<EPoint>& v) {
+  ExactMoments m;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const EPoint& p = v[i];
+    const EPoint& q = v[(i + 1) % v.size()];
+    const FT cross = p.x() * q.y() - q.x() * p.y();
+    m.twice_area += cross;
+    m.mx += (p.x() + q.x()) * cross;
+    m.my += (p.y() + q.y()) * cross;
+  }
+  return m;
+}
+
+// Sutherland-Hodgman: the closed chain `ring` (any simple polygon) clipped by the closed convex
+// ccw `window`. Its shoelace moments are those of ring ∩ window (zero-width bridges add none).
+std::vector<EPoint> clip_chain(std::vector<EPoint> ring, const std::vector<EPoint>& window) {
+  for (std::size_t w = 0; w < window.size() && !ring.empty(); ++w) {
+    const EPoint& a = window[w];
+    const EPoint& b = window[(w + 1) % window.size()];
+    const Kernel::Line_2 line(a, b);
+    std::vector<EPoint> out;
+    const std::size_t m = ring.size();
+    for (std::size_t i = 0; i < m; ++i) {
+      const EPoint& p = ring[i];
+      const EPoint& q = ring[(i + 1) % m];
+      const CGAL::Orientation sp = CGAL::orientation(a, b, p), sq = CGAL::orientation(a, b, q);
+      if (sp != CGAL::RIGHT_TURN) out.push_back(p);
+      if ((sp == CGAL::RIGHT_TURN && sq == CGAL::LEFT_TURN) || (sp == CGAL::LEFT_TURN && sq == CGAL::RIGHT_TURN)) {
+        const auto x = CGAL::intersection(Kernel::Segment_2(p, q), line);
+        out.push_back(*boost::get<EPoint>(&*x));
+      }
+    }
+    ring = std::move(out);
+  }
+  return ring;
+}
+
+std::vector<EPoint> ccw_exact(const Points& ring) {
+  std::vector<EPoint> v = to_exact(ring);
+  if (CGAL::is_negative(chain_moments(v).twice_area)) std::reverse(v.begin(), v.end());
+  return v;
+}
+
+bool in_closed_region(const EPoint& p, const std::vector<EPoint>& outer, const std::vector<std::vector<EPoint>>& holes) {
+  if (CGAL::bounded_side_2(outer.begin(), outer.end(), p, Kernel()) == CGAL::ON_UNBOUNDED_SIDE) return false;
+  for (const auto& h : holes)
+    if (CGAL::bounded_side_2(h.begin(), h.end(), p, Kernel()) == CGAL::ON_BOUNDED_SIDE) return false;
+  return true;
+}
+
+// The closed convex cells a and b share a point of the closed region.
+bool share_point_in_region(const std::vector<EPoint>& a, const std::vector<EPoint>& b, const std::vector<EPoint>& outer,
+                           const std::vector<std::vector<EPoint>>& holes) {
+  const std::vector<EPoint> s = clip_chain(a, b);
+  for (const EPoint& p : s)
+    if (in_closed_region(p, outer, holes)) return true;
+  auto crosses = [&](const Kernel::Segment_2& seg, const std::vector<EPoint>& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i)
+      if (CGAL::do_intersect(seg, Kernel::Segment_2(ring[i], ring[(i + 1) % ring.size()]))) return true;
+    return false;
+  };
+  for (std::size_t i = 0; s.size() >= 2 && i < s.size(); ++i) {
+    if (s[i] == s[(i + 1) % s.size()]) continue;
+    const Kernel::Segment_2 seg(s[i], s[(i + 1) % s.size()]);
+    if (crosses(seg, outer)) return true;
+    for (const auto& h : holes)
+      if (crosses(seg, h)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+OracleDiagram brute_force_order_k_with_holes(const Points& sites, const Points& outer, const std::vector<Points>& holes,
+                                             int k) {
+  double x0 = outer[0].x(), x1 = x0, y0 = outer[0].y(), y1 = y0;
+  for (const Vec2& p : outer) x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+  const std::vector<EPoint> box = clean_region({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
+  const ExactCells all = enumerate_exact_cells(sites, box, k);
+  const std::vector<EPoint> q_outer = ccw_exact(outer);
+  std::vector<std::vector<EPoint>> q_holes;
+  for (const Points& h : holes) q_holes.push_back(ccw_exact(h));
+  OracleDiagram result;
+  std::vector<std::size_t> kept;
+  FT area_sum = 0;
+  for (std::size_t c = 0; c < all.cells.size(); ++c) {
+    ExactMoments m = chain_moments(clip_chain(q_outer, all.cells[c]));
+    for (const auto& h : q_holes) {
+      const ExactMoments mh = chain_moments(clip_chain(h, all.cells[c]));
+      m.twice_area -= mh.twice_area, m.mx -= mh.mx, m.my -= mh.my;
+    }
+    if (!CGAL::is_positive(m.twice_area)) continue;
+    area_sum += m.twice_area;
+    OracleCell cell;
+    cell.sites = all.subsets[c];
+    cell.area = rounded(m.twice_area / 2);
+    cell.centroid = Vec2(rounded(m.mx / (3 * m.twice_area)), rounded(m.my / (3 * m.twice_area)));
+    result.cells.push_back(std::move(cell));
+    kept.push_back(c);
+  }
+  result.adjacency.assign(kept.size(), {});
+  for (std::size_t a = 0; a < kept.size(); ++a)
+    for (std::size_t b = a + 1; b < kept.size(); ++b) {
+      const auto &ca = all.cells[kept[a]], &cb = all.cells[kept[b]];
+      if (!touch_exact(ca, cb) || !share_point_in_region(ca, cb, q_outer, q_holes)) continue;
+      result.adjacency[a].push_back(static_cast<int>(b));
+      result.adjacency[b].push_back(static_cast<int>(a));
+    }
+  FT q_twice = chain_moments(q_outer).twice_area;
+  for (const auto& h : q_holes) q_twice -= chain_moments(h).twice_area;
+  result.exact_areas_tile_region = area_sum == q_twice;
   return result;
 }
 

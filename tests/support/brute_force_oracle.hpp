@@ -44,6 +44,14 @@ struct OracleDiagram {
 /// @throws std::invalid_argument for k out of range or a degenerate region.
 OracleDiagram brute_force_order_k(const Points& sites, const Points& region_ccw, int k);
 
+/// The same for a region with holes: V(T) is clipped exactly in the outer ring's bounding box
+/// (as above), then |V(T) ∩ Q| and its centroid are the moments of V(T) ∩ outer minus those of
+/// V(T) ∩ each hole (Sutherland-Hodgman of each ring by the convex V(T), exact). Cells have no
+/// `polygon`. Adjacency: the closed cells share a point of closed Q (exact). No validation of
+/// the rings (the library's Region does that): pass a valid region.
+OracleDiagram brute_force_order_k_with_holes(const Points& sites, const Points& outer, const std::vector<Points>& holes,
+                                             int k);
+
 /// C(n, k) as a double-free integer (saturates at SIZE_MAX).
 std::size_t binomial(int n, int k);
 

@@ -31,6 +31,7 @@
 
 #include "hovcov/config.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
+#include "hovcov/geometry/region.hpp"
 #include "hovcov/geometry/vec2.hpp"
 
 namespace hovcov {
@@ -39,6 +40,13 @@ namespace detail {
 struct KSetResult;   // src/voronoi/level.hpp
 struct Parallelism;
 }
+
+/// One connected piece of a cell in a region that is not convex: its outer ring (counter-clockwise)
+/// and its holes (clockwise), the exact corners rounded to double, no closing repeats.
+struct CellPiece {
+  Points outer;              ///< counter-clockwise
+  std::vector<Points> holes; ///< each clockwise
+};
 
 /// One order-k cell V(T) ∩ Q of positive area (coordinates in Q's length unit).
 struct OrderKCell {
@@ -54,6 +62,14 @@ struct OrderKCell {
   double area = 0.0;
   /// The centroid of V(T) ∩ Q, computed like `area`.
   Vec2 centroid = Vec2::Zero();
+  /// Q not convex (a Region with holes or a non-convex outer ring): the connected pieces of
+  /// V(T) ∩ Q, sorted by their outer ring's lowest-leftmost corner. Empty when Q is convex.
+  std::vector<CellPiece> pieces;
+  /// Q not convex and the cell cut by Q's boundary (non-convex, holed or in several pieces):
+  /// `polygon` is then empty and these counter-clockwise triangles (the exact pieces'
+  /// triangulation, rounded) cover the cell; area and centroid are the exact ones, rounded.
+  /// Empty otherwise: `polygon` is then the whole cell.
+  std::vector<Points> triangles;
 };
 
 /// How a build is organised: speed only (see the file comment for what it changes).
@@ -109,6 +125,10 @@ class OrderKDiagram {
   /// @throws InvalidInput for n < 2, k out of range, NaN/infinite or overflowing coordinates,
   ///         threads < 0, split_min_sites < 2, parallel_grain < 0, a non-finite split_at.
   OrderKDiagram(Points sites, ConvexPolygon region, int order, const OrderKOptions& options = {});
+  /// Builds the diagram in a region Q that need not be convex (holes allowed): the diagram of
+  /// Q's convex hull cut exactly to Q (docs/construction.md, "Regions with holes"). A convex
+  /// Q without holes gives the same bits as the ConvexPolygon constructor.
+  OrderKDiagram(Points sites, const Region& region, int order, const OrderKOptions& options = {});
 
   /// @return k.
   int order() const { return order_; }
@@ -116,13 +136,18 @@ class OrderKDiagram {
   int num_sites() const { return static_cast<int>(sites_.size()); }
   /// @return the sites as given (n positions).
   const Points& sites() const { return sites_; }
-  /// @return the region Q as given.
+  /// @return the convex region the diagram was built in: Q when Q is convex, else the convex
+  ///         hull of Q's outer ring.
   const ConvexPolygon& region() const { return region_; }
+  /// @return the region Q itself, holes included (= region() when Q is convex).
+  const Region& domain() const { return domain_; }
 
   /// @return the cells of positive area, sorted lexicographically by T; their areas sum to |Q|.
   const std::vector<OrderKCell>& cells() const { return cells_; }
   /// @return one list per cell c (same indexing as cells()): the indices of the cells whose
-  ///         closure shares a point with cell c, ascending, without c.
+  ///         closure shares a point with cell c, ascending, without c. In a region that is
+  ///         not convex the closed cells V(T) ∩ Q must share a point of Q: cells that meet
+  ///         only inside an obstacle (or outside the outer ring) are not adjacent.
   const std::vector<std::vector<int>>& adjacency() const { return adjacency_; }
   /// P_i as cell indices.
   /// @param[in] agent i, 0 <= i < n.
@@ -155,12 +180,15 @@ class OrderKDiagram {
   friend class OrderKBuilder;
   struct Unbuilt {};
   OrderKDiagram(Points sites, ConvexPolygon region, int order, Unbuilt);
+  OrderKDiagram(Points sites, const Region& region, int order, Unbuilt);
   void finish(detail::KSetResult&& raw, const detail::Parallelism& parallel);
+  void check_cell(std::size_t c, double tol, double rounding, double& slack, ValidityReport& report) const;
   void index_cells();
   void find_neighbors(const detail::Parallelism& parallel);
 
   Points sites_;
   ConvexPolygon region_;
+  Region domain_;
   int order_;
   std::vector<OrderKCell> cells_;
   std::vector<std::vector<int>> adjacency_;
@@ -188,6 +216,8 @@ class OrderKBuilder {
 
   /// The diagram of `sites` in `region` (arguments and errors as OrderKDiagram's constructor).
   OrderKDiagram build(Points sites, ConvexPolygon region, int order);
+  /// The diagram of `sites` in a region that need not be convex (as the Region constructor).
+  OrderKDiagram build(Points sites, const Region& region, int order);
   /// Hands back a diagram no longer needed: the next build takes its storage.
   void recycle(OrderKDiagram&& spent);
   /// How the last build's levels were decided (empty before the first build).
@@ -198,6 +228,7 @@ class OrderKBuilder {
   const OrderKOptions& options() const { return options_; }
 
  private:
+  OrderKDiagram build_into(OrderKDiagram unbuilt);
   struct State;  // the last build's structure, storage, stats (order_k_builder.cpp)
   OrderKOptions options_;
   std::unique_ptr<State> state_;

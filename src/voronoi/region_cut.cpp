@@ -1,0 +1,360 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "region_cut.hpp"
+
+#include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/Polygon_triangulation_decomposition_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "epeck_power.hpp"
+#include "for_chunks.hpp"
+
+namespace hovcov::detail {
+namespace {
+
+using EPolygon = CGAL::Polygon_2<Epeck>;
+using EPwh = CGAL::Polygon_with_holes_2<Epeck>;
+using EPolygonSet = CGAL::Polygon_set_2<Epeck>;
+using ESegment = Epeck::Segment_2;
+
+EPoint exact(const Vec2& v) { return EPoint(v.x(), v.y()); }
+
+struct Box {
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  void add(const Vec2& v) {
+    x0 = std::min(x0, v.x()), y0 = std::min(y0, v.y()), x1 = std::max(x1, v.x()), y1 = std::max(y1, v.y());
+  }
+  bool meets(const Box& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
+  bool contains(const Vec2& v) const { return x0 <= v.x() && v.x() <= x1 && y0 <= v.y() && v.y() <= y1; }
+  Box widened(double m) const { return {x0 - m, y0 - m, x1 + m, y1 + m}; }
+};
+Box box_of(const Points& p) {
+  Box b;
+  for (const Vec2& v : p) b.add(v);
+  return b;
+}
+
+// How a cell of C lies in Q.
+enum class Placement : char { inside, outside, cut };
+
+// Q's boundary as far as it can cut a cell of C (the outer ring's edges off C's boundary and
+// every hole's edges), binned on a grid over C's box for the filter.
+class Boundary {
+ public:
+  Boundary(const Region& q, const Box& extent) : extent_(extent) {
+    const Points& hull = q.hull().vertices();
+    auto on_hull = [&](const Vec2& a, const Vec2& b) {
+      for (const Vec2& h : hull)
+        if (CGAL::orientation(exact(a), exact(b), exact(h)) == CGAL::RIGHT_TURN) return false;
+      return true;
+    };
+    auto add_ring = [&](const Points& ring, bool outer) {
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        const Vec2 a = ring[i], b = ring[(i + 1) % ring.size()];
+        if (outer && on_hull(a, b)) continue;
+        Box box;
+        box.add(a), box.add(b);
+        boxes_.push_back(box);
+      }
+    };
+    add_ring(q.outer(), true);
+    for (const Points& h : q.holes()) add_ring(h, false);
+    bins_.resize(static_cast<std::size_t>(kGrid * kGrid));
+    for (int e = 0; e < static_cast<int>(boxes_.size()); ++e) {
+      const auto [i0, j0, i1, j1] = bin_range(boxes_[e]);
+      for (int i = i0; i <= i1; ++i)
+        for (int j = j0; j <= j1; ++j) bins_[static_cast<std::size_t>(i * kGrid + j)].push_back(e);
+    }
+  }
+  // True when some edge's box meets `b`.
+  bool near(const Box& b) const {
+    const auto [i0, j0, i1, j1] = bin_range(b);
+    for (int i = i0; i <= i1; ++i)
+      for (int j = j0; j <= j1; ++j)
+        for (int e : bins_[static_cast<std::size_t>(i * kGrid + j)])
+          if (boxes_[e].meets(b)) return true;
+    return false;
+  }
+
+ private:
+  static constexpr int kGrid = 48;
+  int bin(double v, double lo, double hi) const {
+    if (!(hi > lo)) return 0;
+    const double t = (v - lo) / (hi - lo) * kGrid;
+    return static_cast<int>(std::clamp(std::floor(t), 0.0, static_cast<double>(kGrid - 1)));
+  }
+  std::array<int, 4> bin_range(const Box& b) const {
+    return {bin(b.x0, extent_.x0, extent_.x1), bin(b.y0, extent_.y0, extent_.y1), bin(b.x1, extent_.x0, extent_.x1),
+            bin(b.y1, extent_.y0, extent_.y1)};
+  }
+  Box extent_;
+  std::vector<Box> boxes_;
+  std::vector<std::vector<int>> bins_;
+};
+
+CGAL::Bounded_side side_of_ring(const Points& ring, const Vec2& q) {
+  std::vector<CGAL::Epick::Point_2> p;
+  p.reserve(ring.size());
+  for (const Vec2& v : ring) p.emplace_back(v.x(), v.y());
+  return CGAL::bounded_side_2(p.begin(), p.end(), CGAL::Epick::Point_2(q.x(), q.y()), CGAL::Epick());
+}
+
+// The filter: a cell whose widened box meets no boundary edge lies wholly on one side of Q's
+// boundary; one exact point test (a point of the box strictly inside C) says which side.
+Placement place_by_filter(const Points& polygon, const Region& q, const Boundary& boundary,
+                          const std::vector<Box>& hole_boxes, double margin) {
+  if (polygon.size() < 3) return Placement::cut;
+  if (boundary.near(box_of(polygon).widened(margin))) return Placement::cut;
+  Vec2 r = Vec2::Zero();
+  for (const Vec2& v : polygon) r += v;
+  r /= static_cast<double>(polygon.size());
+  const Points& hull = q.hull().vertices();
+  for (std::size_t i = 0; i < hull.size(); ++i)
+    if (CGAL::orientation(exact(hull[i]), exact(hull[(i + 1) % hull.size()]), exact(r)) != CGAL::LEFT_TURN)
+      return Placement::cut;
+  if (q.outer().size() != hull.size()) {  // outer ring not convex
+    const CGAL::Bounded_side s = side_of_ring(q.outer(), r);
+    if (s == CGAL::ON_BOUNDARY) return Placement::cut;
+    if (s == CGAL::ON_UNBOUNDED_SIDE) return Placement::outside;
+  }
+  for (std::size_t h = 0; h < q.holes().size(); ++h) {
+    if (!hole_boxes[h].contains(r)) continue;
+    const CGAL::Bounded_side s = side_of_ring(q.holes()[h], r);
+    if (s == CGAL::ON_BOUNDARY) return Placement::cut;
+    if (s == CGAL::ON_BOUNDED_SIDE) return Placement::outside;
+  }
+  return Placement::inside;
+}
+
+// `poly` (convex, ccw, possibly degenerate) becomes its part on the closed positive side of `line`.
+void clip_closed(std::vector<EPoint>& poly, const Epeck::Line_2& line) {
+  std::vector<EPoint> out;
+  const std::size_t m = poly.size();
+  std::vector<CGAL::Oriented_side> side(m);
+  bool any_out = false;
+  for (std::size_t i = 0; i < m; ++i) {
+    side[i] = line.oriented_side(poly[i]);
+    any_out |= side[i] == CGAL::ON_NEGATIVE_SIDE;
+  }
+  if (!any_out) return;
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t i1 = (i + 1) % m;
+    if (side[i] != CGAL::ON_NEGATIVE_SIDE) out.push_back(poly[i]);
+    if ((side[i] == CGAL::ON_NEGATIVE_SIDE && side[i1] == CGAL::ON_POSITIVE_SIDE) ||
+        (side[i] == CGAL::ON_POSITIVE_SIDE && side[i1] == CGAL::ON_NEGATIVE_SIDE)) {
+      const auto x = CGAL::intersection(Epeck::Segment_2(poly[i], poly[i1]), line);
+      out.push_back(*boost::get<EPoint>(&*x));
+    }
+  }
+  std::vector<EPoint> kept;
+  for (const EPoint& p : out)
+    if (kept.empty() || kept.back() != p) kept.push_back(p);
+  while (kept.size() > 1 && kept.back() == kept.front()) kept.pop_back();
+  poly = std::move(kept);
+}
+
+// V(T) ∩ C exactly: C clipped by the bisectors of each t in T with each member s of an adjacent
+// cell outside T (the cell across each edge of V(T) is adjacent, so these include every edge).
+std::vector<EPoint> exact_cell(const KSetResult& raw, int c, const Points& sites, const Points& hull) {
+  const std::vector<int>& T = raw.cells[static_cast<std::size_t>(c)].sites;
+  std::vector<int> others;
+  for (int d : raw.adjacency[static_cast<std::size_t>(c)])
+    for (int s : raw.cells[static_cast<std::size_t>(d)].sites)
+      if (!std::binary_search(T.begin(), T.end(), s)) others.push_back(s);
+  std::sort(others.begin(), others.end());
+  others.erase(std::unique(others.begin(), others.end()), others.end());
+  std::vector<EPoint> poly;
+  for (const Vec2& v : hull) poly.push_back(exact(v));
+  for (int t : T)
+    for (int s : others) {
+      const Vec2 &pt = sites[static_cast<std::size_t>(t)], &ps = sites[static_cast<std::size_t>(s)];
+      if (pt == ps) continue;  // coincident: the tie rule, decided by the build
+      clip_closed(poly, CGAL::bisector(exact(pt), exact(ps)));  // p_t on the positive side
+      if (poly.size() < 3) return poly;
+    }
+  return poly;
+}
+
+EPolygon ccw_polygon(const Points& ring) {
+  EPolygon p;
+  for (const Vec2& v : ring) p.push_back(exact(v));
+  if (p.is_clockwise_oriented()) p.reverse_orientation();
+  return p;
+}
+
+// A ring rounded, consecutive repeats merged, started at its lowest (then leftmost) corner.
+template <class Range>
+Points rounded_ring(const Range& ring, double scale) {
+  Points out;
+  for (const EPoint& p : ring) {
+    const Vec2 v(round_exact(p.x(), scale), round_exact(p.y(), scale));
+    if (out.empty() || out.back() != v) out.push_back(v);
+  }
+  while (out.size() > 1 && out.back() == out.front()) out.pop_back();
+  std::rotate(out.begin(), std::min_element(out.begin(), out.end(), [](const Vec2& a, const Vec2& b) {
+                return a.y() != b.y() ? a.y() < b.y() : a.x() < b.x();
+              }), out.end());
+  return out;
+}
+
+// The cut cell's pieces, triangles and moments; false when V(T) ∩ Q has no interior, or when
+// it is the whole of V(T) ∩ C (then `wholly_inside`).
+bool cut_cell(KSetCell& cell, const std::vector<EPoint>& poly, const Region& q, const std::vector<Box>& hole_boxes,
+              double scale, bool& wholly_inside) {
+  wholly_inside = false;
+  EPolygon p(poly.begin(), poly.end());
+  if (poly.size() < 3 || p.area() <= 0) return false;
+  Box pbox;
+  for (const EPoint& v : poly) pbox.add(Vec2(CGAL::to_double(v.x()), CGAL::to_double(v.y())));
+  pbox = pbox.widened(1e-9 * scale);
+  EPolygonSet set(p);
+  if (q.outer().size() != q.hull().size()) set.intersection(ccw_polygon(q.outer()));
+  for (std::size_t h = 0; h < q.holes().size(); ++h)
+    if (hole_boxes[h].meets(pbox)) set.difference(ccw_polygon(q.holes()[h]));
+  std::vector<EPwh> parts;
+  set.polygons_with_holes(std::back_inserter(parts));
+  if (parts.empty()) return false;
+  if (parts.size() == 1 && !parts[0].has_holes() && parts[0].outer_boundary().area() == p.area()) {
+    wholly_inside = true;
+    return false;
+  }
+  cell.polygon.clear();
+  cell.pieces.clear();
+  cell.triangles.clear();
+  double area = 0.0;
+  Vec2 moment = Vec2::Zero();
+  CGAL::Polygon_triangulation_decomposition_2<Epeck> triangulate;
+  for (const EPwh& part : parts) {
+    CellPiece piece{rounded_ring(part.outer_boundary(), scale), {}};
+    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) piece.holes.push_back(rounded_ring(*h, scale));
+    cell.pieces.push_back(std::move(piece));
+    std::vector<EPolygon> tris;
+    triangulate(part, std::back_inserter(tris));
+    for (const EPolygon& t : tris) {
+      const EFT a = t.area();
+      const EPoint g = CGAL::centroid(t[0], t[1], t[2]);
+      area += CGAL::to_double(a);
+      moment += CGAL::to_double(a) * Vec2(CGAL::to_double(g.x()), CGAL::to_double(g.y()));
+      Points tri;
+      for (const EPoint& v : t.vertices()) tri.emplace_back(round_exact(v.x(), scale), round_exact(v.y(), scale));
+      cell.triangles.push_back(std::move(tri));
+    }
+  }
+  std::sort(cell.pieces.begin(), cell.pieces.end(), [](const CellPiece& a, const CellPiece& b) {
+    const Vec2 &u = a.outer[0], &v = b.outer[0];
+    return u.y() != v.y() ? u.y() < v.y() : u.x() < v.x();
+  });
+  cell.moments = std::make_pair(area, area > 0 ? Vec2(moment / area) : Vec2(cell.pieces[0].outer[0]));
+  return true;
+}
+
+// Closed Q, exactly: in or on the outer ring and not strictly inside a hole.
+class ExactRegion {
+ public:
+  explicit ExactRegion(const Region& q) {
+    auto add = [&](const Points& ring) {
+      rings_.emplace_back();
+      for (const Vec2& v : ring) rings_.back().push_back(exact(v));
+      Box b = box_of(ring);
+      boxes_.push_back(b);
+    };
+    add(q.outer());
+    for (const Points& h : q.holes()) add(h);
+  }
+  bool contains(const EPoint& p) const {
+    if (CGAL::bounded_side_2(rings_[0].begin(), rings_[0].end(), p, Epeck()) == CGAL::ON_UNBOUNDED_SIDE) return false;
+    for (std::size_t h = 1; h < rings_.size(); ++h)
+      if (CGAL::bounded_side_2(rings_[h].begin(), rings_[h].end(), p, Epeck()) == CGAL::ON_BOUNDED_SIDE) return false;
+    return true;
+  }
+  // True when the segment meets Q's boundary.
+  bool meets_boundary(const ESegment& s, const Box& sbox) const {
+    for (std::size_t r = 0; r < rings_.size(); ++r) {
+      if (!boxes_[r].meets(sbox)) continue;
+      const auto& ring = rings_[r];
+      for (std::size_t i = 0; i < ring.size(); ++i)
+        if (CGAL::do_intersect(s, ESegment(ring[i], ring[(i + 1) % ring.size()]))) return true;
+    }
+    return false;
+  }
+
+ private:
+  std::vector<std::vector<EPoint>> rings_;
+  std::vector<Box> boxes_;
+};
+
+// The closed cells P and R (exact, convex, ccw) share a point of closed Q.
+bool touch_in_region(const std::vector<EPoint>& p, const std::vector<EPoint>& r, const ExactRegion& q) {
+  std::vector<EPoint> s = p;
+  for (std::size_t i = 0; i < r.size() && !s.empty(); ++i) clip_closed(s, Epeck::Line_2(r[i], r[(i + 1) % r.size()]));
+  if (s.empty()) return false;
+  for (const EPoint& v : s)
+    if (q.contains(v)) return true;
+  for (std::size_t i = 0; s.size() >= 2 && i < s.size(); ++i) {
+    const ESegment seg(s[i], s[(i + 1) % s.size()]);
+    const CGAL::Bbox_2 b = seg.bbox();
+    if (q.meets_boundary(seg, Box{b.xmin(), b.ymin(), b.xmax(), b.ymax()})) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void cut_to_region(KSetResult& raw, const Points& sites, const Region& region, const Parallelism& parallel) {
+  const int nc = static_cast<int>(raw.cells.size());
+  const Points& hull = region.hull().vertices();
+  const double scale = largest_abs_coordinate(hull);
+  const double margin = 1e-11 * scale;  // ~1000 times the rounding of the cells' corners
+  const Boundary boundary(region, box_of(hull));
+  std::vector<Box> hole_boxes;
+  for (const Points& h : region.holes()) hole_boxes.push_back(box_of(h));
+  std::vector<Placement> placement(static_cast<std::size_t>(nc));
+  std::vector<std::vector<EPoint>> exact_polygon(static_cast<std::size_t>(nc));
+  for_chunks(parallel, nc, 64, [&](int begin, int end) {
+    for (int c = begin; c < end; ++c) {
+      KSetCell& cell = raw.cells[static_cast<std::size_t>(c)];
+      Placement& where = placement[static_cast<std::size_t>(c)];
+      where = place_by_filter(cell.polygon, region, boundary, hole_boxes, margin);
+      if (where != Placement::cut) continue;
+      std::vector<EPoint>& poly = exact_polygon[static_cast<std::size_t>(c)];
+      poly = exact_cell(raw, c, sites, hull);
+      bool wholly_inside = false;
+      if (!cut_cell(cell, poly, region, hole_boxes, scale, wholly_inside))
+        where = wholly_inside ? Placement::inside : Placement::outside;
+    }
+  });
+  // Renumber the kept cells (still sorted by T) and decide their adjacency in Q.
+  std::vector<int> renumber(static_cast<std::size_t>(nc), -1);
+  int kept = 0;
+  for (int c = 0; c < nc; ++c)
+    if (placement[static_cast<std::size_t>(c)] != Placement::outside) renumber[static_cast<std::size_t>(c)] = kept++;
+  const ExactRegion exact_region(region);
+  KSetResult out;
+  out.stats = std::move(raw.stats);
+  out.cells.resize(static_cast<std::size_t>(kept));
+  out.adjacency.resize(static_cast<std::size_t>(kept));
+  for (int c = 0; c < nc; ++c) {
+    const int nc_new = renumber[static_cast<std::size_t>(c)];
+    if (nc_new < 0) continue;
+    for (int d : raw.adjacency[static_cast<std::size_t>(c)]) {
+      const int nd_new = renumber[static_cast<std::size_t>(d)];
+      if (nd_new < 0 || d < c) continue;
+      const bool both_cut = placement[static_cast<std::size_t>(c)] == Placement::cut &&
+                            placement[static_cast<std::size_t>(d)] == Placement::cut;
+      if (both_cut && !touch_in_region(exact_polygon[static_cast<std::size_t>(c)],
+                                       exact_polygon[static_cast<std::size_t>(d)], exact_region))
+        continue;
+      out.adjacency[static_cast<std::size_t>(nc_new)].push_back(nd_new);
+      out.adjacency[static_cast<std::size_t>(nd_new)].push_back(nc_new);
+    }
+    out.cells[static_cast<std::size_t>(nc_new)] = std::move(raw.cells[static_cast<std::size_t>(c)]);
+  }
+  for (auto& list : out.adjacency) std::sort(list.begin(), list.end());
+  raw = std::move(out);
+}
+
+}  // namespace hovcov::detail

@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Internal: a build's cells in the convex hull C of a region Q that is not convex, cut exactly
+// to Q (docs/construction.md, "Regions with holes"). V(T) does not depend on Q, so the cells of
+// C are those of Q's diagram before the cut. A cheap filter (the cell's rounded box, widened far
+// beyond the rounding, meets none of Q's boundary edges off C's boundary) proves a cell wholly
+// inside Q (kept as it is) or wholly outside (dropped) by one exact point test; every other cell
+// is rebuilt exactly (Epeck: C clipped by the bisectors with the members of its adjacent cells)
+// and intersected with Q exactly (CGAL's regularised Boolean operations), so that which cells
+// have positive area in Q is exact for the given doubles. Two cells stay adjacent when their
+// closed cells share a point of Q: always when one lies wholly in Q, else tested exactly.
+#include "hovcov/geometry/region.hpp"
+#include "level.hpp"
+
+namespace hovcov::detail {
+
+// `raw` (the cells in region.hull(), sorted by T, with their adjacency) becomes the cells of
+// positive area in Q, still sorted by T, each with its pieces (and, when cut, its triangles and
+// exact moments, its polygon cleared), and their adjacency in Q. The result does not depend on
+// `parallel`.
+void cut_to_region(KSetResult& raw, const Points& sites, const Region& region, const Parallelism& parallel);
+
+}  // namespace hovcov::detail
