@@ -30,7 +30,7 @@ int run_evaluate(const EvaluateOptions& options) {
   // Density and cost first: a bad one is reported (exit 2/3) before any work.
   const std::unique_ptr<Density> density = io::make_density(scenario);
   const std::unique_ptr<CostFunction> cost = io::make_cost(scenario);
-  const OrderKDiagram diagram(scenario.agents.positions, scenario.region_polygon(), scenario.order);
+  const OrderKDiagram diagram(scenario.agents.positions, scenario.region_shape(), scenario.order);
   // Default options: all cores; the result is bitwise the same for any thread count.
   coverage::EvaluateOptions evaluate_options;
   evaluate_options.rel_tol = scenario.quadrature.tolerance;

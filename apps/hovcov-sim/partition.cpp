@@ -58,7 +58,7 @@ int run_partition(const PartitionOptions& options) {
   const io::Scenario scenario = load(options.in);
   const std::unique_ptr<Density> density = io::make_density(scenario);
   io::make_cost(scenario);  // not used here, but a bad cost is a bad scenario for every command
-  const OrderKDiagram diagram(scenario.agents.positions, scenario.region_polygon(), scenario.order);
+  const OrderKDiagram diagram(scenario.agents.positions, scenario.region_shape(), scenario.order);
   const std::vector<io::CellMass> masses = cell_masses(scenario, diagram, *density);
   // Each file is written whole or not at all (temporary file, then rename): a failure (exit 3)
   // leaves no partial file. A uniform density is not shaded (it would be one flat tone).

@@ -274,7 +274,9 @@ class Recorder {
       pic.trail = &paths_;
       pic.density = density_.is_uniform() ? nullptr : &density_;
       // Decentralised mode has no global diagram per step: the frame draws one.
-      const OrderKDiagram drawn = diagram ? *diagram : OrderKDiagram(p, problem_.region, problem_.order);
+      const OrderKDiagram drawn = diagram                 ? *diagram
+                                  : problem_.free_space ? OrderKDiagram(p, *problem_.free_space, problem_.order)
+                                                        : OrderKDiagram(p, problem_.region, problem_.order);
       render::write_frame(setup_.work.string(), static_cast<int>(frames_++), drawn, {}, pic);
     }
   }

@@ -24,7 +24,8 @@ LocalResult local_agent_step(const Problem& problem, const Points& positions, in
   for (std::size_t a = 0; a < ids.size(); ++a) local_sites[a] = positions[ids[a]];
   const int me = static_cast<int>(std::lower_bound(ids.begin(), ids.end(), agent) - ids.begin());
 
-  const OrderKDiagram diagram(local_sites, problem.region, k);
+  const OrderKDiagram diagram = problem.free_space ? OrderKDiagram(local_sites, *problem.free_space, k)
+                                                   : OrderKDiagram(local_sites, problem.region, k);
   coverage::EvaluateOptions one = options;
   one.threads = 1;
   const coverage::Evaluation e = coverage::evaluate(diagram, *problem.density, *problem.cost, one);

@@ -2,6 +2,8 @@
 // simulate: the closed loop integrated with Boost.Odeint over an Eigen state (simulation.hpp).
 #include "hovcov/control/simulation.hpp"
 
+#include "hovcov/geometry/free_space_motion.hpp"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -31,6 +33,24 @@ namespace {
 using hovcov::detail::with_threads;  // src/coverage/with_threads.hpp
 
 // Every agent projected onto Q (in parallel for many agents; each writes its own entries).
+// Every agent's step from `before` kept in Q's free space (Q not convex; move_in_free_space).
+void move_state(const Region& q, const State& before, State& x) {
+  const auto n = static_cast<int>(x.size() / 2);
+  auto move = [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      const Vec2 p = move_in_free_space(q, Vec2(before[2 * i], before[2 * i + 1]), Vec2(x[2 * i], x[2 * i + 1]));
+      x[2 * i] = p.x();
+      x[2 * i + 1] = p.y();
+    }
+  };
+  if (n < config::control_parallel_min_agents) {
+    move(0, n);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, config::control_parallel_grain),
+                    [&](const tbb::blocked_range<int>& r) { move(r.begin(), r.end()); });
+}
+
 void project_state(const ConvexPolygon& region, State& x) {
   const auto n = static_cast<int>(x.size() / 2);
   auto project = [&](int begin, int end) {
@@ -71,7 +91,8 @@ void validate(const Problem& problem, const Points& initial, const IntegratorOpt
   problem.cost->check_order(problem.order);
   if (initial.size() < 2) throw InvalidInput("simulate: at least 2 agents are needed");
   for (std::size_t i = 0; i < initial.size(); ++i) {
-    if (!initial[i].allFinite() || !problem.region.contains(initial[i])) {
+    const bool inside = problem.free_space ? problem.free_space->contains(initial[i]) : problem.region.contains(initial[i]);
+    if (!initial[i].allFinite() || !inside) {
       throw InvalidInput("simulate: initial agent " + std::to_string(i) + " is not inside the region");
     }
   }
@@ -108,6 +129,21 @@ void validate(const Problem& problem, const Points& initial, const IntegratorOpt
   }
 }
 
+// The diagram of Q (its free space when Q is not convex), from `builder` when given.
+OrderKDiagram diagram_of(const Problem& problem, const Points& positions, OrderKBuilder* builder) {
+  if (problem.free_space)
+    return builder != nullptr ? builder->build(positions, *problem.free_space, problem.order)
+                              : OrderKDiagram(positions, *problem.free_space, problem.order);
+  return builder != nullptr ? builder->build(positions, problem.region, problem.order)
+                            : OrderKDiagram(positions, problem.region, problem.order);
+}
+
+// The centroid law in a region that is not convex: a target C_{W_i} outside Q (inside an
+// obstacle) becomes the nearest point of Q (docs/mathematics.md, "Regions with holes").
+void steer_into(const Region& q, coverage::Evaluation& e) {
+  for (Vec2& c : e.centroid_W) c = nearest_point_in(q, c);
+}
+
 // evaluate_dynamics with the diagram from `builder` when given (which reuses its last build's
 // triangulations and recycled storage; the diagram is the same bits as a fresh one).
 Dynamics evaluate_dynamics_with(const Problem& problem, const Points& positions,
@@ -117,9 +153,9 @@ Dynamics evaluate_dynamics_with(const Problem& problem, const Points& positions,
   // One arena for the build, the evaluation and the controller (the build runs in the arena it
   // is called from, so `threads` must hold for it too).
   with_threads(options.threads, [&] {
-    OrderKDiagram diagram = builder != nullptr ? builder->build(positions, problem.region, problem.order)
-                                               : OrderKDiagram(positions, problem.region, problem.order);
+    OrderKDiagram diagram = diagram_of(problem, positions, builder);
     coverage::Evaluation e = coverage::evaluate(diagram, *problem.density, *problem.cost, options);
+    if (problem.free_space && problem.controller.law == Law::centroid) steer_into(*problem.free_space, e);
     Points v = velocities(problem.controller, positions, e);
     d.emplace(Dynamics{std::move(diagram), std::move(e), std::move(v)});
   });
@@ -148,7 +184,7 @@ class ClosedLoop {
       sets_ = options.resume->neighbour_sets;  // the sets of the resumed step (RunState)
     } else if (options.mode == Mode::decentralised) {
       // Initial discovery: N_i of one global diagram at t = 0.
-      const OrderKDiagram global(initial, problem.region, problem.order);
+      const OrderKDiagram global = diagram_of(problem, initial, nullptr);
       std::vector<std::vector<int>> N(initial.size());
       for (int i = 0; i < global.num_sites(); ++i) N[i] = global.neighbors(i);
       sets_ = neighbour_sets(N, options.neighbours);
@@ -336,6 +372,7 @@ SimulationResult run(const Problem& problem, const Points& initial, const Integr
     }
 
     const State dxdt = to_state(r->velocities);
+    const State before = x;  // where each agent's step starts (free-space motion)
     const double h = std::min(dt, in.t_end - t);
     switch (in.method) {
       case Method::euler:
@@ -370,7 +407,11 @@ SimulationResult run(const Problem& problem, const Points& initial, const Integr
         break;
       }
     }
-    project_state(problem.region, x);
+    if (problem.free_space) {
+      move_state(*problem.free_space, before, x);
+    } else {
+      project_state(problem.region, x);
+    }
   }
   result.final_positions = to_points(x);
   result.rhs_evaluations = loop.evaluations();

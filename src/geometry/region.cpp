@@ -32,6 +32,7 @@ std::string describe(const Vec2& v) {
 // A ring being cleaned: its corners and each one's index as given (for messages).
 struct Ring {
   std::string name;  // "outer boundary" or "hole h"
+  int id = -1;       // -1 outer, h for hole h
   Points v;
   std::vector<int> index;
   std::string corner(std::size_t i) const {
@@ -40,12 +41,16 @@ struct Ring {
   S2 edge(std::size_t i) const { return {to_cgal(v[i]), to_cgal(v[(i + 1) % v.size()])}; }
 };
 
-[[noreturn]] void fail(const Ring& r, const std::string& what) { throw InvalidInput("region: " + r.name + ": " + what); }
+// `at`: the corner (in the cleaned ring) the message is about, or npos.
+constexpr std::size_t npos = static_cast<std::size_t>(-1);
+[[noreturn]] void fail(const Ring& r, std::size_t at, const std::string& what) {
+  throw InvalidRegion("region: " + r.name + ": " + what, r.id, at == npos ? -1 : r.index[at]);
+}
 
 // Drops repeated corners and corners in the middle of a straight edge; a collinear corner not
 // between its neighbours is a spike (the ring folds back on itself).
 void clean(Ring& r) {
-  Ring kept{r.name, {}, {}};
+  Ring kept{r.name, r.id, {}, {}};
   for (std::size_t i = 0; i < r.v.size(); ++i)
     if (kept.v.empty() || kept.v.back() != r.v[i]) kept.v.push_back(r.v[i]), kept.index.push_back(r.index[i]);
   while (kept.v.size() > 1 && kept.v.back() == kept.v.front()) kept.v.pop_back(), kept.index.pop_back();
@@ -58,13 +63,13 @@ void clean(Ring& r) {
       const P2 a = to_cgal(r.v[(i + m - 1) % m]), b = to_cgal(r.v[i]), c = to_cgal(r.v[(i + 1) % m]);
       if (!CGAL::collinear(a, b, c)) continue;
       if (!CGAL::collinear_are_strictly_ordered_along_line(a, b, c))
-        fail(r, "not simple: the ring folds back on itself at " + r.corner(i));
+        fail(r, i, "not simple: the ring folds back on itself at " + r.corner(i));
       r.v.erase(r.v.begin() + static_cast<std::ptrdiff_t>(i));
       r.index.erase(r.index.begin() + static_cast<std::ptrdiff_t>(i));
       removed = true;
     }
   }
-  if (r.v.size() < 3) fail(r, "fewer than 3 distinct, non-collinear vertices (zero area)");
+  if (r.v.size() < 3) fail(r, npos, "fewer than 3 distinct, non-collinear vertices (zero area)");
 }
 
 bool boxes_meet(const S2& a, const S2& b) { return CGAL::do_overlap(a.bbox(), b.bbox()); }
@@ -78,7 +83,7 @@ void check_simple(const Ring& r) {
       if (i == 0 && j == m - 1) continue;  // consecutive across the closing corner
       const S2 a = r.edge(i), b = r.edge(j);
       if (boxes_meet(a, b) && CGAL::do_intersect(a, b))
-        fail(r, "not simple: the edge from " + r.corner(i) + " meets the edge from " + r.corner(j));
+        fail(r, j, "not simple: the edge from " + r.corner(i) + " meets the edge from " + r.corner(j));
     }
 }
 
@@ -88,7 +93,7 @@ void check_apart(const Ring& a, const Ring& b, const std::string& relation) {
     for (std::size_t j = 0; j < b.v.size(); ++j) {
       const S2 ea = a.edge(i), eb = b.edge(j);
       if (boxes_meet(ea, eb) && CGAL::do_intersect(ea, eb))
-        fail(a, relation + ": its edge from " + a.corner(i) + " meets the edge of the " + b.name + " from " +
+        fail(a, i, relation + ": its edge from " + a.corner(i) + " meets the edge of the " + b.name + " from " +
                     b.corner(j));
     }
 }
@@ -106,13 +111,13 @@ bool counter_clockwise(const Points& ring) {
   return CGAL::orientation_2(p.begin(), p.end(), Epick()) == CGAL::COUNTERCLOCKWISE;
 }
 
-Ring ring_of(const Points& input, std::string name) {
-  Ring r{std::move(name), input, {}};
+Ring ring_of(const Points& input, std::string name, int id) {
+  Ring r{std::move(name), id, input, {}};
   for (std::size_t i = 0; i < input.size(); ++i) {
     r.index.push_back(static_cast<int>(i));
-    if (!std::isfinite(input[i].x()) || !std::isfinite(input[i].y())) fail(r, r.corner(i) + " is not finite");
+    if (!std::isfinite(input[i].x()) || !std::isfinite(input[i].y())) fail(r, i, r.corner(i) + " is not finite");
   }
-  if (input.size() < 3) fail(r, "a ring needs at least 3 vertices (got " + std::to_string(input.size()) + ")");
+  if (input.size() < 3) fail(r, npos, "a ring needs at least 3 vertices (got " + std::to_string(input.size()) + ")");
   clean(r);
   check_simple(r);
   return r;
@@ -133,7 +138,7 @@ Points hull_of(const Points& outer) {
 
 // The validated outer ring, counter-clockwise (the hull is taken from it).
 Points validated_outer(const Points& outer) {
-  Ring r = ring_of(outer, "outer boundary");
+  Ring r = ring_of(outer, "outer boundary", -1);
   if (!counter_clockwise(r.v)) std::reverse(r.v.begin(), r.v.end());
   return r.v;
 }
@@ -150,20 +155,20 @@ bool all_left_turns(const Points& v) {
 
 Region::Region(const Points& outer, const std::vector<Points>& holes)
     : outer_(validated_outer(outer)), hull_(hull_of(outer_)) {
-  Ring outer_ring{"outer boundary", outer_, {}};
+  Ring outer_ring{"outer boundary", -1, outer_, {}};
   // Messages name the corners as given; the orientation may have been reversed, so find them.
   for (const Vec2& v : outer_)
     outer_ring.index.push_back(static_cast<int>(std::find(outer.begin(), outer.end(), v) - outer.begin()));
   std::vector<Ring> rings;
   for (std::size_t h = 0; h < holes.size(); ++h) {
-    Ring r = ring_of(holes[h], "hole " + std::to_string(h));
+    Ring r = ring_of(holes[h], "hole " + std::to_string(h), static_cast<int>(h));
     check_apart(r, outer_ring, "not strictly inside the outer boundary");
     if (side_of(outer_, r.v[0]) != CGAL::ON_BOUNDED_SIDE)
-      fail(r, "not inside the outer boundary (" + r.corner(0) + " lies outside it)");
+      fail(r, 0, "not inside the outer boundary (" + r.corner(0) + " lies outside it)");
     for (const Ring& other : rings) {
       check_apart(r, other, "not disjoint from the " + other.name);
-      if (side_of(other.v, r.v[0]) == CGAL::ON_BOUNDED_SIDE) fail(r, "lies inside the " + other.name);
-      if (side_of(r.v, other.v[0]) == CGAL::ON_BOUNDED_SIDE) fail(r, "contains the " + other.name);
+      if (side_of(other.v, r.v[0]) == CGAL::ON_BOUNDED_SIDE) fail(r, 0, "lies inside the " + other.name);
+      if (side_of(r.v, other.v[0]) == CGAL::ON_BOUNDED_SIDE) fail(r, npos, "contains the " + other.name);
     }
     rings.push_back(std::move(r));
   }

@@ -39,6 +39,30 @@ void append_list(TextBuffer& out, const char* key, std::size_t count, const Item
   out << (count == 0 ? "]" : "\n  ]") << (last ? "\n" : ",\n");
 }
 
+// [[ring], [ring], ...]
+void rings(TextBuffer& out, const std::vector<Points>& rs) {
+  out << '[';
+  for (std::size_t i = 0; i < rs.size(); ++i) {
+    if (i) out << ',';
+    points(out, rs[i]);
+  }
+  out << ']';
+}
+
+// [{"outer": ring, "holes": [ring, ...]}, ...]
+void pieces(TextBuffer& out, const std::vector<CellPiece>& ps) {
+  out << '[';
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (i) out << ',';
+    out << "{\"outer\":";
+    points(out, ps[i].outer);
+    out << ",\"holes\":";
+    rings(out, ps[i].holes);
+    out << '}';
+  }
+  out << ']';
+}
+
 }  // namespace
 
 std::string partition_json(const OrderKDiagram& diagram, const std::vector<CellMass>& masses) {
@@ -50,13 +74,28 @@ std::string partition_json(const OrderKDiagram& diagram, const std::vector<CellM
   // Reserved once, a little above the usual size (doubles of ~18 digits: ~42 bytes a point, ~8
   // an index), so that the buffer is not regrown: regrowing a 10^8-byte buffer doubles the peak.
   std::size_t bytes = 1024 + 100 * diagram.sites().size();
-  for (const OrderKCell& cell : cells) bytes += 170 + 44 * cell.polygon.size() + 8 * cell.sites.size();
+  for (const OrderKCell& cell : cells) {
+    bytes += 170 + 44 * cell.polygon.size() + 8 * cell.sites.size();
+    for (const CellPiece& p : cell.pieces) {
+      bytes += 40 + 44 * p.outer.size();
+      for (const Points& h : p.holes) bytes += 4 + 44 * h.size();
+    }
+  }
+  const bool convex = diagram.domain().is_convex();
   for (int i = 0; i < diagram.num_sites(); ++i) bytes += 8 * diagram.neighbors(i).size();
   TextBuffer out(bytes);
   out << "{\n  \"order\": ";
   out.integer(diagram.order());
   out << ",\n  \"region\": ";
-  points(out, diagram.region().vertices());
+  if (convex) {
+    points(out, diagram.region().vertices());
+  } else {
+    out << "{\"polygon\":";
+    points(out, diagram.domain().outer());
+    out << ",\"holes\":";
+    rings(out, diagram.domain().holes());
+    out << '}';
+  }
   out << ",\n";
   append_list(out, "sites", diagram.sites().size(), [&](std::size_t i) { out.point(diagram.sites()[i]); }, false);
   append_list(out, "cells", cells.size(), [&](std::size_t c) {
@@ -64,8 +103,13 @@ std::string partition_json(const OrderKDiagram& diagram, const std::vector<CellM
     const CellMass m = masses.empty() ? CellMass{cell.area, cell.centroid} : masses[c];
     out << "{\"sites\":";
     integers(out, cell.sites);
-    out << ",\"polygon\":";
-    points(out, cell.polygon);
+    if (convex) {
+      out << ",\"polygon\":";
+      points(out, cell.polygon);
+    } else {
+      out << ",\"pieces\":";
+      pieces(out, cell.pieces);
+    }
     out << ",\"area\":";
     out.number(cell.area);
     out << ",\"centroid\":";

@@ -9,10 +9,14 @@
 
 namespace hovcov::io {
 
-Points random_points_in(const ConvexPolygon& region, std::uint64_t count, std::uint64_t seed) {
-  Vec2 lo = region.vertices().front();
+namespace {
+
+// Rejection sampling in the bounding box of `outline` (see the header); Q: ConvexPolygon or Region.
+template <class Q>
+Points sample(const Q& region, const Points& outline, std::uint64_t count, std::uint64_t seed) {
+  Vec2 lo = outline.front();
   Vec2 hi = lo;
-  for (const Vec2& v : region.vertices()) {
+  for (const Vec2& v : outline) {
     lo = lo.cwiseMin(v);
     hi = hi.cwiseMax(v);
   }
@@ -36,6 +40,16 @@ Points random_points_in(const ConvexPolygon& region, std::uint64_t count, std::u
     if (region.contains(q)) points.push_back(q);
   }
   return points;
+}
+
+}  // namespace
+
+Points random_points_in(const ConvexPolygon& region, std::uint64_t count, std::uint64_t seed) {
+  return sample(region, region.vertices(), count, seed);
+}
+
+Points random_points_in(const Region& region, std::uint64_t count, std::uint64_t seed) {
+  return sample(region, region.outer(), count, seed);
 }
 
 }  // namespace hovcov::io

@@ -391,10 +391,9 @@ void only_for(const Reader& r, const Mapping& section, std::string_view key, std
              std::string(chosen) + (defaulted ? ", the default)" : ")"));
 }
 
-Points read_region(const Reader& r, const Mapping& root) {
-  const Mapping region(r, root.require("region"), {"polygon"});
-  const Value polygon = region.require("polygon");
-  const std::vector<Value> corners = r.sequence(polygon, "a list of points [[x, y], ...]");
+// The corners of one ring (`region.polygon` or `region.holes[h]`), with their YAML values.
+Points read_ring(const Reader& r, const Value& ring, std::vector<Value>& corners) {
+  corners = r.sequence(ring, "a list of points [[x, y], ...]");
   Points vertices;
   for (const Value& corner : corners) {
     const Vec2 v = r.point(corner);
@@ -403,15 +402,56 @@ Points read_region(const Reader& r, const Mapping& root) {
     }
     vertices.push_back(v);
   }
-  try {
-    return ConvexPolygon(vertices).vertices();
-  } catch (const InvalidInput& e) {
-    // ConvexPolygon names the argument itself ("region: ..."); the key path replaces that.
-    std::string reason = e.what();
-    for (const std::string_view prefix : {"region: ", "region "}) {
-      if (reason.rfind(prefix, 0) == 0) reason.erase(0, prefix.size());
+  return vertices;
+}
+
+// The library's message without its own "region: " prefix (the key path replaces it).
+std::string reason_of(const InvalidInput& e) {
+  std::string reason = e.what();
+  for (const std::string_view prefix : {"region: ", "region "}) {
+    if (reason.rfind(prefix, 0) == 0) reason.erase(0, prefix.size());
+  }
+  return reason;
+}
+
+// region.polygon (and region.holes): a convex polygon as before (ConvexPolygon's cleaning and
+// messages), else a Region, whose errors point at the ring's or the vertex's line.
+void read_region(const Reader& r, const Mapping& root, Scenario& s) {
+  const Mapping region(r, root.require("region"), {"polygon", "holes"});
+  const Value polygon = region.require("polygon");
+  std::vector<Value> outer_corners;
+  const Points outer = read_ring(r, polygon, outer_corners);
+  const std::optional<Value> holes_value = region.find("holes");
+  std::vector<Value> hole_values;
+  std::vector<std::vector<Value>> hole_corners;
+  std::vector<Points> holes;
+  if (holes_value) {
+    hole_values = r.sequence(*holes_value, "a list of rings [[[x, y], ...], ...]");
+    hole_corners.resize(hole_values.size());
+    for (std::size_t h = 0; h < hole_values.size(); ++h) holes.push_back(read_ring(r, hole_values[h], hole_corners[h]));
+  }
+  if (holes.empty()) {
+    try {
+      s.region = ConvexPolygon(outer).vertices();
+      return;
+    } catch (const InvalidInput&) {
+      // not convex: validated as a Region below (a simple polygon is fine)
     }
-    r.fail(polygon, reason);
+  }
+  try {
+    const Region q(outer, holes);
+    s.region = q.outer();
+    s.holes = q.holes();
+  } catch (const InvalidRegion& e) {
+    const bool outer_ring = e.ring() < 0;
+    const std::vector<Value>& corners = outer_ring ? outer_corners : hole_corners[static_cast<std::size_t>(e.ring())];
+    const Value& ring = outer_ring ? polygon : hole_values[static_cast<std::size_t>(e.ring())];
+    const std::string name = outer_ring ? polygon.path : holes_value->path + "[" + std::to_string(e.ring()) + "]";
+    std::string reason = reason_of(e);
+    const std::string ring_word = outer_ring ? "outer boundary: " : "hole " + std::to_string(e.ring()) + ": ";
+    if (reason.rfind(ring_word, 0) == 0) reason.erase(0, ring_word.size());
+    const Value& at = e.vertex() >= 0 ? corners[static_cast<std::size_t>(e.vertex())] : ring;
+    r.fail(at.mark, at.origin, name + ": " + reason);
   }
 }
 
@@ -428,7 +468,7 @@ std::string list_indices(const std::vector<std::size_t>& indices) {
 
 // agents.file: positions from a CSV file relative to the scenario (positions_csv.hpp); errors in
 // the CSV name the CSV's own line, an agent outside the region names its line too.
-AgentsSpec read_agents_file(const Reader& r, const Value& file, const ConvexPolygon& region) {
+AgentsSpec read_agents_file(const Reader& r, const Value& file, const Region& region) {
   AgentsSpec spec;
   spec.source = AgentSource::file;
   const std::filesystem::path path(r.string(file));
@@ -448,7 +488,7 @@ AgentsSpec read_agents_file(const Reader& r, const Value& file, const ConvexPoly
   return spec;
 }
 
-AgentsSpec read_agents(const Reader& r, const Mapping& root, const ConvexPolygon& region) {
+AgentsSpec read_agents(const Reader& r, const Mapping& root, const Region& region) {
   const Mapping agents(r, root.require("agents"), {"positions", "random", "file"});
   const std::optional<Value> positions = agents.find("positions");
   const std::optional<Value> random = agents.find("random");
@@ -849,8 +889,8 @@ Scenario parse_scenario(std::string_view yaml, const std::filesystem::path& file
 
   Scenario s;
   s.source = file;
-  s.region = read_region(r, root);
-  const ConvexPolygon region(s.region);
+  read_region(r, root, s);
+  const Region region = s.region_shape();
   s.agents = read_agents(r, root, region);
   const long long n = static_cast<long long>(s.agents.positions.size());
   s.order = static_cast<int>(

@@ -145,7 +145,7 @@ void check_density_mass(const Scenario& scenario, double mass) {
   const DensitySpec& d = scenario.density;
   // A raster's phi is at most 1; clipping its pixels at an edge of Q that runs along a pixel
   // boundary leaves slivers of rounding size, so "zero" is below 1e-12 of Q's area there.
-  const double area = ConvexPolygon(scenario.region).area();
+  const double area = scenario.region_shape().area();
   const double zero = d.type == DensityType::raster ? 1e-12 * area : 0.0;
   if (mass > zero) return;
   if (d.type == DensityType::raster) {

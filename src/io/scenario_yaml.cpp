@@ -117,6 +117,10 @@ std::string scenario_yaml(const Scenario& s) {
                   comment(s.source.string()) + "\n";
   for (const Override& o : s.overrides) y += "# with " + comment(o.origin) + "\n";
   y += "region:\n  polygon: " + points(s.region) + "\n";
+  if (!s.holes.empty()) {
+    y += "  holes:\n";
+    for (const Points& h : s.holes) y += "    - " + points(h) + "\n";
+  }
   y += "order: " + std::to_string(s.order) + "\n";
   if (s.agents.source == AgentSource::random) {
     y += "agents:\n  random: {count: " + std::to_string(s.agents.count) + ", seed: " +

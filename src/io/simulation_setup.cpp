@@ -43,8 +43,10 @@ SimulationSetup simulation_setup(const Scenario& scenario) {
 }
 
 control::Problem make_problem(const Scenario& scenario, const Density& density, const CostFunction& cost) {
-  return control::Problem{scenario.region_polygon(), scenario.order, &density, &cost,
-                          controller_options(scenario.controller)};
+  const Region q = scenario.region_shape();
+  control::Problem problem{q.hull(), scenario.order, &density, &cost, controller_options(scenario.controller), {}};
+  if (!q.is_convex()) problem.free_space = q;
+  return problem;
 }
 
 }  // namespace hovcov::io

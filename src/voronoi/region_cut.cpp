@@ -8,6 +8,7 @@
 #include <CGAL/Polygon_with_holes_2.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "epeck_power.hpp"
@@ -234,7 +235,8 @@ bool cut_cell(KSetCell& cell, const std::vector<EPoint>& poly, const Region& q, 
     cell.pieces.push_back(std::move(piece));
     std::vector<EPolygon> tris;
     triangulate(part, std::back_inserter(tris));
-    for (const EPolygon& t : tris) {
+    for (EPolygon& t : tris) {
+      if (t.is_clockwise_oriented()) t.reverse_orientation();  // integration wants ccw
       const EFT a = t.area();
       const EPoint g = CGAL::centroid(t[0], t[1], t[2]);
       area += CGAL::to_double(a);

@@ -8,6 +8,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <numeric>
 #include <random>
 
@@ -27,6 +28,46 @@ void BM_OrderK(benchmark::State& state) {
   std::size_t cells = 0;
   for (auto _ : state) {
     hovcov::OrderKDiagram d(sites, unit_square(), k);
+    cells = d.cells().size();
+    benchmark::DoNotOptimize(cells);
+  }
+  state.counters["cells"] = static_cast<double>(cells);
+  state.counters["per_cell"] = benchmark::Counter(static_cast<double>(cells),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// 50 obstacles of 4 to 8 vertices (regular polygons of radius 0.03, turned at random) on a
+// jittered 10 x 5 grid in the unit square.
+const hovcov::Region& square_with_obstacles() {
+  static const hovcov::Region q = [] {
+    std::mt19937_64 rng(50);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<hovcov::Points> holes;
+    for (int h = 0; h < 50; ++h) {
+      const int m = 4 + h % 5;
+      const hovcov::Vec2 c((h % 10 + 0.5 + 0.4 * (u(rng) - 0.5)) / 10.0, (h / 10 + 0.5 + 0.4 * (u(rng) - 0.5)) / 5.0);
+      const double turn = 6.283185307179586 * u(rng);
+      hovcov::Points ring;
+      for (int i = 0; i < m; ++i) {
+        const double a = turn + 6.283185307179586 * i / m;
+        ring.emplace_back(c.x() + 0.03 * std::cos(a), c.y() + 0.03 * std::sin(a));
+      }
+      holes.push_back(std::move(ring));
+    }
+    return hovcov::Region({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, holes);
+  }();
+  return q;
+}
+
+// BM_OrderKHoles/n/k: the same sites as BM_OrderK/n/k, in the unit square with 50 obstacles (the
+// diagram of the square, then cut exactly to Q: issue 20's target is 1.5x BM_OrderK's time).
+void BM_OrderKHoles(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), k = static_cast<int>(state.range(1));
+  const auto sites = uniform_sites(n);
+  const hovcov::Region& q = square_with_obstacles();
+  std::size_t cells = 0;
+  for (auto _ : state) {
+    hovcov::OrderKDiagram d(sites, q, k);
     cells = d.cells().size();
     benchmark::DoNotOptimize(cells);
   }
@@ -163,6 +204,7 @@ BENCHMARK(BM_Delaunay)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(bench
 BENCHMARK(BM_OrderK)
     ->ArgsProduct({{100, 1000, 10000, 100000}, {1, 2, 3, 5}})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OrderKHoles)->Args({1000, 2})->Args({10000, 2})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BruteForceOrderK)->Args({20, 2})->Args({20, 3})->Args({60, 3})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OrderK)->Args({20, 2})->Args({20, 3})->Args({60, 3})->Unit(benchmark::kMillisecond);
 // The build that BM_Evaluate (bench_coverage.cpp) is compared with.

@@ -81,8 +81,10 @@ void scenario_run(benchmark::State& state, const std::filesystem::path& file) {
   const hovcov::io::Scenario scenario = hovcov::io::load_scenario(file);
   const auto density = hovcov::io::make_density(scenario);
   const auto cost = hovcov::io::make_cost(scenario);
-  const hovcov::control::Problem problem{scenario.region_polygon(), scenario.order, density.get(),
-                                         cost.get(), controller_of(scenario.controller)};
+  const hovcov::Region q = scenario.region_shape();
+  hovcov::control::Problem problem{q.hull(), scenario.order, density.get(), cost.get(),
+                                   controller_of(scenario.controller), {}};
+  if (!q.is_convex()) problem.free_space = q;
   hovcov::control::IntegratorOptions in = integrator_of(scenario.integrator);
   const double run_steps = std::ceil(in.t_end / in.dt - 1e-9);
   in.max_steps = kSteps;

@@ -103,11 +103,81 @@ def close(a, b, rel=1e-9, abs_tol=1e-12):
     return math.isclose(a, b, rel_tol=rel, abs_tol=abs_tol)
 
 
+def in_ring(ring, q):
+    """Even-odd test (a point on the ring may go either way: callers skip near-ties)."""
+    inside = False
+    for i in range(len(ring)):
+        (x0, y0), (x1, y1) = ring[i], ring[(i + 1) % len(ring)]
+        if (y0 > q[1]) != (y1 > q[1]) and q[0] < x0 + (q[1] - y0) * (x1 - x0) / (y1 - y0):
+            inside = not inside
+    return inside
+
+
+def in_piece(piece, q):
+    return in_ring(piece["outer"], q) and not any(in_ring(h, q) for h in piece["holes"])
+
+
+def check_partition_with_holes(doc, expect_order=None, samples=400, uniform=True):
+    """A region with holes: cells have `pieces` (outer ccw, holes cw), areas tile |Q|, random
+    points of Q lie in exactly the cell of their k nearest sites, N_i symmetric."""
+    check(set(doc) == {"order", "region", "sites", "cells", "neighbors"}, f"keys {sorted(doc)}")
+    k, sites, region = doc["order"], doc["sites"], doc["region"]
+    n = len(sites)
+    if expect_order is not None:
+        check(k == expect_order, f"order {k}, scenario says {expect_order}")
+    check(set(region) == {"polygon", "holes"}, f"region keys {sorted(region)}")
+    q_piece = {"outer": region["polygon"], "holes": region["holes"]}
+    area_q = shoelace(region["polygon"])[0] + sum(shoelace(h)[0] for h in region["holes"])
+    check(shoelace(region["polygon"])[0] > 0, "region outer ring not counter-clockwise")
+    check(all(shoelace(h)[0] < 0 for h in region["holes"]), "a hole ring is not clockwise")
+    xs = [v[0] for v in region["polygon"]]
+    ys = [v[1] for v in region["polygon"]]
+    scale = max(max(xs) - min(xs), max(ys) - min(ys))
+    cells = doc["cells"]
+    total = 0.0
+    for c, cell in enumerate(cells):
+        what = f"cell {c} {cell.get('sites')}"
+        check(set(cell) == {"sites", "pieces", "area", "centroid", "mass", "mass_centroid"}, f"{what}: keys {sorted(cell)}")
+        check(len(cell["sites"]) == k, f"{what}: {len(cell['sites'])} sites")
+        a = 0.0
+        for piece in cell["pieces"]:
+            check(shoelace(piece["outer"])[0] > 0, f"{what}: outer ring not counter-clockwise")
+            check(all(shoelace(h)[0] < 0 for h in piece["holes"]), f"{what}: hole ring not clockwise")
+            a += shoelace(piece["outer"])[0] + sum(shoelace(h)[0] for h in piece["holes"])
+        check(cell["area"] > 0 and close(cell["area"], a, rel=1e-9, abs_tol=1e-12 * scale * scale),
+              f"{what}: area {cell['area']} but its pieces have {a}")
+        if uniform:
+            check(cell["mass"] == cell["area"], f"{what}: mass {cell['mass']} != area")
+        total += cell["area"]
+    check(close(total, area_q), f"cell areas sum to {total}, region area is {area_q}")
+    rng = random.Random(12345)
+    tested = 0
+    while tested < samples:
+        q = (rng.uniform(min(xs), max(xs)), rng.uniform(min(ys), max(ys)))
+        if not in_piece(q_piece, q):
+            continue
+        tested += 1
+        nearest, gap = k_nearest(sites, q, k)
+        if gap < 1e-9 * scale:
+            continue
+        holders = [tuple(cell["sites"]) for cell in cells if any(in_piece(p, q) for p in cell["pieces"])]
+        check(holders == [tuple(nearest)], f"point {q}: in cells {holders}, k nearest are {nearest}")
+    neighbors = doc["neighbors"]
+    check(len(neighbors) == n, f"{len(neighbors)} neighbour lists for {n} sites")
+    for i, nb in enumerate(neighbors):
+        for j in nb:
+            check(i in neighbors[j], f"N_{i} has {j} but N_{j} lacks {i}")
+    return doc
+
+
 def check_partition(doc, expect_order=None, expect_region_area=None, samples=400, uniform=True):
     """The contract of the partition document, and that it is the order-k Voronoi partition.
     `uniform`: the scenario's density is phi = 1 (mass = area exactly), else masses are only
-    checked for sign and their centroids for lying in their cells."""
+    checked for sign and their centroids for lying in their cells. A region with holes (the
+    shipped obstacle scenarios) is checked by check_partition_with_holes (its own area)."""
     check(isinstance(doc, dict), "document is not an object")
+    if isinstance(doc.get("region"), dict):
+        return check_partition_with_holes(doc, expect_order, samples, uniform)
     check(set(doc) == {"order", "region", "sites", "cells", "neighbors"}, f"keys {sorted(doc)}")
     k = doc["order"]
     sites = doc["sites"]

@@ -49,6 +49,7 @@
 #include <functional>
 #include <limits>
 #include <string_view>
+#include <optional>
 #include <vector>
 
 #include "hovcov/control/controller.hpp"
@@ -56,6 +57,7 @@
 #include "hovcov/coverage/evaluate.hpp"
 #include "hovcov/density/density.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
+#include "hovcov/geometry/region.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
 
 namespace hovcov::control {
@@ -136,6 +138,12 @@ struct Problem {
   const Density* density = nullptr;    ///< phi (borrowed, must outlive the call)
   const CostFunction* cost = nullptr;  ///< f (borrowed, must outlive the call)
   ControllerOptions controller;        ///< the control law and its options
+  /// Q when it is not convex (holes, or a non-convex outer ring); `region` is then its convex
+  /// hull. The diagram is built in it, each step of an agent is kept in its free space
+  /// (move_in_free_space: it stops where its path first meets the boundary and slides along
+  /// it), and the centroid law steers to the nearest point of Q when C_{W_i} is outside it.
+  /// Empty: Q = region (convex).
+  std::optional<Region> free_space;
 };
 
 /// One step as the observer sees it. References are valid during the call only.

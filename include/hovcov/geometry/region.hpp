@@ -17,12 +17,29 @@
 /// the outer boundary (touching it is an error), two holes that touch, cross or nest.
 ///
 /// Thread-safety: immutable after construction; const calls may run concurrently.
+#include <string>
 #include <vector>
 
+#include "hovcov/error.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
 #include "hovcov/geometry/vec2.hpp"
 
 namespace hovcov {
+
+/// Region's error: InvalidInput with the place, for callers that point into their own input
+/// (the scenario loader names the YAML line of the ring or vertex).
+class InvalidRegion : public InvalidInput {
+ public:
+  InvalidRegion(const std::string& message, int ring, int vertex)
+      : InvalidInput(message), ring_(ring), vertex_(vertex) {}
+  /// -1: the outer boundary; h >= 0: hole h (as given)
+  int ring() const { return ring_; }
+  /// the vertex's index as given in its ring, or -1 when the error is about the whole ring
+  int vertex() const { return vertex_; }
+
+ private:
+  int ring_, vertex_;
+};
 
 /// A simple polygon with holes (see the file comment).
 class Region {

@@ -19,6 +19,8 @@ struct CellMass {
 /// The JSON document of `diagram`: order, region (counter-clockwise), sites, cells (sites
 /// ascending, polygon counter-clockwise, area, centroid, mass, mass_centroid), neighbors (N_i).
 /// Numbers are written in shortest round-trip form. One site, cell or neighbour list per line.
+/// A region that is not convex: `region` is {"polygon": outer ring, "holes": [rings]} and each
+/// cell has `pieces` ([{"outer": ring ccw, "holes": [rings cw]}]) instead of `polygon`.
 /// @param[in] diagram  the partition.
 /// @param[in] masses   one per cell (in `diagram.cells()` order), or empty for the uniform
 ///                     density (mass = area, mass_centroid = centroid).

@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "hovcov/geometry/convex_polygon.hpp"
+#include "hovcov/geometry/region.hpp"
 #include "hovcov/geometry/vec2.hpp"
 
 namespace hovcov::io {
@@ -23,6 +24,10 @@ namespace hovcov::io {
 /// @throws InvalidInput  if the region is so thin that rejection sampling does not finish
 ///                       (more than 10^6 + 1000 count attempts).
 Points random_points_in(const ConvexPolygon& region, std::uint64_t count, std::uint64_t seed);
+
+/// The same in a region with holes (candidates in the outer ring's bounding box, accepted in
+/// the closed Q; a convex Region gives the ConvexPolygon's points bit for bit).
+Points random_points_in(const Region& region, std::uint64_t count, std::uint64_t seed);
 
 /// The uniform mapping above: a 64-bit draw to [0, 1) with 53 random bits.
 inline double unit_interval_from_bits(std::uint64_t bits) {

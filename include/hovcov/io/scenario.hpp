@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "hovcov/geometry/convex_polygon.hpp"
+#include "hovcov/geometry/region.hpp"
 #include "hovcov/geometry/vec2.hpp"
 
 namespace hovcov::io {
@@ -159,8 +160,11 @@ struct Override {
 struct Scenario {
   /// The scenario file as given to `load_scenario` (used in messages and summary.json).
   std::filesystem::path source;
-  /// The region Q, validated convex; counter-clockwise as cleaned by ConvexPolygon.
+  /// The region Q's outer ring, counter-clockwise: as cleaned by ConvexPolygon when Q is
+  /// convex without holes, else by Region (`region.polygon` may then be any simple polygon).
   Points region;
+  /// `region.holes`: the obstacles' rings, clockwise as cleaned by Region; empty for none.
+  std::vector<Points> holes;
   int order = 1;  ///< k, 1 <= k <= n - 1
   AgentsSpec agents;          ///< `agents:`
   DensitySpec density;        ///< `density:`
@@ -173,8 +177,11 @@ struct Scenario {
 
   /// n, the number of agents.
   int num_agents() const { return static_cast<int>(agents.positions.size()); }
-  /// The region as a ConvexPolygon (re-validated; cannot fail for a loaded scenario).
+  /// The region as a ConvexPolygon (re-validated; throws InvalidInput for a Q that is not
+  /// convex: use region_shape()).
   ConvexPolygon region_polygon() const { return ConvexPolygon(region); }
+  /// The region with its holes (re-validated; cannot fail for a loaded scenario).
+  Region region_shape() const { return Region(region, holes); }
 };
 
 /// The names used in scenario files, e.g. to_string(CostType::sum_sq) == "sum_sq".
