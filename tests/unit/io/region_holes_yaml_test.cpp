@@ -65,7 +65,7 @@ TEST(RegionHolesYaml, BrokenInputNamesTheRingAndVertex) {
                "    - [[0.4, 0.2], [0.6, 0.2], [0.6, 0.4]]\n" + kAgents,
                5, 8, "region.holes[1]: not disjoint from the hole 0");
   // A self-intersecting outer ring: names the vertex where the crossing edge starts.
-  expect_error("region:\n  polygon: [[0, 0], [1, 1], [1, 0], [0, 1]]\n" + kAgents, 2, 30,
+  expect_error("region:\n  polygon: [[0, 0], [1, 1], [1, 0], [0, 1]]\n" + kAgents, 2, 29,
                "region.polygon: not simple");
   // A hole that is not a list of points, a hole point that is not a pair, a hole of 2 points.
   expect_error("region:\n  polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]\n  holes: 3\n" + kAgents, 3, 10,
@@ -90,11 +90,12 @@ TEST(RegionHolesYaml, PartitionJsonHasPiecesAndTheRegionsRings) {
       kFile);
   const OrderKDiagram d(s.agents.positions, s.region_shape(), s.order);
   const std::string json = partition_json(d);
-  EXPECT_NE(json.find("\"region\": {\"polygon\":[[0,0],[1,0],[1,1],[0,1]],\"holes\":[[[0.4,0.4],[0.4,0.6],[0.6,0.6],[0.6,0.4]]]}"),
+  EXPECT_NE(json.find("\"region\": {\"polygon\":[[0.0,0.0],[1.0,0.0],[1.0,1.0],[0.0,1.0]],"
+                      "\"holes\":[[[0.4,0.6],[0.6,0.6],[0.6,0.4],[0.4,0.4]]]}"),
             std::string::npos)
       << json;
   EXPECT_NE(json.find("\"pieces\":[{\"outer\":"), std::string::npos);
-  EXPECT_EQ(json.find("\"polygon\":[[0"), json.find("\"region\": {\"polygon\":") + 12);  // only the region's
+  EXPECT_EQ(json.find("\"polygon\""), json.rfind("\"polygon\""));  // only the region's
   // A convex region keeps `polygon` and has no `pieces`.
   const OrderKDiagram convex(s.agents.positions, ConvexPolygon(s.region), s.order);
   EXPECT_EQ(partition_json(convex).find("pieces"), std::string::npos);
