@@ -113,6 +113,24 @@ def in_ring(ring, q):
     return inside
 
 
+def dist_to_ring(ring, q):
+    best = math.inf
+    for i in range(len(ring)):
+        (x0, y0), (x1, y1) = ring[i], ring[(i + 1) % len(ring)]
+        dx, dy = x1 - x0, y1 - y0
+        t = max(0.0, min(1.0, ((q[0] - x0) * dx + (q[1] - y0) * dy) / (dx * dx + dy * dy)))
+        best = min(best, math.hypot(x0 + t * dx - q[0], y0 + t * dy - q[1]))
+    return best
+
+
+def region_area_of(part):
+    """|Q| of a partition document (outer ring plus its clockwise holes, or the convex polygon)."""
+    region = part["region"]
+    if isinstance(region, dict):
+        return shoelace(region["polygon"])[0] + sum(shoelace(h)[0] for h in region["holes"])
+    return shoelace(region)[0]
+
+
 def in_piece(piece, q):
     return in_ring(piece["outer"], q) and not any(in_ring(h, q) for h in piece["holes"])
 
@@ -621,7 +639,7 @@ def case_evaluate_file(cli, a):
         text = f.read()
     uniform = scenario_density(scenario) == "uniform"
     check_evaluate(load_json(text, dest), part, scenario_cost(scenario),
-                   region_area=1.0 if uniform else None)
+                   region_area=region_area_of(part) if uniform else None)
     leftovers = [e for e in os.listdir(cli.work) if e.startswith(".")]
     check(not leftovers, f"temporary files left: {leftovers}")
     # Overwriting an existing file replaces it whole.
@@ -637,7 +655,7 @@ def case_evaluate_stdout(cli, a):
     part, out = evaluate_against_partition(cli, scenario, "--json", "-")
     uniform = scenario_density(scenario) == "uniform"
     check_evaluate(load_json(out, "stdout"), part, scenario_cost(scenario),
-                   region_area=1.0 if uniform else None)
+                   region_area=region_area_of(part) if uniform else None)
     default_out, _ = cli.expect(0, "evaluate", scenario)  # stdout is the default
     check(default_out == out, "evaluate without --json differs from --json -")
 
@@ -854,9 +872,19 @@ def check_run_dir(out, agents, expect_interrupted=False, order=2, monotone=True,
         summary = json.load(f)
     steps = len(cost)
     check(len(traj) == steps * agents, f"{len(traj)} trajectory rows for {steps} steps of {agents} agents")
+    with open(os.path.join(out, "partition_initial.json")) as f:
+        region = json.load(f)["region"]
     for row in traj:
         x, y = float(row[2]), float(row[3])
-        check(0 <= x <= 1 and 0 <= y <= 1, f"agent outside Q: {row}")
+        if isinstance(region, dict):  # obstacles: in the outer ring's box, in no hole (walls allowed)
+            xs = [v[0] for v in region["polygon"]]
+            ys = [v[1] for v in region["polygon"]]
+            check(min(xs) <= x <= max(xs) and min(ys) <= y <= max(ys), f"agent outside Q: {row}")
+            for h in region["holes"]:
+                check(not in_ring(h, (x, y)) or dist_to_ring(h, (x, y)) < 1e-9 * (max(xs) - min(xs)),
+                      f"agent inside an obstacle: {row}")
+        else:
+            check(0 <= x <= 1 and 0 <= y <= 1, f"agent outside Q: {row}")
     H = [float(r[1]) for r in cost]
     check(all(math.isfinite(h) for h in H), "non-finite H")
     for a, b in zip(H, H[1:]):
