@@ -392,23 +392,27 @@ TEST(ScenarioErrors, DuplicatedKeys) {
   expect_error(kMinimal + "controller: {separation: {gain: 1, gain: 2}}\n", 6, 36, "controller.separation.gain: duplicated key");
 }
 
-TEST(ScenarioErrors, NonConvexRegion) {
-  expect_error(
+// Issue 20: a simple non-convex polygon is a valid region (a Region, not a ConvexPolygon).
+TEST(ScenarioLoader, NonConvexRegionIsARegion) {
+  const Scenario s = parse(
       "order: 1\n"
       "region:\n"
       "  polygon: [[0, 0], [2, 0], [1, 0.5], [2, 2], [0, 2]]\n"
-      "agents: {positions: [[0.5, 0.5], [0.2, 0.2]]}\n",
-      3, 12, "region.polygon: ");
+      "agents: {positions: [[0.5, 0.5], [0.2, 0.2]]}\n");
+  EXPECT_EQ(s.region.size(), 5u);
+  EXPECT_FALSE(s.region_shape().is_convex());
+  EXPECT_THROW((void)s.region_polygon(), InvalidInput);
 }
 
 TEST(ScenarioErrors, SelfIntersectingRegion) {
+  // At the vertex where the crossing edge starts (issue 20: errors name the vertex).
   expect_error("region:\n  polygon: [[0, 0], [1, 1], [1, 0], [0, 1]]\norder: 1\nagents: {positions: [[0.5, 0.5], [0.2, 0.2]]}\n",
-               2, 12, "region.polygon: ");
+               2, 29, "region.polygon: not simple");
 }
 
 TEST(ScenarioErrors, DegenerateRegion) {
   expect_error("region:\n  polygon: [[0, 0], [1, 1], [2, 2]]\norder: 1\nagents: {positions: [[0.5, 0.5], [1, 1]]}\n",
-               2, 12, "region.polygon: ");
+               2, 13, "region.polygon: ");  // folds back at vertex 0
   expect_error("region:\n  polygon: [[0, 0], [1, 0]]\norder: 1\nagents: {positions: [[0.5, 0], [1, 0]]}\n",
                2, 12, "region.polygon: ");
   expect_error("region:\n  polygon: [[0, 0], [1e200, 0], [0, 1]]\n", 2, 21, "region.polygon[1]: coordinates must be smaller than 1e150");
