@@ -28,7 +28,7 @@ void check_scenario(const hovcov::io::Scenario& s) {
   const int n = s.num_agents();
   if (n < 2) fail("fewer than 2 agents accepted");
   if (s.order < 1 || s.order > n - 1) fail("order outside 1..n-1 accepted");
-  const hovcov::ConvexPolygon q = s.region_polygon();  // documented: cannot fail once loaded
+  const hovcov::Region q = s.region_shape();  // documented: cannot fail once loaded
   if (!(q.area() > 0) || !std::isfinite(q.area())) fail("region without a finite positive area");
   for (const hovcov::Vec2& p : s.agents.positions) {
     if (!p.allFinite()) fail("non-finite agent position");
