@@ -468,8 +468,12 @@ def case_broken_scenario(cli, a):
         ("outside.yaml", "region: {polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]}\norder: 1\n"
          "agents:\n  positions: [[0.5, 0.5], [2, 2], [0.1, 0.1]]\n", 4, 27,
          "agents.positions: agent 1 lies outside the region"),
-        ("nonconvex.yaml", "order: 1\nregion:\n  polygon: [[0, 0], [2, 0], [1, 0.5], [2, 2], [0, 2]]\n"
-         "agents: {positions: [[0.5, 0.5], [0.2, 0.2]]}\n", 3, 12, "region.polygon: "),
+        # A non-convex simple polygon is a region (issue 20); a self-intersecting one is not.
+        ("bowtie.yaml", "order: 1\nregion:\n  polygon: [[0, 0], [1, 1], [1, 0], [0, 1]]\n"
+         "agents: {positions: [[0.5, 0.5], [0.2, 0.2]]}\n", 3, 29, "region.polygon: not simple"),
+        ("hole_outside.yaml", "order: 1\nregion:\n  polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]\n"
+         "  holes:\n    - [[2, 2], [3, 2], [3, 3]]\nagents: {positions: [[0.5, 0.5], [0.2, 0.2]]}\n", 5, 8,
+         "region.holes[0]: not inside the outer boundary"),
         ("empty.yaml", "", 1, 1, "empty scenario"),
     ]
     for name, text, line, col, fragment in cases:
