@@ -120,7 +120,7 @@ int run_animate(const AnimateOptions& options) {
   render::FigureStyle style = figure_style(scenario.output.figure);
   style.width = spec.width;
   style.height = 0;
-  render::write_run_animation((dir / name).string(), scenario.region_polygon(), scenario.order, paths, series, style,
+  render::write_run_animation((dir / name).string(), scenario.region_shape().hull(), scenario.order, paths, series, style,
                               animation_content(scenario, *density, *cost), options.fps > 0 ? options.fps : spec.fps,
                               options.every > 0 ? options.every : spec.every);
   return 0;

@@ -28,13 +28,14 @@ std::vector<render::FigureFormat> figure_formats(const io::OutputSpec& spec) {
 
 render::ScalarField cost_field(const io::Scenario& scenario, const CostFunction& cost, const Points& positions) {
   const bool radar = cost.name() == "bistatic_radar";
-  return render::sample_cost_field(scenario.region_polygon(), positions, scenario.order, cost,
+  return render::sample_cost_field(scenario.region_shape().hull(), positions, scenario.order, cost,
                                    render::config::density_samples, radar, radar ? "P_D" : "f(q)");
 }
 
 render::AnimationContent animation_content(const io::Scenario& scenario, const Density& density,
                                            const CostFunction& cost) {
   render::AnimationContent c;
+  c.obstacles = scenario.holes;  // frames are drawn in Q's hull: the holes filled over them
   if (scenario.output.figure.heat_map == "cost") {
     c.field = [&scenario, &cost](const Points& p) { return cost_field(scenario, cost, p); };
   } else if (!density.is_uniform()) {

@@ -63,7 +63,7 @@ int run_partition(const PartitionOptions& options) {
   const std::unique_ptr<Density> density = io::make_density(scenario);
   // A bad cost is a bad scenario for every command; the figure's field view uses it.
   const std::unique_ptr<CostFunction> cost = io::make_cost(scenario);
-  const OrderKDiagram diagram(scenario.agents.positions, scenario.region_polygon(), scenario.order);
+  const OrderKDiagram diagram(scenario.agents.positions, scenario.region_shape(), scenario.order);
   const std::vector<io::CellMass> masses = cell_masses(scenario, diagram, *density);
   // Each file is written whole or not at all (temporary file, then rename): a failure (exit 3)
   // leaves no partial file. A uniform density is not shaded (it would be one flat tone).

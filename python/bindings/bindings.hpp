@@ -7,10 +7,12 @@
 // each Python callback; bad arguments raise hovcov::InvalidInput (ValueError) or
 // pybind11::type_error (TypeError) with a message naming the argument; a Python exception raised
 // in a callback leaves the library as pybind11::error_already_set and reaches the caller unchanged.
+#include <optional>
 #include <pybind11/pybind11.h>
 
 #include <memory>
 
+#include "hovcov/geometry/region.hpp"
 #include "hovcov/coverage/evaluate.hpp"
 #include "hovcov/density/density.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
@@ -69,6 +71,7 @@ namespace hovcov::python {
 struct SimulationRequest {
   explicit SimulationRequest(ConvexPolygon q) : region(std::move(q)) {}
   ConvexPolygon region;
+  std::optional<Region> free_space;  ///< Q when it is not convex (region is then its hull)
   int order = 1;
   std::shared_ptr<const Density> density;
   std::shared_ptr<const CostFunction> cost;

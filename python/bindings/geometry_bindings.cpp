@@ -18,10 +18,11 @@ using DiagramPtr = std::shared_ptr<OrderKDiagram>;  // pybind11 holders cannot b
 
 ConvexPolygon make_region(const py::handle& polygon, const py::handle& holes) {
   if (!holes.is_none() && py::len(holes) != 0) {
-    // The library's regions are convex polygons without holes (INTERFACES.md, "Regions with
-    // holes" is the next step of the library, not of the bindings).
-    throw InvalidInput("Region: holes are not supported by this version of the library (got " +
-                       std::to_string(py::len(holes)) + " holes); give holes=[]");
+    // The library takes regions with holes (hovcov::Region); Python's Region is still the convex
+    // ConvexPolygon, so a holed scenario runs through run(), not through Region.
+    throw InvalidInput("Region: holes are not supported by the Python Region yet (got " +
+                       std::to_string(py::len(holes)) +
+                       " holes); give holes=[] (a scenario with region.holes runs through hovcov.run)");
   }
   return ConvexPolygon(to_points(polygon, "Region: polygon"));
 }

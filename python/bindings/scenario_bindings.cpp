@@ -97,7 +97,9 @@ py::object run_py(const py::handle& s_or_path, const py::handle& threads, const 
   PyScenario sc = scenario_of(s_or_path);
   if (!overrides.is_none()) sc = with_overrides(sc, overrides);
   const io::Scenario& s = sc.value;
-  SimulationRequest q{s.region_polygon()};
+  const Region shape = s.region_shape();
+  SimulationRequest q{shape.hull()};
+  if (!shape.is_convex()) q.free_space = shape;  // the diagram cut to Q, agents kept in it
   q.order = s.order;
   q.density = io::make_density(s);
   q.cost = io::make_cost(s);
@@ -144,7 +146,19 @@ describes), controller, integrator and output (dicts of the file's values).
 with_overrides({dotted key: value}) returns a new Scenario, validated like a file.)doc")
       .def_property_readonly("source", [](const PyScenario& s) { return s.value.source.string(); })
       .def_property_readonly("yaml", [](const PyScenario& s) { return io::scenario_yaml(s.value); })
-      .def_property_readonly("region", [](const PyScenario& s) { return s.value.region_polygon(); })
+      .def_property_readonly("region", [](const PyScenario& s) {
+        if (!s.value.holes.empty()) {
+          throw InvalidInput("Scenario.region: the scenario's region has holes, which Python's Region does not "
+                             "hold yet; use Scenario.outer and Scenario.holes (run() takes the holes)");
+        }
+        return s.value.region_shape().hull();  // a convex outline (the hull of a non-convex one)
+      })
+      .def_property_readonly("outer", [](const PyScenario& s) { return points_array(s.value.region); })
+      .def_property_readonly("holes", [](const PyScenario& s) {
+        py::list out;
+        for (const Points& h : s.value.holes) out.append(points_array(h));
+        return out;
+      })
       .def_property_readonly("order", [](const PyScenario& s) { return s.value.order; })
       .def_property_readonly("positions", [](const PyScenario& s) { return points_array(s.value.agents.positions); })
       .def_property_readonly("num_agents", [](const PyScenario& s) { return s.value.num_agents(); })

@@ -123,6 +123,7 @@ Trajectory run_simulation(const SimulationRequest& q) {
   control::Problem problem{q.region, q.order, q.density.get(), q.cost.get(), q.controller};
   if (!q.controller_fn.is_none()) problem.law = &law.emplace(q.controller_fn);
   problem.dynamics = q.dynamics;
+  problem.free_space = q.free_space;
   problem.density_over_time = q.density_over_time.get();
   control::SimulationOptions options = q.options;
   if (is_function_density(*q.density)) options.evaluator = &evaluate_without_gil;  // batched phi

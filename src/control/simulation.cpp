@@ -2,6 +2,8 @@
 // simulate: the closed loop integrated with Boost.Odeint over an Eigen state (simulation.hpp).
 #include "hovcov/control/simulation.hpp"
 
+#include "hovcov/geometry/free_space_motion.hpp"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -30,6 +32,24 @@ using State = Eigen::VectorXd;
 namespace {
 
 using hovcov::detail::with_threads;  // src/coverage/with_threads.hpp
+
+// Every agent's step from `before` kept in Q's free space (Q not convex; move_in_free_space),
+// on the positions (the state's first 2n entries).
+void move_state(const Region& q, const State& before, State& x, int n) {
+  auto move = [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      const Vec2 p = move_in_free_space(q, Vec2(before[2 * i], before[2 * i + 1]), Vec2(x[2 * i], x[2 * i + 1]));
+      x[2 * i] = p.x();
+      x[2 * i + 1] = p.y();
+    }
+  };
+  if (n < config::control_parallel_min_agents) {
+    move(0, n);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, config::control_parallel_grain),
+                    [&](const tbb::blocked_range<int>& r) { move(r.begin(), r.end()); });
+}
 
 // Every agent's position (the first 2n entries) projected onto Q (in parallel for many agents;
 // each writes its own entries).
@@ -80,7 +100,8 @@ void validate(const Problem& problem, const Points& initial, const IntegratorOpt
     throw InvalidInput("simulate: a law of one's own or an evaluator runs in centralised mode only");
   }
   for (std::size_t i = 0; i < initial.size(); ++i) {
-    if (!initial[i].allFinite() || !problem.region.contains(initial[i])) {
+    const bool inside = problem.free_space ? problem.free_space->contains(initial[i]) : problem.region.contains(initial[i]);
+    if (!initial[i].allFinite() || !inside) {
       throw InvalidInput("simulate: initial agent " + std::to_string(i) + " is not inside the region");
     }
   }
@@ -171,6 +192,21 @@ Points law_commands(const Problem& problem, const Points& positions, const Order
   return w;
 }
 
+// The diagram of Q (its free space when Q is not convex), from `builder` when given.
+OrderKDiagram diagram_of(const Problem& problem, const Points& positions, OrderKBuilder* builder) {
+  if (problem.free_space)
+    return builder != nullptr ? builder->build(positions, *problem.free_space, problem.order)
+                              : OrderKDiagram(positions, *problem.free_space, problem.order);
+  return builder != nullptr ? builder->build(positions, problem.region, problem.order)
+                            : OrderKDiagram(positions, problem.region, problem.order);
+}
+
+// The centroid law in a region that is not convex: a target C_{W_i} outside Q (inside an
+// obstacle) becomes the nearest point of Q (docs/mathematics.md, "Regions with holes").
+void steer_into(const Region& q, coverage::Evaluation& e) {
+  for (Vec2& c : e.centroid_W) c = nearest_point_in(q, c);
+}
+
 // evaluate_dynamics with the diagram from `c.builder` when given (which reuses its last build's
 // triangulations and recycled storage; the diagram is the same bits as a fresh one).
 Dynamics evaluate_dynamics_with(const Problem& problem, const Points& positions,
@@ -180,11 +216,11 @@ Dynamics evaluate_dynamics_with(const Problem& problem, const Points& positions,
   // One arena for the build, the evaluation and the controller (the build runs in the arena it
   // is called from, so `threads` must hold for it too).
   with_threads(options.threads, [&] {
-    OrderKDiagram diagram = c.builder != nullptr ? c.builder->build(positions, problem.region, problem.order)
-                                                 : OrderKDiagram(positions, problem.region, problem.order);
+    OrderKDiagram diagram = diagram_of(problem, positions, c.builder);
     coverage::Evaluation e = (c.evaluator != nullptr && *c.evaluator)
                                  ? (*c.evaluator)(diagram, *c.density, *problem.cost, options)
                                  : coverage::evaluate(diagram, *c.density, *problem.cost, options);
+    if (problem.free_space && problem.controller.law == Law::centroid) steer_into(*problem.free_space, e);
     Points v = law_commands(problem, positions, diagram, e, c);
     d.emplace(Dynamics{std::move(diagram), std::move(e), std::move(v)});
   });
@@ -219,7 +255,7 @@ class ClosedLoop {
       sets_ = options.resume->neighbour_sets;  // the sets of the resumed step (RunState)
     } else if (options.mode == Mode::decentralised) {
       // Initial discovery: N_i of one global diagram at t = 0.
-      const OrderKDiagram global(initial, problem.region, problem.order);
+      const OrderKDiagram global = diagram_of(problem, initial, nullptr);
       std::vector<std::vector<int>> N(initial.size());
       for (int i = 0; i < global.num_sites(); ++i) N[i] = global.neighbors(i);
       sets_ = neighbour_sets(N, options.neighbours);
@@ -362,7 +398,15 @@ class StallWindow {
 
 // The one place where an accepted step's new state becomes the agents' state: every position
 // projected onto Q (the model's own entries, headings or velocities, are kept).
-void apply_step(const Problem& problem, State& x, int n) { project_state(problem.region, x, n); }
+// The one place a step reaches the positions: kept in Q (projected onto a convex Q, or moved
+// within a non-convex Q's free space from where the step began).
+void apply_step(const Problem& problem, const State& before, State& x, int n) {
+  if (problem.free_space) {
+    move_state(*problem.free_space, before, x, n);
+  } else {
+    project_state(problem.region, x, n);
+  }
+}
 
 // The whole initial state: positions, then the model's entries (agent_dynamics.hpp).
 State initial_state(const Problem& problem, const RunState& carried, bool resumed) {
@@ -451,6 +495,7 @@ SimulationResult run(const Problem& problem, const Points& initial, const Integr
     }
 
     const State dxdt = r->rate;
+    const State before = x;  // where each agent's step starts (free-space motion)
     const double h = std::min(dt, in.t_end - t);
     switch (in.method) {
       case Method::euler:
@@ -485,7 +530,7 @@ SimulationResult run(const Problem& problem, const Points& initial, const Integr
         break;
       }
     }
-    apply_step(problem, x, n);
+    apply_step(problem, before, x, n);
   }
   result.final_positions = to_points(x, n);
   result.rhs_evaluations = loop.evaluations();

@@ -68,9 +68,10 @@ control::AgentDynamics agent_dynamics(const DynamicsSpec& spec) {
 }
 
 control::Problem make_problem(const Scenario& scenario, const Density& density, const CostFunction& cost) {
-  control::Problem p{scenario.region_polygon(), scenario.order, &density, &cost,
-                     controller_options(scenario.controller)};
+  const Region q = scenario.region_shape();
+  control::Problem p{q.hull(), scenario.order, &density, &cost, controller_options(scenario.controller)};
   p.dynamics = agent_dynamics(scenario.agents.dynamics);
+  if (!q.is_convex()) p.free_space = q;
   return p;
 }
 

@@ -353,7 +353,8 @@ Scene partition_scene(const OrderKDiagram& diagram, const FigureStyle& style, co
   const double s = length_scale(style);
   const Sizes z = sizes_of(style);
   Scene scene = region_scene(L, style);
-  const Points outline = to_pixels(diagram.region().vertices(), frame);
+  // Q's outer ring (the diagram is built in its hull when Q is not convex).
+  const Points outline = to_pixels(diagram.domain().outer(), frame);
   ColourRange range;
   if (heat) {
     range = detail::colour_range(field->values, field->log_scale);
@@ -362,14 +363,31 @@ Scene partition_scene(const OrderKDiagram& diagram, const FigureStyle& style, co
   if (style.layers.cells) {
     const std::vector<int> colour = cell_colouring(diagram);
     for (std::size_t c = 0; c < diagram.cells().size(); ++c) {
-      Shape cell{{to_pixels(diagram.cells()[c].polygon, frame)}, {0, 0, 0, 0}, style.edge_colour, style.edge_width * s,
-                 !heat};
-      if (!heat) cell.fill = with_alpha(pastel_colour(colour[c]));
-      scene.add(std::move(cell));
+      const OrderKCell& oc = diagram.cells()[c];
+      // A cell cut by a non-convex Q's boundary has no polygon: one shape per piece, its holes
+      // as further rings (even-odd).
+      std::vector<std::vector<Points>> shapes;
+      if (!oc.polygon.empty() || oc.pieces.empty()) {
+        shapes.push_back({to_pixels(oc.polygon, frame)});
+      } else {
+        for (const CellPiece& piece : oc.pieces) {
+          std::vector<Points> rings{to_pixels(piece.outer, frame)};
+          for (const Points& h : piece.holes) rings.push_back(to_pixels(h, frame));
+          shapes.push_back(std::move(rings));
+        }
+      }
+      for (auto& rings : shapes) {
+        Shape cell{std::move(rings), {0, 0, 0, 0}, style.edge_colour, style.edge_width * s, !heat};
+        if (!heat) cell.fill = with_alpha(pastel_colour(colour[c]));
+        scene.add(std::move(cell));
+      }
     }
   }
   if (style.layers.obstacles) {
-    for (const Points& o : picture.obstacles) {
+    // The given obstacles and Q's own holes.
+    std::vector<Points> obstacles = picture.obstacles;
+    obstacles.insert(obstacles.end(), diagram.domain().holes().begin(), diagram.domain().holes().end());
+    for (const Points& o : obstacles) {
       if (o.size() >= 3) {
         scene.add(Shape{{to_pixels(o, frame)}, with_alpha(style.obstacle_colour), style.outline_colour,
                         style.edge_width * s, false});
@@ -396,12 +414,20 @@ Image render_partition(const OrderKDiagram& diagram, const FigureStyle& style, c
   return draw_png(partition_scene(diagram, style, picture), style.supersample);
 }
 
-Scene trajectories_scene(const ConvexPolygon& region, const Trajectories& trajectories, const FigureStyle& style) {
+Scene trajectories_scene(const ConvexPolygon& region, const Trajectories& trajectories, const FigureStyle& style,
+                         const Region* domain) {
   check_trajectories(trajectories, "trajectories");
   const RegionLayout L = layout(region, style, false, false);
   const double s = length_scale(style);
   Scene scene = region_scene(L, style);
-  scene.add(Path{to_pixels(region.vertices(), L.frame), style.outline_width * s, style.outline_colour, true});
+  if (domain != nullptr && style.layers.obstacles) {
+    for (const Points& o : domain->holes()) {
+      scene.add(Shape{{to_pixels(o, L.frame)}, with_alpha(style.obstacle_colour), style.outline_colour,
+                      style.edge_width * s, false});
+    }
+  }
+  const Points& outline = domain != nullptr ? domain->outer() : region.vertices();
+  scene.add(Path{to_pixels(outline, L.frame), style.outline_width * s, style.outline_colour, true});
   add_trails(scene, trajectories, L.frame, style.trajectory_width * s, style.trajectory_colour);
   for (const Vec2& p : trajectories.positions.front()) {
     scene.add(Marker{L.frame.to_pixel(p), style.start_radius * s, style.agent_colour, 0.0});
@@ -538,7 +564,8 @@ void write_run_figures(const std::string& dir, const RunFigures& figures, const 
     last.title = title_line(figures.cost.t.back(), figures.cost.H.back());
   }
   const Scene scenes[] = {partition_scene(*figures.initial, style, first),
-                          trajectories_scene(figures.initial->region(), figures.trajectories, style),
+                          trajectories_scene(figures.initial->region(), figures.trajectories, style,
+                                             &figures.initial->domain()),
                           partition_scene(*figures.final, style, last), cost_scene(figures.cost, cost_options, style)};
   const char* names[] = {"partition_initial", "trajectories", "partition_final", "cost"};
   for (FigureFormat format : figures.formats) {

@@ -56,6 +56,7 @@
 #include <functional>
 #include <limits>
 #include <string_view>
+#include <optional>
 #include <vector>
 
 #include "hovcov/control/agent_dynamics.hpp"
@@ -66,6 +67,7 @@
 #include "hovcov/density/density.hpp"
 #include "hovcov/density/density_over_time.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
+#include "hovcov/geometry/region.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
 
 namespace hovcov::control {
@@ -164,6 +166,12 @@ struct Problem {
   /// A density that moves (borrowed): when set, phi(., t) is taken from it at every state and
   /// `density` is not used (may be null).
   const DensityOverTime* density_over_time = nullptr;
+  /// Q when it is not convex (holes, or a non-convex outer ring); `region` is then its convex
+  /// hull. The diagram is built in it, each step of an agent is kept in its free space
+  /// (move_in_free_space: it stops where its path first meets the boundary and slides along
+  /// it), and the centroid law steers to the nearest point of Q when C_{W_i} is outside it.
+  /// Empty: Q = region (convex).
+  std::optional<Region> free_space;
 };
 
 /// One step as the observer sees it. References are valid during the call only.

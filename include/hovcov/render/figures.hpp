@@ -199,10 +199,12 @@ Image render_partition(const OrderKDiagram& diagram, const FigureStyle& style = 
 /// @param region        the region, whose outline is drawn and which sets the frame.
 /// @param trajectories  the paths, at least one step.
 /// @param style         size, colours and lengths.
+/// @param domain        Q when it is not convex (region is then its hull): its outer ring is
+///                      drawn and its holes filled; null: region's outline.
 /// @throws InvalidInput  for no steps, steps of differing agent counts, or a style out of range.
 /// @throws std::runtime_error  if the font cannot be loaded.
 Scene trajectories_scene(const ConvexPolygon& region, const Trajectories& trajectories,
-                         const FigureStyle& style = {});
+                         const FigureStyle& style = {}, const Region* domain = nullptr);
 /// draw_png(trajectories_scene(region, trajectories, style), style.supersample).
 Image render_trajectories(const ConvexPolygon& region, const Trajectories& trajectories,
                           const FigureStyle& style = {});
