@@ -33,40 +33,37 @@ namespace {
 
 using hovcov::detail::with_threads;  // src/coverage/with_threads.hpp
 
+// body(i) for every agent i < n (in parallel for many agents; each writes its own entries).
+template <class Body>
+void for_each_agent(int n, const Body& body) {
+  auto run = [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) body(i);
+  };
+  if (n < config::control_parallel_min_agents) {
+    run(0, n);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, config::control_parallel_grain),
+                    [&](const tbb::blocked_range<int>& r) { run(r.begin(), r.end()); });
+}
+
 // Every agent's step from `before` kept in Q's free space (Q not convex; move_in_free_space),
 // on the positions (the state's first 2n entries).
 void move_state(const Region& q, const State& before, State& x, int n) {
-  auto move = [&](int begin, int end) {
-    for (int i = begin; i < end; ++i) {
-      const Vec2 p = move_in_free_space(q, Vec2(before[2 * i], before[2 * i + 1]), Vec2(x[2 * i], x[2 * i + 1]));
-      x[2 * i] = p.x();
-      x[2 * i + 1] = p.y();
-    }
-  };
-  if (n < config::control_parallel_min_agents) {
-    move(0, n);
-    return;
-  }
-  tbb::parallel_for(tbb::blocked_range<int>(0, n, config::control_parallel_grain),
-                    [&](const tbb::blocked_range<int>& r) { move(r.begin(), r.end()); });
+  for_each_agent(n, [&](int i) {
+    const Vec2 p = move_in_free_space(q, Vec2(before[2 * i], before[2 * i + 1]), Vec2(x[2 * i], x[2 * i + 1]));
+    x[2 * i] = p.x();
+    x[2 * i + 1] = p.y();
+  });
 }
 
-// Every agent's position (the first 2n entries) projected onto Q (in parallel for many agents;
-// each writes its own entries).
+// Every agent's position (the first 2n entries) projected onto Q.
 void project_state(const ConvexPolygon& region, State& x, int n) {
-  auto project = [&](int begin, int end) {
-    for (int i = begin; i < end; ++i) {
-      const Vec2 q = project_onto(region, Vec2(x[2 * i], x[2 * i + 1]));
-      x[2 * i] = q.x();
-      x[2 * i + 1] = q.y();
-    }
-  };
-  if (n < config::control_parallel_min_agents) {
-    project(0, n);
-    return;
-  }
-  tbb::parallel_for(tbb::blocked_range<int>(0, n, config::control_parallel_grain),
-                    [&](const tbb::blocked_range<int>& r) { project(r.begin(), r.end()); });
+  for_each_agent(n, [&](int i) {
+    const Vec2 q = project_onto(region, Vec2(x[2 * i], x[2 * i + 1]));
+    x[2 * i] = q.x();
+    x[2 * i + 1] = q.y();
+  });
 }
 
 // The positions: the state's first 2n entries.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "hovcov/error.hpp"
+#include "point_text.hpp"
 
 namespace hovcov {
 namespace {
@@ -17,12 +18,7 @@ using P2 = Epick::Point_2;
 
 P2 to_cgal(const Vec2& v) { return P2(v.x(), v.y()); }
 
-std::string describe(const Vec2& v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "(" << v.x() << ", " << v.y() << ")";
-  return s.str();
-}
+std::string describe(const Vec2& v) { return detail::point_text(v); }
 
 // Lexicographic (y, x) comparison: exact on doubles.
 int compare_yx(const Vec2& a, const Vec2& b) {

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "hovcov/error.hpp"
+#include "point_text.hpp"
 
 namespace hovcov {
 namespace {
@@ -22,12 +23,7 @@ using S2 = Epick::Segment_2;
 
 P2 to_cgal(const Vec2& v) { return P2(v.x(), v.y()); }
 
-std::string describe(const Vec2& v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "(" << v.x() << ", " << v.y() << ")";
-  return s.str();
-}
+std::string describe(const Vec2& v) { return detail::point_text(v); }
 
 // A ring being cleaned: its corners and each one's index as given (for messages).
 struct Ring {
