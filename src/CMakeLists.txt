@@ -28,6 +28,14 @@ target_compile_features(hovcov_core PUBLIC cxx_std_20)
 target_link_libraries(hovcov_core PUBLIC Eigen3::Eigen
   PRIVATE CGAL::CGAL TBB::tbb Boost::boost PNG::PNG hovcov_warnings)
 target_compile_definitions(hovcov_core PRIVATE CGAL_DISABLE_ROUNDING_MATH_CHECK=1)
+# CGAL's arrangement iterators, under the Boolean operations that cut cells to a region with
+# holes, downcast a list node to its face type, which UBSan's vptr check reports inside CGAL's
+# own headers (Arrangement_2_iterators.h). The check is off for that one file and on for all
+# the others.
+if(HOVCOV_SANITIZE MATCHES "undefined")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/voronoi/region_cut.cpp
+    PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 
 # hovcov::io: scenario model, YAML loader, JSON/CSV writers (+ yaml-cpp, nlohmann_json).
 file(GLOB_RECURSE hovcov_io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
