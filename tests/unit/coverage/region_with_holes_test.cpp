@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "coverage_test_helpers.hpp"
+#include "support/test_budget.hpp"
 #include "hovcov/coverage/evaluate.hpp"
 #include "hovcov/geometry/region.hpp"
 
@@ -59,10 +60,12 @@ TEST_P(HolesCoverage, MatchesIndependentIntegrationAndFiniteDifferences) {
   EXPECT_NEAR(ev.H, ref.H, 1e-6 * std::abs(ref.H));
   for (std::size_t i = 0; i < p.size(); ++i) EXPECT_NEAR(ev.mass_W[i], ref.mass_W[i], 1e-6) << "agent " << i;
 
-  // Gradient against central differences of H.
+  // Gradient against central differences of H (the sanitizer builds difference two agents: the
+  // same code paths at a fraction of the evaluations).
   constexpr double h = 1e-6;
-  Points fd(p.size(), Vec2::Zero());
-  for (std::size_t i = 0; i < p.size(); ++i)
+  const std::size_t checked = full_or_sanitized<std::size_t>(p.size(), 2);
+  Points fd(checked, Vec2::Zero());
+  for (std::size_t i = 0; i < checked; ++i)
     for (int c = 0; c < 2; ++c) {
       Points plus = p, minus = p;
       plus[i][c] += h;
@@ -71,7 +74,8 @@ TEST_P(HolesCoverage, MatchesIndependentIntegrationAndFiniteDifferences) {
       const double hm = evaluate(OrderKDiagram(minus, q, k), *density, *cost, o).H;
       fd[i][c] = (hp - hm) / (plus[i][c] - minus[i][c]);
     }
-  const double rel = max_abs_diff(ev.gradient, fd) / max_abs(ev.gradient);
+  const Points analytic(ev.gradient.begin(), ev.gradient.begin() + static_cast<std::ptrdiff_t>(checked));
+  const double rel = max_abs_diff(analytic, fd) / max_abs(analytic);
   std::printf("[ FD holes ] cost=%-14s density=%-8s k=%d rel_err=%.3e\n", to_string(cost_kind).c_str(),
               to_string(density_kind).c_str(), k, rel);
   EXPECT_LT(rel, 1e-6);

@@ -129,9 +129,10 @@ TEST_P(OrderKDiagramDegenerate, MatchesOracle) {
   int failures = 0;
   for (const Layout& layout : degenerate_layouts(region, 11)) {
     const int n = static_cast<int>(layout.sites.size());
-    // High orders cost the library a level per order: n-2 and n-1 for n <= 13, or in the square.
+    // High orders cost the library a level per order: n-2 and n-1 for n <= 13, or in the square
+    // (there for larger n in the release build only: under the sanitizers that alone took 100 s).
     std::set<int> orders = {1, 2, 3, 4};
-    if (n <= 13 || GetParam() == RegionKind::square) orders.insert({n - 2, n - 1});
+    if (n <= 13 || (GetParam() == RegionKind::square && !kSanitizedBuild)) orders.insert({n - 2, n - 1});
     for (int k : orders) {
       if (k < 1 || k > n - 1 || binomial(n, k) > cap) continue;
       if (!check_against_oracle(layout.sites, region, k, to_string(GetParam()) + " " + layout.name) &&
