@@ -9,6 +9,9 @@ set(hovcov_cli_args
   --data ${PROJECT_SOURCE_DIR}/data/scenarios
   --work ${CMAKE_CURRENT_BINARY_DIR}/work
   --version ${PROJECT_VERSION})
+if(HOVCOV_SANITIZE)
+  list(APPEND hovcov_cli_args --sanitized)
+endif()
 
 function(hovcov_cli_test name)
   add_test(NAME cli.${name} COMMAND Python3::Interpreter ${hovcov_cli_check} ${hovcov_cli_args} ${ARGN})

@@ -1350,8 +1350,9 @@ output: {dir: run, every: 4, png: true, frames: true, checkpoint: {every: 3, sec
 
 
 def case_kill_resume(cli, a):
-    """SIGKILL at 20 random moments of a run; --resume after each gives the uninterrupted run's
-    files byte for byte (summary.json apart from wall_seconds and threads)."""
+    """SIGKILL at 20 random moments of a run (8 in the sanitizer builds); --resume after each
+    gives the uninterrupted run's files byte for byte (summary.json apart from wall_seconds and
+    threads)."""
     import signal
     import time
     scenario = write_file(cli, "kill.yaml", KILL_SCENARIO)
@@ -1364,7 +1365,8 @@ def case_kill_resume(cli, a):
     check(summary_of(ref)["rejected_steps"] >= 0 and len(os.listdir(os.path.join(ref, "frames"))) >= 5, "too short a run")
     rng = random.Random(21)
     kinds = {"before its first checkpoint": 0, "resumed": 0}
-    for trial in range(20):
+    trials = 8 if a.sanitized else 20
+    for trial in range(trials):
         shutil.rmtree(run, ignore_errors=True)
         for n in os.listdir(cli.work):
             if n.startswith(".run."):
@@ -1384,7 +1386,7 @@ def case_kill_resume(cli, a):
             check(code == 0, f"trial {trial}: --resume exit status {code}: {err}")
             kinds["resumed"] += 1
         same_run_files(ref, run, f"trial {trial}")
-    check(kinds["resumed"] >= 10, f"too few kills after the first checkpoint: {kinds}")
+    check(kinds["resumed"] >= trials // 2, f"too few kills after the first checkpoint: {kinds}")
     # Twice in a row: kill the resumed run as well.
     shutil.rmtree(run)
     proc = subprocess.Popen([cli.exe, "run", scenario, "--quiet"], cwd=cli.work, stderr=subprocess.DEVNULL)
@@ -1635,6 +1637,8 @@ def main():
     p.add_argument("--data", required=True)
     p.add_argument("--work", required=True)
     p.add_argument("--version", required=True)
+    # Sanitizer builds run the slowest checks with fewer repetitions (tests/support/test_budget.hpp).
+    p.add_argument("--sanitized", action="store_true")
     p.add_argument("case", choices=sorted(CASES))
     p.add_argument("arg", nargs="?")
     a = p.parse_args()

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "control_test_helpers.hpp"
+#include "support/test_budget.hpp"
 #include "hovcov/control/simulation.hpp"
 #include "hovcov/control/tracking.hpp"
 #include "hovcov/density/density_over_time.hpp"
@@ -135,8 +136,10 @@ TEST(MovingTarget, TrackingLawStaysNearTheFrozenOptimumWhileThePlainLawLags) {
   control::IntegratorOptions in;
   in.method = control::Method::rk4;
   in.dt = 0.2;
-  in.t_end = 4.0;
-  const std::vector<double> checks{2.0, 4.0};
+  // Sanitizer builds: to t = 2 only, where the plain law's lag is the smallest multiple of the
+  // tracking law's gap (30x against 45x at t = 4), so the closer call of the two.
+  in.t_end = full_or_sanitized(4.0, 2.0);
+  const std::vector<double> checks = kSanitizedBuild ? std::vector<double>{2.0} : std::vector<double>{2.0, 4.0};
   // 0: the plain centroid law; 1: tracking, zeroth order; 2: tracking, 3 Neumann terms.
   std::vector<double> gap[3];
   for (int law = 0; law < 3; ++law) {

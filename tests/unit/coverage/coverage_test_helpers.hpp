@@ -3,6 +3,7 @@
 // Shared fixtures of the coverage tests: the densities and costs under test, random agents, and
 // an independent reference integrator that never looks at the diagram.
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -187,10 +188,10 @@ inline Reference reference_integration(const Points& sites, int k, const std::fu
   std::vector<std::vector<int>> node_knn(16);
   std::vector<int> probe;
   std::function<void(Vec2, double, double, int)> square = [&](Vec2 lo, double hx, double hy, int depth) {
-    Points nodes;
+    std::array<Vec2, 16> nodes;  // no allocation per square: the sanitizer builds run millions
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j)
-        nodes.emplace_back(lo.x() + 0.5 * hx * (1 + x4[i]), lo.y() + 0.5 * hy * (1 + x4[j]));
+        nodes[static_cast<std::size_t>(4 * i + j)] = Vec2(lo.x() + 0.5 * hx * (1 + x4[i]), lo.y() + 0.5 * hy * (1 + x4[j]));
     bool smooth = true;
     if (depth < max_depth) {
       const double size = std::max(hx, hy);

@@ -23,8 +23,13 @@ using coverage::EvaluateOptions;
 Points rect(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
 
 // Two obstacles with dyadic edges (the reference's leaves never straddle them).
+struct Box {
+  double x0, y0, x1, y1;
+};
+constexpr Box obstacles[] = {{0.25, 0.5, 0.375, 0.875}, {0.5, 0.125, 0.875, 0.25}};
 const Region& holed_square() {
-  static const Region q(unit_square_outline(), {rect(0.25, 0.5, 0.375, 0.875), rect(0.5, 0.125, 0.875, 0.25)});
+  static const Region q(unit_square_outline(), {rect(obstacles[0].x0, obstacles[0].y0, obstacles[0].x1, obstacles[0].y1),
+                                                rect(obstacles[1].x0, obstacles[1].y0, obstacles[1].x1, obstacles[1].y1)});
   return q;
 }
 
@@ -34,9 +39,15 @@ Points agents_near_obstacles(int n) {
   return Points(all.begin(), all.begin() + n);
 }
 
-// phi masked to 0 outside Q.
-std::function<double(const Vec2&)> masked(const Density& phi, const Region& q) {
-  return [&phi, &q](const Vec2& x) { return q.contains(x) ? phi.value(x) : 0.0; };
+// phi masked to 0 inside the obstacles, by coordinate comparisons rather than Region::contains:
+// independent of the region code, and cheap enough for the sanitizer builds. The reference's
+// nodes never lie on an obstacle's (dyadic) edge.
+std::function<double(const Vec2&)> masked(const Density& phi) {
+  return [&phi](const Vec2& x) {
+    for (const Box& b : obstacles)
+      if (x.x() > b.x0 && x.x() < b.x1 && x.y() > b.y0 && x.y() < b.y1) return 0.0;
+    return phi.value(x);
+  };
 }
 
 using Case = std::tuple<CostKind, DensityKind, int>;
@@ -56,7 +67,7 @@ TEST_P(HolesCoverage, MatchesIndependentIntegrationAndFiniteDifferences) {
   ASSERT_TRUE(ev.stats.converged());
 
   // H and M_W against the masked reference (independent of the diagram).
-  const Reference ref = reference_integration(p, k, masked(*density, q), *cost);
+  const Reference ref = reference_integration(p, k, masked(*density), *cost);
   EXPECT_NEAR(ev.H, ref.H, 1e-6 * std::abs(ref.H));
   for (std::size_t i = 0; i < p.size(); ++i) EXPECT_NEAR(ev.mass_W[i], ref.mass_W[i], 1e-6) << "agent " << i;
 
