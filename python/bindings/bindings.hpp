@@ -21,10 +21,12 @@ namespace hovcov::python {
 
 namespace py = pybind11;
 
-/// Region (the convex region Q) and OrderKDiagram.
+/// Region (Q, holes allowed) and OrderKDiagram.
 void bind_geometry(py::module_& m);
 /// Density classes, cost classes and evaluate().
 void bind_coverage(py::module_& m);
+/// Dynamics and its kinds SingleIntegrator, Unicycle, DoubleIntegrator (the agent models).
+void bind_dynamics(py::module_& m);
 /// simulate() with built-in or Python control laws, observers.
 void bind_simulation(py::module_& m);
 /// Scenario, load_scenario(), parse_scenario(), run().
@@ -36,8 +38,8 @@ struct PyEvaluation {
   std::shared_ptr<const OrderKDiagram> diagram;
 };
 
-/// `object` as a Region (a Region instance, or any (m, 2) array-like outline).
-ConvexPolygon to_region(const py::handle& object, const std::string& what);
+/// `object` as a Region (a Region instance, or any (m, 2) array-like outer ring without holes).
+Region to_region(const py::handle& object, const std::string& what);
 /// A Python int (not bool, not float) as an int. @throws TypeError naming `what`.
 int to_int(const py::handle& object, const std::string& what);
 
@@ -92,12 +94,19 @@ struct SimulationRequest {
 struct Trajectory {
   std::vector<double> t, H, grad_norm, min_separation;
   std::vector<Points> positions;
+  std::vector<Points> velocities;             ///< dp_i/dt at each recorded step
+  std::vector<std::vector<double>> headings;  ///< unicycles: theta_i at each recorded step
+  control::AgentModel model = control::AgentModel::single_integrator;
   control::SimulationResult result;
   double wall_seconds = 0.0;
   int threads = 0;
   py::object scenario = py::none();  ///< the scenario's path for run(), else None
   std::string summary_json;          ///< run(): io::summary_json, as summary.json; else empty
 };
+
+/// simulate()'s `dynamics` argument: None (single integrator), a Dynamics, or a dict with the
+/// keys of agents.dynamics. @throws TypeError / InvalidInput naming the parameter.
+control::AgentDynamics to_dynamics(const py::handle& object);
 
 /// Runs the request (GIL released while the library works; callbacks take it). Call with the GIL.
 Trajectory run_simulation(const SimulationRequest& request);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Region (hovcov::ConvexPolygon) and OrderKDiagram for Python: arrays out, GIL released while
+// Region (hovcov::Region: a simple polygon with holes) and OrderKDiagram for Python: arrays out, GIL released while
 // the diagram is built.
 #include <pybind11/stl.h>
 
@@ -16,15 +16,32 @@ namespace {
 
 using DiagramPtr = std::shared_ptr<OrderKDiagram>;  // pybind11 holders cannot be const
 
-ConvexPolygon make_region(const py::handle& polygon, const py::handle& holes) {
-  if (!holes.is_none() && py::len(holes) != 0) {
-    // The library takes regions with holes (hovcov::Region); Python's Region is still the convex
-    // ConvexPolygon, so a holed scenario runs through run(), not through Region.
-    throw InvalidInput("Region: holes are not supported by the Python Region yet (got " +
-                       std::to_string(py::len(holes)) +
-                       " holes); give holes=[] (a scenario with region.holes runs through hovcov.run)");
+// holes: None or a sequence of (m_h, 2) rings; each converted with its index in the message.
+std::vector<Points> to_holes(const py::handle& holes) {
+  std::vector<Points> out;
+  if (holes.is_none()) return out;
+  if (py::isinstance<py::str>(holes) || !py::isinstance<py::sequence>(holes)) {
+    throw py::type_error("Region: holes: expected a list of (m, 2) rings, got " +
+                         std::string(py::str(py::type::of(holes).attr("__name__"))));
   }
-  return ConvexPolygon(to_points(polygon, "Region: polygon"));
+  const py::sequence seq = py::reinterpret_borrow<py::sequence>(holes);
+  for (std::size_t h = 0; h < seq.size(); ++h) out.push_back(to_points(seq[h], "Region: holes[" + std::to_string(h) + "]"));
+  return out;
+}
+
+// The library's messages name the ring ("outer boundary", "hole h") and the corner.
+Region make_region(const py::handle& polygon, const py::handle& holes) {
+  Points outer = to_points(polygon, "Region: polygon");
+  return Region(outer, to_holes(holes));
+}
+
+// The convex outline as the partition JSON writes it; the outer ring otherwise.
+Array region_vertices(const Region& q) { return points_array(q.is_convex() ? q.hull().vertices() : q.outer()); }
+
+py::list rings_list(const std::vector<Points>& rings) {
+  py::list out;
+  for (const Points& r : rings) out.append(points_array(r));
+  return out;
 }
 
 int checked_agent(const OrderKDiagram& d, const py::handle& i) {
@@ -39,7 +56,7 @@ int checked_agent(const OrderKDiagram& d, const py::handle& i) {
 DiagramPtr build_diagram(const py::handle& sites, const py::handle& region, const py::handle& k,
                          const py::handle& threads) {
   Points p = to_points(sites, "sites");
-  ConvexPolygon q = to_region(region, "region");
+  Region q = to_region(region, "region");
   const int order = to_int(k, "k");
   OrderKOptions options;
   options.threads = to_int(threads, "threads");
@@ -73,8 +90,35 @@ Array cell_centroids(const OrderKDiagram& d) {
 }
 
 py::list cell_polygons(const OrderKDiagram& d) {
+  if (!d.domain().is_convex()) {
+    throw InvalidInput("cell_polygons: the region is not convex, so a cell may be non-convex, holed or in "
+                       "several pieces: use cell_pieces");
+  }
   py::list out;
   for (const auto& c : d.cells()) out.append(points_array(c.polygon));
+  return out;
+}
+
+// One list per cell of {"outer": (v, 2), "holes": [(w, 2), ...]}, as partition --json's pieces;
+// a convex Q: each cell's polygon as its one piece.
+py::list cell_pieces(const OrderKDiagram& d) {
+  py::list out;
+  const bool convex = d.domain().is_convex();
+  for (const auto& c : d.cells()) {
+    py::list pieces;
+    auto piece = [&](const Points& outer, const std::vector<Points>& holes) {
+      py::dict p;
+      p["outer"] = points_array(outer);
+      p["holes"] = rings_list(holes);
+      pieces.append(p);
+    };
+    if (convex) {
+      piece(c.polygon, {});
+    } else {
+      for (const CellPiece& p : c.pieces) piece(p.outer, p.holes);
+    }
+    out.append(pieces);
+  }
   return out;
 }
 
@@ -97,44 +141,57 @@ int to_int(const py::handle& object, const std::string& what) {
   return static_cast<int>(v);
 }
 
-ConvexPolygon to_region(const py::handle& object, const std::string& what) {
-  if (py::isinstance<ConvexPolygon>(object)) return object.cast<ConvexPolygon>();
-  return ConvexPolygon(to_points(object, what));
+Region to_region(const py::handle& object, const std::string& what) {
+  if (py::isinstance<Region>(object)) return object.cast<Region>();
+  return Region(to_points(object, what));
 }
 
 void bind_geometry(py::module_& m) {
-  py::class_<ConvexPolygon>(m, "Region", R"doc(
-The region Q: a convex polygon (the library's ConvexPolygon).
+  py::class_<Region>(m, "Region", R"doc(
+The region Q: a simple polygon, convex or not, with any number of holes (obstacles).
 
 Region(polygon, holes=[])
-  polygon: array-like (m, 2), the corners in either orientation, m >= 3, convex.
-  holes:   must be empty (regions with holes are not supported by this library version).
-Raises ValueError with the library's reason for a polygon that is not convex, degenerate, has
-NaN or infinite corners, or a wrong shape; TypeError for something that is not numbers.)doc")
+  polygon: array-like (m, 2), the outer ring's corners in either orientation, m >= 3, simple.
+  holes:   a list of array-likes (m_h, 2), each a simple ring strictly inside the outer ring and
+           apart from the other holes (touching is an error), either orientation.
+Rings are cleaned (repeated and collinear corners dropped); the outer ring is made
+counter-clockwise, the holes clockwise. Raises ValueError with the library's reason, naming the
+ring ("outer boundary" or "hole h", as given) and the corner (its index as given): a ring that
+is not simple, a hole outside, touching or nesting, NaN or infinite corners, a wrong shape;
+TypeError for something that is not numbers.)doc")
       .def(py::init(&make_region), py::arg("polygon"), py::arg("holes") = py::none())
-      .def_property_readonly("vertices", [](const ConvexPolygon& q) { return points_array(q.vertices()); },
-                             "(m, 2) corners, counter-clockwise, cleaned (no repeats, no collinear corners).")
-      .def_property_readonly("area", &ConvexPolygon::area, "|Q|.")
-      .def_property_readonly("centroid", [](const ConvexPolygon& q) { return points_array({q.centroid()}).attr("reshape")(2); },
+      .def_property_readonly("vertices", &region_vertices,
+                             "(m, 2) corners of the outer ring, counter-clockwise, cleaned (convex Q: as partition --json's region).")
+      .def_property_readonly("outer", [](const Region& q) { return points_array(q.outer()); },
+                             "(m, 2) the outer ring, counter-clockwise, no closing repeat.")
+      .def_property_readonly("holes", [](const Region& q) { return rings_list(q.holes()); },
+                             "List of (m_h, 2) hole rings, clockwise, no closing repeats.")
+      .def_property_readonly("is_convex", &Region::is_convex, "True when Q is convex and has no hole.")
+      .def_property_readonly("hull", [](const Region& q) { return points_array(q.hull().vertices()); },
+                             "(h, 2) the convex hull of the outer ring, counter-clockwise (= vertices when convex).")
+      .def_property_readonly("area", &Region::area, "|Q| (holes excluded).")
+      .def_property_readonly("centroid", [](const Region& q) { return points_array({q.centroid()}).attr("reshape")(2); },
                              "(2,) centroid of Q.")
-      .def("contains", [](const ConvexPolygon& q, const py::handle& points) {
+      .def("contains", [](const Region& q, const py::handle& points) {
             const Points p = to_points(points, "points");
             py::array_t<bool> out(static_cast<py::ssize_t>(p.size()));
             for (std::size_t i = 0; i < p.size(); ++i) out.mutable_data()[i] = q.contains(p[i]);
             return out;
-          }, py::arg("points"), "(n,) bool: which of the (n, 2) points lie in the closed region.")
-      .def("__repr__", [](const ConvexPolygon& q) {
-        return "Region(" + std::to_string(q.size()) + " corners, area " + std::to_string(q.area()) + ")";
+          }, py::arg("points"), "(n,) bool: which of the (n, 2) points lie in the closed region (not strictly inside a hole).")
+      .def("__repr__", [](const Region& q) {
+        return "Region(" + std::to_string(q.outer().size()) + " corners, " + std::to_string(q.holes().size()) +
+               " holes, area " + std::to_string(q.area()) + ")";
       })
-      .def(py::pickle([](const ConvexPolygon& q) { return py::object(points_array(q.vertices())); },
-                      [](const py::object& v) { return ConvexPolygon(to_points(v, "Region")); }));
+      .def(py::pickle([](const Region& q) { return py::make_tuple(points_array(q.outer()), rings_list(q.holes())); },
+                      [](const py::tuple& t) { return make_region(t[0], t[1]); }));
 
   py::class_<OrderKDiagram, DiagramPtr>(m, "OrderKDiagram", R"doc(
-The exact order-k Voronoi partition of n sites in a convex region Q.
+The exact order-k Voronoi partition of n sites in a region Q (holes allowed).
 
 OrderKDiagram(sites, region, k, threads=0)
   sites:   array-like (n, 2), n >= 2, finite; coincident sites are allowed.
-  region:  a Region or an (m, 2) array-like convex outline.
+  region:  a Region or an (m, 2) array-like outer ring (no holes). A Q that is not convex:
+           the diagram of its hull cut exactly to Q; cells then have pieces (cell_pieces).
   k:       the order, 1 <= k <= n - 1.
   threads: worker threads (0 = all cores); the diagram is bitwise the same for any value.
 The GIL is released while the diagram is built. Cells are the k-sets T with a cell of positive
@@ -146,12 +203,17 @@ area, sorted lexicographically by T (as in `hovcov-sim partition --json`).)doc")
       .def_property_readonly("num_cells", [](const OrderKDiagram& d) { return d.cells().size(); }, "m, the number of cells.")
       .def("__len__", [](const OrderKDiagram& d) { return d.cells().size(); })
       .def_property_readonly("sites", [](const OrderKDiagram& d) { return points_array(d.sites()); }, "(n, 2) sites as given.")
-      .def_property_readonly("region", &OrderKDiagram::region, "The Region Q.")
+      .def_property_readonly("region", &OrderKDiagram::domain, "The Region Q, holes included.")
       .def_property_readonly("cell_sites", &cell_sites, "(m, k) int64: T of every cell, each row ascending.")
       .def_property_readonly("cell_areas", &cell_areas, "(m,) cell areas |V(T) ∩ Q|.")
       .def_property_readonly("cell_centroids", &cell_centroids, "(m, 2) cell centroids.")
       .def_property_readonly("cell_polygons", &cell_polygons,
-                             "List of m arrays (v, 2): each cell's corners, counter-clockwise, no closing repeat.")
+                             "List of m arrays (v, 2): each cell's corners, counter-clockwise, no closing repeat "
+                             "(convex Q only; ValueError otherwise: use cell_pieces).")
+      .def_property_readonly("cell_pieces", &cell_pieces,
+                             "List of m lists, one dict per connected piece of V(T) ∩ Q: 'outer' (v, 2) "
+                             "counter-clockwise and 'holes' [(w, 2), ...] clockwise (partition --json's pieces; "
+                             "a convex Q: the polygon as the one piece).")
       .def_property_readonly("adjacency", &OrderKDiagram::adjacency,
                              "List of m lists: the cells whose closure shares a point with each cell, ascending.")
       .def_property_readonly("area_W", &areas_W, "(n,) |W_i|, the area covered by each agent.")

@@ -28,6 +28,7 @@ PYBIND11_MODULE(_hovcov, m) {
   });
   hovcov::python::bind_geometry(m);
   hovcov::python::bind_coverage(m);
+  hovcov::python::bind_dynamics(m);
   hovcov::python::bind_simulation(m);
   hovcov::python::bind_scenario(m);
 }

@@ -140,19 +140,13 @@ void bind_scenario(py::module_& m) {
   py::class_<PyScenario>(m, "Scenario", R"doc(
 A scenario file, loaded and validated by the library (docs/scenario-reference.md). Attributes:
 source (the path), yaml (the scenario as run, overrides applied and every default written out,
-as a run directory's scenario.yaml), region (a Region),
+as a run directory's scenario.yaml), region (a Region, holes included), outer and holes (its rings as given),
 order, positions (n, 2) initial agents, num_agents, density and cost (the library objects it
 describes), controller, integrator and output (dicts of the file's values).
 with_overrides({dotted key: value}) returns a new Scenario, validated like a file.)doc")
       .def_property_readonly("source", [](const PyScenario& s) { return s.value.source.string(); })
       .def_property_readonly("yaml", [](const PyScenario& s) { return io::scenario_yaml(s.value); })
-      .def_property_readonly("region", [](const PyScenario& s) {
-        if (!s.value.holes.empty()) {
-          throw InvalidInput("Scenario.region: the scenario's region has holes, which Python's Region does not "
-                             "hold yet; use Scenario.outer and Scenario.holes (run() takes the holes)");
-        }
-        return s.value.region_shape().hull();  // a convex outline (the hull of a non-convex one)
-      })
+      .def_property_readonly("region", [](const PyScenario& s) { return s.value.region_shape(); })
       .def_property_readonly("outer", [](const PyScenario& s) { return points_array(s.value.region); })
       .def_property_readonly("holes", [](const PyScenario& s) {
         py::list out;

@@ -17,36 +17,42 @@ namespace hovcov::python {
 
 namespace {
 
-// Keeps every `every`-th step and the last one (as `hovcov-sim run` writes trajectory.csv).
+// Keeps every `every`-th step and the last one (as `hovcov-sim run` writes trajectory.csv),
+// with the agents' velocities and, for unicycles, their headings.
 class Recorder {
  public:
   Recorder(Trajectory& out, long every, bool record) : out_(out), every_(every), record_(record) {}
   void step(const control::StepState& s) {
     if (!record_) return;
+    Row row{s.t, s.positions, s.velocities, s.headings ? *s.headings : std::vector<double>{},
+            s.H, s.gradient_norm, s.min_separation};
     if (s.step % every_ == 0) {
-      add(s.t, s.positions, s.H, s.gradient_norm, s.min_separation);
+      add(std::move(row));
       pending_.reset();
     } else {
-      pending_ = Row{s.t, s.positions, s.H, s.gradient_norm, s.min_separation};
+      pending_ = std::move(row);
     }
   }
   void finish() {
-    if (pending_) add(pending_->t, pending_->p, pending_->H, pending_->g, pending_->sep);
+    if (pending_) add(std::move(*pending_));
     pending_.reset();
   }
 
  private:
   struct Row {
     double t;
-    Points p;
+    Points p, v;
+    std::vector<double> theta;
     double H, g, sep;
   };
-  void add(double t, const Points& p, double H, double g, double sep) {
-    out_.t.push_back(t);
-    out_.positions.push_back(p);
-    out_.H.push_back(H);
-    out_.grad_norm.push_back(g);
-    out_.min_separation.push_back(sep);
+  void add(Row r) {
+    out_.t.push_back(r.t);
+    out_.positions.push_back(std::move(r.p));
+    out_.velocities.push_back(std::move(r.v));
+    out_.headings.push_back(std::move(r.theta));
+    out_.H.push_back(r.H);
+    out_.grad_norm.push_back(r.g);
+    out_.min_separation.push_back(r.sep);
   }
   Trajectory& out_;
   long every_;
@@ -103,6 +109,7 @@ Trajectory run_simulation(const SimulationRequest& q) {
   }
   Trajectory out;
   out.threads = q.options.threads;
+  out.model = q.dynamics.model;
   Recorder recorder(out, q.every, q.record);
   const bool has_observer = !q.observer.is_none();
   // Ctrl-C: Python runs its signal handlers on the main thread only, and only when asked. A run
@@ -176,8 +183,11 @@ py::object simulate_py(const py::handle& positions, const py::handle& region, co
                        const std::string& method, const py::handle& dt, const py::handle& t_end,
                        const py::handle& tolerance, const py::handle& max_steps, const py::handle& threads,
                        const std::string& mode, const py::handle& observer, const py::handle& every,
-                       const py::handle& rel_tol, bool record) {
-  SimulationRequest q{to_region(region, "region")};
+                       const py::handle& rel_tol, bool record, const py::handle& dynamics) {
+  const Region shape = to_region(region, "region");
+  SimulationRequest q{shape.hull()};
+  if (!shape.is_convex()) q.free_space = shape;  // the diagram cut to Q, agents kept in it
+  q.dynamics = to_dynamics(dynamics);
   q.initial = to_points(positions, "positions");
   q.order = to_int(k, "k");
   q.density = to_density(density);
@@ -222,19 +232,36 @@ py::object simulate_py(const py::handle& positions, const py::handle& region, co
   return py::cast(run_simulation(q));
 }
 
-py::array_t<double> positions_array(const Trajectory& tr) {
-  const auto steps = static_cast<py::ssize_t>(tr.positions.size());
-  const auto n = static_cast<py::ssize_t>(tr.positions.empty() ? tr.result.final_positions.size()
-                                                                 : tr.positions.front().size());
+// (T, n, 2) from T steps of n points.
+py::array_t<double> steps_array(const std::vector<Points>& rows, py::ssize_t n) {
+  const auto steps = static_cast<py::ssize_t>(rows.size());
   py::array_t<double> a({steps, n, py::ssize_t{2}});
   auto w = a.mutable_unchecked<3>();
   for (py::ssize_t s = 0; s < steps; ++s) {
     for (py::ssize_t i = 0; i < n; ++i) {
-      w(s, i, 0) = tr.positions[s][i].x();
-      w(s, i, 1) = tr.positions[s][i].y();
+      w(s, i, 0) = rows[s][i].x();
+      w(s, i, 1) = rows[s][i].y();
     }
   }
   return a;
+}
+
+// (T, n) headings of a unicycle run; None for the other models.
+py::object headings_array(const Trajectory& tr) {
+  if (tr.model != control::AgentModel::unicycle) return py::none();
+  const auto n = static_cast<py::ssize_t>(tr.result.final_positions.size());
+  py::array_t<double> a({static_cast<py::ssize_t>(tr.headings.size()), n});
+  auto w = a.mutable_unchecked<2>();
+  for (py::ssize_t s = 0; s < a.shape(0); ++s) {
+    for (py::ssize_t i = 0; i < n; ++i) w(s, i) = tr.headings[s][i];
+  }
+  return a;
+}
+
+py::array_t<double> positions_array(const Trajectory& tr) {
+  const auto n = static_cast<py::ssize_t>(tr.positions.empty() ? tr.result.final_positions.size()
+                                                                 : tr.positions.front().size());
+  return steps_array(tr.positions, n);
 }
 
 py::dict summary(const Trajectory& tr) {
@@ -263,11 +290,18 @@ void bind_simulation(py::module_& m) {
   py::class_<Trajectory>(m, "Trajectory", R"doc(
 A simulated run. Recorded steps (every `every`-th step and the last, T of them): t (T,),
 positions (T, n, 2), H (T,), grad_norm (T,) (Euclidean norm of the whole gradient),
-min_separation (T,). The run: final_positions (n, 2), steps, converged, interrupted,
+min_separation (T,), velocities (T, n, 2) (dp_i/dt; a double integrator's state v, the
+vx,vy of trajectory.csv), theta (T, n) (unicycles' headings, trajectory.csv's theta; None for
+the other models), dynamics (the model's name). The run: final_positions (n, 2), steps, converged, interrupted,
 H_initial, H_final, t_final, rejected_steps, rhs_evaluations; summary, a dict with the keys of
 `hovcov-sim run`'s summary.json.)doc")
       .def_property_readonly("t", [](const Trajectory& tr) { return vector_array(tr.t); })
       .def_property_readonly("positions", &positions_array)
+      .def_property_readonly("velocities", [](const Trajectory& tr) {
+        return steps_array(tr.velocities, static_cast<py::ssize_t>(tr.result.final_positions.size()));
+      })
+      .def_property_readonly("theta", &headings_array)
+      .def_property_readonly("dynamics", [](const Trajectory& tr) { return std::string(control::to_string(tr.model)); })
       .def_property_readonly("H", [](const Trajectory& tr) { return vector_array(tr.H); })
       .def_property_readonly("grad_norm", [](const Trajectory& tr) { return vector_array(tr.grad_norm); })
       .def_property_readonly("min_separation", [](const Trajectory& tr) { return vector_array(tr.min_separation); })
@@ -291,7 +325,7 @@ H_initial, H_final, t_final, rejected_steps, rhs_evaluations; summary, a dict wi
         py::arg("method") = "rk4", py::arg("dt") = 0.05, py::arg("t_end") = 50.0,
         py::arg("tolerance") = 1e-8, py::arg("max_steps") = py::none(), py::arg("threads") = 0,
         py::arg("mode") = "centralised", py::arg("observer") = py::none(), py::arg("every") = 1,
-        py::arg("rel_tol") = py::none(), py::arg("record") = true, R"doc(
+        py::arg("rel_tol") = py::none(), py::arg("record") = true, py::arg("dynamics") = py::none(), R"doc(
 Integrates the closed loop dP/dt = controller(P) from `positions` (n, 2) in `region` at order k.
 
 controller: 'gradient' (v = -gain dH/dp_i) or 'centroid' (v = gain (C_W_i - p_i)), with optional
@@ -302,6 +336,11 @@ rk4 step; gain, max_speed and separation are then not applied). method 'euler' |
 the largest speed is below it), max_steps. observer(t, positions, evaluation) is called once per
 step (step 0 = the initial state); returning False stops the run (interrupted). mode
 'centralised' | 'decentralised' (built-in laws only; the observer's evaluation is then None).
+dynamics: the agent model, None (single integrator, dP/dt = the law's command),
+hovcov.Unicycle(max_speed=, max_turn_rate=, lookahead=, headings=) or
+hovcov.DoubleIntegrator(max_accel=, damping=, velocities=), or a dict with the keys of a
+scenario's agents.dynamics ({'type': 'unicycle', 'max_speed': 0.2, ...}); the law's command
+then drives the model (docs/mathematics.md, "Agent dynamics").
 Records every `every`-th step and the last. The GIL is released while the library works;
 exceptions raised by the callbacks propagate unchanged.)doc");
 }

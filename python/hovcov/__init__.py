@@ -16,6 +16,8 @@ from ._hovcov import (
     BistaticRadar,
     Cost,
     Density,
+    DoubleIntegrator,
+    Dynamics,
     Evaluation,
     FunctionDensity,
     GaussianMixture,
@@ -26,8 +28,10 @@ from ._hovcov import (
     Region,
     Scenario,
     Sum,
+    SingleIntegrator,
     SumSq,
     Trajectory,
+    Unicycle,
     Uniform,
     __version__,
     evaluate,
@@ -39,8 +43,8 @@ from ._hovcov import (
 from .sweep import sweep
 
 __all__ = [
-    "BistaticRadar", "Cost", "Density", "Evaluation", "FunctionDensity", "GaussianMixture",
-    "Max", "OrderKDiagram", "PNorm", "Raster", "Region", "Scenario", "Sum", "SumSq",
-    "Trajectory", "Uniform", "__version__", "evaluate", "load_scenario", "parse_scenario",
+    "BistaticRadar", "Cost", "Density", "DoubleIntegrator", "Dynamics", "Evaluation",
+    "FunctionDensity", "GaussianMixture", "Max", "OrderKDiagram", "PNorm", "Raster", "Region",
+    "Scenario", "SingleIntegrator", "Sum", "SumSq", "Trajectory", "Unicycle", "Uniform", "__version__", "evaluate", "load_scenario", "parse_scenario",
     "run", "simulate", "sweep",
 ]

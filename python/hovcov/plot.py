@@ -21,29 +21,45 @@ def partition(ax, diagram, values=None, cmap="viridis", edgecolor="0.2", linewid
 
     values: one number per cell (e.g. ``evaluation.cell_H`` or ``diagram.cell_areas``) to colour
     the cells with ``cmap``; None leaves them unfilled. Extra keyword arguments go to the
-    PolyCollection. Returns the PolyCollection (use it for a colour bar).
+    collection. Returns the PolyCollection (a PatchCollection of the cells' pieces when Q is not
+    convex; use it for a colour bar). Holes of Q are drawn filled.
     """
     collections, patches = _mpl()
-    polygons = diagram.cell_polygons
-    cells = collections.PolyCollection(polygons, edgecolors=edgecolor, linewidths=linewidth,
-                                       facecolors="none" if values is None else None,
-                                       cmap=cmap, **kwargs)
+    Q = diagram.region
+    style = dict(edgecolors=edgecolor, linewidths=linewidth,
+                 facecolors="none" if values is None else None, cmap=cmap, **kwargs)
+    if Q.is_convex:
+        paths = diagram.cell_polygons
+        cells = collections.PolyCollection(paths, **style)
+    else:  # a cell in pieces, with holes: one compound path per cell
+        paths = [patches.PathPatch(_cell_path(pieces)) for pieces in diagram.cell_pieces]
+        cells = collections.PatchCollection(paths, **style)
     if values is not None:
-        if len(values) != len(polygons):
-            raise ValueError(f"partition: values has {len(values)} entries for {len(polygons)} cells")
+        if len(values) != len(paths):
+            raise ValueError(f"partition: values has {len(values)} entries for {len(paths)} cells")
         cells.set_array(values)
     ax.add_collection(cells)
     if region:
-        ax.add_patch(patches.Polygon(diagram.region.vertices, closed=True, fill=False,
-                                     edgecolor="black", linewidth=1.2))
+        ax.add_patch(patches.Polygon(Q.outer, closed=True, fill=False, edgecolor="black", linewidth=1.2))
+        for hole in Q.holes:  # obstacles drawn filled
+            ax.add_patch(patches.Polygon(hole, closed=True, facecolor="0.55", edgecolor="black", linewidth=1.0))
     if sites:
         s = diagram.sites
         ax.plot(s[:, 0], s[:, 1], "o", color=site_color, markersize=3)
-    v = diagram.region.vertices
+    v = Q.outer
     ax.set_xlim(v[:, 0].min(), v[:, 0].max())
     ax.set_ylim(v[:, 1].min(), v[:, 1].max())
     ax.set_aspect("equal")
     return cells
+
+
+def _cell_path(pieces):
+    from matplotlib.path import Path
+    import numpy as np
+    rings = [r for p in pieces for r in [p["outer"], *p["holes"]]]
+    vertices = np.concatenate([np.vstack([r, r[:1]]) for r in rings])
+    codes = np.concatenate([[Path.MOVETO] + [Path.LINETO] * (len(r) - 1) + [Path.CLOSEPOLY] for r in rings])
+    return Path(vertices, codes)
 
 
 def trajectories(ax, trajectory, start="o", end="s", color=None, linewidth=0.8, **kwargs):

@@ -20,14 +20,14 @@ def good_diagram():
 
 CASES = [
     # (callable, exception, message fragment)
-    (lambda: hovcov.Region([[0, 0], [1, 0], [0.5, 0.2], [1, 1], [0, 1]]), ValueError, "convex"),
+    (lambda: hovcov.Region([[0, 0], [1, 1], [1, 0], [0, 1]]), ValueError, "outer boundary: not simple"),
     (lambda: hovcov.Region([[0, 0], [1, 0]]), ValueError, ""),
     (lambda: hovcov.Region([[0, 0, 0], [1, 0, 0], [1, 1, 1]]), ValueError, "expected shape (n, 2), got (3, 3)"),
     (lambda: hovcov.Region([[0, 0], [1, math.nan], [1, 1]]), ValueError, "finite"),
     (lambda: hovcov.Region("square"), TypeError, "got a string"),
     (lambda: hovcov.Region([["a", "b"], ["c", "d"], ["e", "f"]]), TypeError, "dtype"),
     (lambda: hovcov.Region(None), TypeError, "None"),
-    (lambda: hovcov.Region(SQUARE, holes=[[[0.2, 0.2], [0.3, 0.2], [0.3, 0.3]]]), ValueError, "holes"),
+    (lambda: hovcov.Region(SQUARE, holes=[[[0, 0.2], [0.3, 0.2], [0.3, 0.3]]]), ValueError, "hole 0: not strictly inside"),
     (lambda: hovcov.OrderKDiagram(P, SQUARE, 6), ValueError, "order k = 6 is out of range"),
     (lambda: hovcov.OrderKDiagram(P, SQUARE, 0), ValueError, "out of range"),
     (lambda: hovcov.OrderKDiagram(P, SQUARE, 2.0), TypeError, "k: expected an int, got float"),

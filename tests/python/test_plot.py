@@ -32,3 +32,20 @@ def test_partition_trajectories_cost(square, tmp_path):
     with pytest.raises(ValueError, match="shape"):
         hovcov.plot.trajectories(axes[1], np.zeros((3, 2)))
     plt.close(fig)
+
+
+def test_partition_of_a_region_with_holes(tmp_path):
+    """The cells of a holed region as compound paths (every piece and hole), obstacles filled."""
+    Q = hovcov.Region([[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], [0, 2]],
+                      holes=[[[0.3, 0.3], [0.5, 0.3], [0.5, 0.5], [0.3, 0.5]]])
+    d = hovcov.OrderKDiagram(random_sites(9, 2, 0, 1), Q, 2)
+    fig, ax = plt.subplots()
+    cells = hovcov.plot.partition(ax, d, values=d.cell_areas)
+    paths = cells.get_paths()
+    assert len(paths) == d.num_cells
+    rings = [1 + len(p["holes"]) for pieces in d.cell_pieces for p in pieces]
+    from matplotlib.path import Path
+    assert sum(int((p.codes == Path.MOVETO).sum()) for p in paths) == sum(rings)
+    assert len(ax.patches) == 2  # the outer ring and the filled hole
+    fig.savefig(tmp_path / "holes.png")
+    plt.close(fig)
