@@ -117,11 +117,13 @@ int run_animate(const AnimateOptions& options) {
   read_run(dir, scenario.num_agents(), paths, series);
   const std::unique_ptr<Density> density = io::make_density(scenario);
   const std::unique_ptr<CostFunction> cost = io::make_cost(scenario);
+  const std::unique_ptr<DensityOverTime> moving = io::make_density_over_time(scenario);
   render::FigureStyle style = figure_style(scenario.output.figure);
   style.width = spec.width;
   style.height = 0;
-  render::write_run_animation((dir / name).string(), scenario.region_shape().hull(), scenario.order, paths, series, style,
-                              animation_content(scenario, *density, *cost), options.fps > 0 ? options.fps : spec.fps,
+  render::write_run_animation((dir / name).string(), scenario.region_shape(), scenario.order, paths, series, style,
+                              animation_content(scenario, *density, *cost, moving.get()),
+                              options.fps > 0 ? options.fps : spec.fps,
                               options.every > 0 ? options.every : spec.every);
   return 0;
 }

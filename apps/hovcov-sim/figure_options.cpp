@@ -33,11 +33,12 @@ render::ScalarField cost_field(const io::Scenario& scenario, const CostFunction&
 }
 
 render::AnimationContent animation_content(const io::Scenario& scenario, const Density& density,
-                                           const CostFunction& cost) {
-  render::AnimationContent c;
-  c.obstacles = scenario.holes;  // frames are drawn in Q's hull: the holes filled over them
+                                           const CostFunction& cost, const DensityOverTime* moving) {
+  render::AnimationContent c;  // frames are drawn in Q itself: its holes come with the diagram
   if (scenario.output.figure.heat_map == "cost") {
     c.field = [&scenario, &cost](const Points& p) { return cost_field(scenario, cost, p); };
+  } else if (moving != nullptr) {
+    c.density_over_time = moving;
   } else if (!density.is_uniform()) {
     c.density = &density;
   }

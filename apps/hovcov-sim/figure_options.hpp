@@ -19,8 +19,9 @@ std::vector<render::FigureFormat> figure_formats(const io::OutputSpec& spec);
 /// The heat map's field at `positions` when `output.figure.heat_map` is `cost` (P_D for the
 /// bistatic radar, f(q) otherwise), for grids of render::config::density_samples a side.
 render::ScalarField cost_field(const io::Scenario& scenario, const CostFunction& cost, const Points& positions);
-/// What animation frames show: the density's heat map (unless uniform) or the cost's field.
+/// What animation frames show: the density's heat map (unless uniform; phi at each frame's
+/// time when `moving` is not null) or the cost's field.
 render::AnimationContent animation_content(const io::Scenario& scenario, const Density& density,
-                                           const CostFunction& cost);
+                                           const CostFunction& cost, const DensityOverTime* moving);
 
 }  // namespace hovcov::cli

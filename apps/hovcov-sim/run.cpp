@@ -317,7 +317,9 @@ class Recorder {
     if (setup_.scenario.output.frames) {
       render::PartitionPicture pic;
       pic.trail = &paths_;
-      pic.density = density_.is_uniform() ? nullptr : &density_;
+      // phi at this step's time when it moves (issue 23), else the scenario's phi.
+      const std::shared_ptr<const Density> now = problem_.density_over_time ? problem_.density_over_time->at(t) : nullptr;
+      pic.density = now ? now.get() : density_.is_uniform() ? nullptr : &density_;
       // Decentralised mode has no global diagram per step: the frame draws one.
       const OrderKDiagram drawn = diagram                 ? *diagram
                                   : problem_.free_space ? OrderKDiagram(p, *problem_.free_space, problem_.order)
@@ -388,6 +390,11 @@ void Recorder::write_files(const control::SimulationResult& result, const OrderK
     } else {
       fig.density = uniform ? nullptr : &density_;
     }
+    // A moving phi: drawn at the initial and the final time.
+    const DensityOverTime* moving = problem_.density_over_time;
+    const std::shared_ptr<const Density> first_phi = moving ? moving->at(series_.t.front()) : nullptr;
+    const std::shared_ptr<const Density> last_phi = moving ? moving->at(result.t_final) : nullptr;
+    if (fig.density != nullptr && moving) fig.density = first_phi.get(), fig.density_final = last_phi.get();
     render::CostPlotOptions cost_options;
     cost_options.log_scale = out.figure.log_cost;
     render::write_run_figures(dir.string(), fig, figure_style(out.figure), cost_options);
@@ -396,8 +403,9 @@ void Recorder::write_files(const control::SimulationResult& result, const OrderK
     render::FigureStyle style = figure_style(out.figure);
     style.width = out.animation->width;
     style.height = 0;
-    render::write_run_animation((dir / out.animation->file).string(), problem_.region, problem_.order, paths_, series_,
-                                style, animation_content(setup_.scenario, density_, *problem_.cost),
+    const Region q = problem_.free_space ? *problem_.free_space : Region(problem_.region);
+    render::write_run_animation((dir / out.animation->file).string(), q, problem_.order, paths_, series_, style,
+                                animation_content(setup_.scenario, density_, *problem_.cost, problem_.density_over_time),
                                 out.animation->fps, out.animation->every);
   }
   io::write_output((dir / "summary.json").string(), io::summary_json(setup_.scenario, result, record));

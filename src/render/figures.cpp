@@ -555,7 +555,8 @@ void write_run_figures(const std::string& dir, const RunFigures& figures, const 
   if (!figures.initial || !figures.final) throw InvalidInput("write_run_figures: a partition is missing");
   const std::filesystem::path d(dir);
   PartitionPicture first, last;
-  first.density = last.density = figures.density;
+  first.density = figures.density;
+  last.density = figures.density_final != nullptr ? figures.density_final : figures.density;
   first.field = figures.field_initial;
   last.field = figures.field_final;
   first.obstacles = last.obstacles = figures.obstacles;

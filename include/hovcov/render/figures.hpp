@@ -270,6 +270,9 @@ struct RunFigures {
   Trajectories trajectories;                ///< the agents' paths over the run
   CostSeries cost;                          ///< the cost over the run
   const Density* density = nullptr;         ///< heat map under the partitions if not nullptr
+  /// A density that moves: phi at the last step for the final partition (`density` is then
+  /// phi at t = 0, for the initial one); nullptr: `density` for both.
+  const Density* density_final = nullptr;
   const ScalarField* field_initial = nullptr;  ///< instead: the field view at t = 0 (and titles' H)
   const ScalarField* field_final = nullptr;    ///< and at the last step
   std::vector<Points> obstacles;            ///< filled in the region pictures

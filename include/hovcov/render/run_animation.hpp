@@ -3,11 +3,16 @@
 /// @file
 /// A run as an animation: one partition frame (the trail so far, title with t and H) every
 /// `every`-th step of the trajectories and at the last, encoded in memory (animation.hpp).
+/// Each frame is the partition picture of the diagram in Q itself (a region with holes: the
+/// cells cut by Q drawn from their pieces, the holes filled), with the heat map of phi at the
+/// frame's time when the density moves.
 /// Thread-safety: as render_partition.
 #include <functional>
 #include <string>
 
 #include "hovcov/cost/cost_function.hpp"
+#include "hovcov/density/density_over_time.hpp"
+#include "hovcov/geometry/region.hpp"
 #include "hovcov/render/figures.hpp"
 
 namespace hovcov::render {
@@ -15,15 +20,18 @@ namespace hovcov::render {
 /// What the frames show besides the partition.
 struct AnimationContent {
   const Density* density = nullptr;  ///< heat map of phi (not for a uniform density)
+  /// A density that moves: the heat map of phi(., t) at each frame's time t (instead of
+  /// `density`); nullptr: none.
+  const DensityOverTime* density_over_time = nullptr;
   /// Or a heat map per frame (e.g. the cost's field at the frame's positions); empty: none.
   std::function<ScalarField(const Points& positions)> field;
-  std::vector<Points> obstacles;  ///< filled
+  std::vector<Points> obstacles;  ///< filled, besides Q's own holes
   bool trail = true;              ///< the paths so far
 };
 
 /// Writes the animation `path` (.mp4 or .gif), whole or not at all.
 /// @param path          the file.
-/// @param region        Q.
+/// @param region        Q (holes allowed).
 /// @param order         k.
 /// @param trajectories  the written steps, at least one.
 /// @param cost          t and H of the same steps (as many).
@@ -34,9 +42,16 @@ struct AnimationContent {
 /// @return the number of frames.
 /// @throws InvalidInput  for mismatched inputs or out-of-range values.
 /// @throws io::IoError  the file cannot be written.  @throws std::runtime_error  FFmpeg fails.
-int write_run_animation(const std::string& path, const ConvexPolygon& region, int order,
+int write_run_animation(const std::string& path, const Region& region, int order,
                         const Trajectories& trajectories, const CostSeries& cost, const FigureStyle& style,
                         const AnimationContent& content, int fps, int every);
+
+/// Frame `step` of the animation, as write_run_animation draws it: the partition of the
+/// step's positions in Q (render_partition), the trail up to the step, the title with its t and
+/// H, phi at its t when the density moves.
+/// @throws InvalidInput  for mismatched inputs or a step out of range; as render_partition.
+Image run_animation_frame(const Region& region, int order, const Trajectories& trajectories, const CostSeries& cost,
+                          const FigureStyle& style, const AnimationContent& content, std::size_t step);
 
 /// The field view of a cost: f(d_1..d_k) at each grid cell centre of Q's bounding box, the d_t
 /// the distances to the k nearest agents (Lemma 1: the cell's agents); `negate` shows -f (the

@@ -18,6 +18,7 @@ extern "C" {
 #include "hovcov/error.hpp"
 #include "hovcov/render/animation.hpp"
 #include "hovcov/render/figures.hpp"
+#include "hovcov/render/run_animation.hpp"
 
 namespace hovcov::render {
 namespace {
@@ -140,6 +141,34 @@ TEST_P(Animation, TheSameFramesGiveTheSameBytes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, Animation, ::testing::Values("mp4", "gif"));
+
+// A run's animation: every `every`-th step and the last, each decoded frame the frame
+// run_animation_frame draws (a region with holes, a moving density).
+TEST(RunAnimation, EncodesTheRunsFrames) {
+  const Region Q({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}, {{{0.4, 0.4}, {0.7, 0.4}, {0.7, 0.7}, {0.4, 0.7}}});
+  MovingGaussianComponent g;
+  g.start = {1.0, Vec2(0.3, 1.5), Eigen::Matrix2d::Identity() * 0.02};
+  g.velocity = Vec2(0.6, -0.6);
+  const MovingGaussianMixture phi({g});
+  Trajectories run;
+  run.times = {0.0, 0.5, 1.0};
+  for (double t : run.times) run.positions.push_back({{0.2 + t / 4, 0.2}, {1.5, 0.3}, {0.3, 1.6 - t / 4}, {0.9, 0.5}});
+  const CostSeries cost{run.times, {0.5, 0.45, 0.4}};
+  FigureStyle style;
+  style.width = 120;
+  AnimationContent content;
+  content.density_over_time = &phi;
+  const fs::path file = fs::temp_directory_path() / ("hovcov_run_anim_" + std::to_string(::getpid()) + ".gif");
+  EXPECT_EQ(write_run_animation(file.string(), Q, 2, run, cost, style, content, 5, 2), 2);  // steps 0 and 2
+  const Decoded d = decode(file);
+  fs::remove(file);
+  ASSERT_EQ(d.frames.size(), 2u);
+  const Image first = run_animation_frame(Q, 2, run, cost, style, content, 0);
+  const Image last = run_animation_frame(Q, 2, run, cost, style, content, 2);
+  EXPECT_LT(mean_difference(first, d.frames[0]), 3.0);
+  EXPECT_LT(mean_difference(last, d.frames[1]), 3.0);
+  EXPECT_LT(mean_difference(last, d.frames[1]), mean_difference(first, d.frames[1]));
+}
 
 TEST(AnimationInput, IsChecked) {
   EXPECT_THROW(AnimationWriter("a.avi", 10, 10, 10), InvalidInput);
