@@ -72,6 +72,20 @@ def test_simulate_in_office_equals_cli_trajectory(hovcov_sim, scenarios, tmp_pat
     assert np.all([s.region.contains(p).all() for p in r.positions])
 
 
+def test_callbacks_in_a_region_with_holes_equal_the_library():
+    """A Python law and a FunctionDensity give the library's bits over cut cells too."""
+    Q = hovcov.Region(L_SHAPE, holes=PILLARS[:1])
+    P = np.array([[0.2, 0.2], [1.5, 0.3], [0.3, 1.6], [0.9, 0.5], [0.6, 1.2], [1.8, 0.8], [0.7, 0.8]])
+    gm = hovcov.GaussianMixture([1.0], [[0.6, 0.6]], [[[0.1, 0], [0, 0.1]]])
+    d = hovcov.OrderKDiagram(P, Q, 2)
+    a, b = hovcov.evaluate(d, gm), hovcov.evaluate(d, hovcov.FunctionDensity(gm))
+    assert a.H == b.H and np.array_equal(a.gradient, b.gradient)
+    builtin = hovcov.simulate(P, Q, 2, density=gm, t_end=0.2)
+    mine = hovcov.simulate(P, Q, 2, density=hovcov.FunctionDensity(gm), t_end=0.2,
+                           controller=lambda t, p, e: -1.0 * e.gradient)
+    assert np.array_equal(builtin.positions, mine.positions)
+
+
 def test_convex_region_is_as_before(square):
     assert square.is_convex and square.holes == [] and np.array_equal(square.vertices, square.hull)
     d = hovcov.OrderKDiagram(random_sites(12, 5), square, 2)
