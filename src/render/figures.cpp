@@ -357,7 +357,8 @@ Scene partition_scene(const OrderKDiagram& diagram, const FigureStyle& style, co
   const Points outline = to_pixels(diagram.domain().outer(), frame);
   ColourRange range;
   if (heat) {
-    range = detail::colour_range(field->values, field->log_scale);
+    range = field->range ? detail::colour_range({(*field->range)[0], (*field->range)[1]}, field->log_scale)
+                         : detail::colour_range(field->values, field->log_scale);
     scene.add(heat_map(*field, range, style.colour_map, frame, outline));
   }
   if (style.layers.cells) {

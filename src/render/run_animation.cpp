@@ -2,6 +2,9 @@
 #include "hovcov/render/run_animation.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -14,26 +17,62 @@ namespace hovcov::render {
 
 namespace {
 
-void check_run(const Trajectories& trajectories, const CostSeries& cost) {
+void check_run(const Trajectories& trajectories, const CostSeries& cost, int every) {
   const std::size_t steps = trajectories.positions.size();
   if (steps == 0) throw InvalidInput("animation: no steps");
   if (cost.t.size() != steps || cost.H.size() != steps) {
     throw InvalidInput("animation: " + std::to_string(steps) + " steps but " + std::to_string(cost.t.size()) +
                        " cost samples");
   }
+  if (every < 1) throw InvalidInput("animation: every = " + std::to_string(every) + " must be >= 1");
+}
+
+// Every `every`-th step and the last.
+std::vector<std::size_t> frame_steps(std::size_t steps, int every) {
+  std::vector<std::size_t> chosen;
+  for (std::size_t s = 0; s < steps; s += static_cast<std::size_t>(every)) chosen.push_back(s);
+  if (chosen.back() != steps - 1) chosen.push_back(steps - 1);
+  return chosen;
+}
+
+// phi(., t) sampled as the partition picture samples a density.
+ScalarField phi_at(const Region& region, const DensityOverTime& phi, double t) {
+  const std::shared_ptr<const Density> now = phi.at(t);
+  return sample_field(region.hull(), config::density_samples, [&](const Vec2& q) { return now->value(q); }, "\u03c6");
+}
+
+// The frames' one colour scale for a moving phi: its range over the frames' times (a fading
+// target then fades, instead of each frame stretching its own peak to the top colour).
+struct Frames {
+  std::vector<std::size_t> steps;
+  std::optional<std::array<double, 2>> range;
+};
+Frames frames_of(const Region& region, const CostSeries& cost, const AnimationContent& content, int every) {
+  Frames f{frame_steps(cost.t.size(), every), std::nullopt};
+  if (content.density_over_time == nullptr || content.field) return f;
+  std::array<double, 2> r{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (std::size_t s : f.steps) {
+    for (double v : phi_at(region, *content.density_over_time, cost.t[s]).values) {
+      if (std::isfinite(v)) r = {std::min(r[0], v), std::max(r[1], v)};
+    }
+  }
+  if (r[0] <= r[1]) f.range = r;
+  return f;
 }
 
 Image frame_of(const Region& region, int order, const Trajectories& trajectories, const CostSeries& cost,
-               const FigureStyle& style, const AnimationContent& content, std::size_t s) {
+               const FigureStyle& style, const AnimationContent& content, const Frames& frames, std::size_t s) {
   PartitionPicture picture;
-  std::shared_ptr<const Density> now;  // phi at the frame's time, when it moves
-  if (content.density_over_time != nullptr) now = content.density_over_time->at(cost.t[s]);
-  picture.density = now ? now.get() : content.density;
+  picture.density = content.density;
   picture.obstacles = content.obstacles;
   picture.title = title_line(cost.t[s], cost.H[s]);
   ScalarField field;
   if (content.field) {
     field = content.field(trajectories.positions[s]);
+    picture.field = &field;
+  } else if (content.density_over_time != nullptr) {  // phi at the frame's time, on the frames' scale
+    field = phi_at(region, *content.density_over_time, cost.t[s]);
+    field.range = frames.range;
     picture.field = &field;
   }
   Trajectories trail;
@@ -47,27 +86,25 @@ Image frame_of(const Region& region, int order, const Trajectories& trajectories
 }  // namespace
 
 Image run_animation_frame(const Region& region, int order, const Trajectories& trajectories, const CostSeries& cost,
-                          const FigureStyle& style, const AnimationContent& content, std::size_t step) {
-  check_run(trajectories, cost);
-  if (step >= trajectories.positions.size()) {
-    throw InvalidInput("animation: step " + std::to_string(step) + " of " + std::to_string(trajectories.positions.size()));
+                          const FigureStyle& style, const AnimationContent& content, std::size_t step, int every) {
+  check_run(trajectories, cost, every);
+  const Frames frames = frames_of(region, cost, content, every);
+  if (std::find(frames.steps.begin(), frames.steps.end(), step) == frames.steps.end()) {
+    throw InvalidInput("animation: step " + std::to_string(step) + " is not a frame of " +
+                       std::to_string(trajectories.positions.size()) + " steps, every " + std::to_string(every));
   }
-  return frame_of(region, order, trajectories, cost, style, content, step);
+  return frame_of(region, order, trajectories, cost, style, content, frames, step);
 }
 
 int write_run_animation(const std::string& path, const Region& region, int order,
                         const Trajectories& trajectories, const CostSeries& cost, const FigureStyle& style,
                         const AnimationContent& content, int fps, int every) {
   animation_format(path);  // a bad name fails before any drawing
-  check_run(trajectories, cost);
-  if (every < 1) throw InvalidInput("animation: every = " + std::to_string(every) + " must be >= 1");
-  const std::size_t steps = trajectories.positions.size();
-  std::vector<std::size_t> chosen;
-  for (std::size_t s = 0; s < steps; s += static_cast<std::size_t>(every)) chosen.push_back(s);
-  if (chosen.back() != steps - 1) chosen.push_back(steps - 1);
+  check_run(trajectories, cost, every);
+  const Frames frames = frames_of(region, cost, content, every);
   std::optional<AnimationWriter> writer;
-  for (std::size_t s : chosen) {
-    const Image frame = frame_of(region, order, trajectories, cost, style, content, s);
+  for (std::size_t s : frames.steps) {
+    const Image frame = frame_of(region, order, trajectories, cost, style, content, frames, s);
     if (!writer) writer.emplace(path, frame.width(), frame.height(), fps);
     writer->add_frame(frame);
   }

@@ -29,7 +29,9 @@
 /// Errors: InvalidInput (hovcov/error.hpp) for bad arguments, io::IoError for files that cannot
 /// be written, std::runtime_error if OSMesa cannot give a context or the label font cannot be
 /// loaded.
+#include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -152,6 +154,9 @@ struct ScalarField {
   std::vector<double> values;                  ///< nx * ny values (NaN: not drawn, lowest colour)
   std::string label;                           ///< the colour bar's label (UTF-8)
   bool log_scale = false;                      ///< colour by log10 (values <= 0 take the lowest colour)
+  /// A fixed colour scale [lo, hi] (e.g. one for all of an animation's frames); none: the
+  /// values' own range.
+  std::optional<std::array<double, 2>> range;
 };
 /// @param region  its bounding box is the field's rectangle.
 /// @param n       grid cells along the longer side (the other side in proportion, >= 1).

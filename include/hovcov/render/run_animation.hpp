@@ -21,7 +21,8 @@ namespace hovcov::render {
 struct AnimationContent {
   const Density* density = nullptr;  ///< heat map of phi (not for a uniform density)
   /// A density that moves: the heat map of phi(., t) at each frame's time t (instead of
-  /// `density`); nullptr: none.
+  /// `density`), on one colour scale for all frames (phi's range over the frames' times);
+  /// nullptr: none.
   const DensityOverTime* density_over_time = nullptr;
   /// Or a heat map per frame (e.g. the cost's field at the frame's positions); empty: none.
   std::function<ScalarField(const Points& positions)> field;
@@ -46,12 +47,15 @@ int write_run_animation(const std::string& path, const Region& region, int order
                         const Trajectories& trajectories, const CostSeries& cost, const FigureStyle& style,
                         const AnimationContent& content, int fps, int every);
 
-/// Frame `step` of the animation, as write_run_animation draws it: the partition of the
-/// step's positions in Q (render_partition), the trail up to the step, the title with its t and
-/// H, phi at its t when the density moves.
-/// @throws InvalidInput  for mismatched inputs or a step out of range; as render_partition.
+/// Frame `step` of the animation write_run_animation(..., every) makes, as it draws it: the
+/// partition of the step's positions in Q (render_partition), the trail up to the step, the
+/// title with its t and H, phi at its t when the density moves (the colour scale: phi's range
+/// over all the frames' times, the same for every frame).
+/// @throws InvalidInput  for mismatched inputs, every < 1, a step that is not a frame; as
+///                       render_partition.
 Image run_animation_frame(const Region& region, int order, const Trajectories& trajectories, const CostSeries& cost,
-                          const FigureStyle& style, const AnimationContent& content, std::size_t step);
+                          const FigureStyle& style, const AnimationContent& content, std::size_t step,
+                          int every = 1);
 
 /// The field view of a cost: f(d_1..d_k) at each grid cell centre of Q's bounding box, the d_t
 /// the distances to the k nearest agents (Lemma 1: the cell's agents); `negate` shows -f (the

@@ -163,8 +163,8 @@ TEST(RunAnimation, EncodesTheRunsFrames) {
   const Decoded d = decode(file);
   fs::remove(file);
   ASSERT_EQ(d.frames.size(), 2u);
-  const Image first = run_animation_frame(Q, 2, run, cost, style, content, 0);
-  const Image last = run_animation_frame(Q, 2, run, cost, style, content, 2);
+  const Image first = run_animation_frame(Q, 2, run, cost, style, content, 0, 2);
+  const Image last = run_animation_frame(Q, 2, run, cost, style, content, 2, 2);
   EXPECT_LT(mean_difference(first, d.frames[0]), 3.0);
   EXPECT_LT(mean_difference(last, d.frames[1]), 3.0);
   EXPECT_LT(mean_difference(last, d.frames[1]), mean_difference(first, d.frames[1]));

@@ -112,11 +112,34 @@ TEST(RunAnimationFrame, MovingDensityIsDrawnAtTheFramesTime) {
   EXPECT_LE(distance(pixel_at(at0, f.to_pixel({0.75, 0.5})), bottom), 12);
   EXPECT_LE(distance(pixel_at(at1, f.to_pixel({0.75, 0.5})), top), 12);
   EXPECT_LE(distance(pixel_at(at1, f.to_pixel({0.25, 0.5})), bottom), 12);
-  // Frame 0 is the picture of the frozen density phi(., 0).
-  AnimationContent frozen;
-  const auto phi0 = phi.at(0.0);
-  frozen.density = phi0.get();
-  EXPECT_TRUE(run_animation_frame(Q, 1, run, cost, style, frozen, 0).pixels() == at0.pixels());
+}
+
+// The frames share one colour scale: a target whose weight fades from 1 to 1/4 has its peak in
+// the top colour at t = 0 and in the colour of 1/4 at t = 1 (not stretched to the top again).
+TEST(RunAnimationFrame, MovingDensityFramesShareOneColourScale) {
+  const Region Q(ConvexPolygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}));
+  MovingGaussianComponent g;
+  g.start = {1.0, Vec2(0.5, 0.5), Eigen::Matrix2d::Identity() * 0.004};
+  g.waypoints = {{0.0, Vec2(0.5, 0.5), 1.0}, {1.0, Vec2(0.5, 0.5), 0.25}};
+  const MovingGaussianMixture phi({g});
+  Trajectories run;
+  run.positions.assign(3, Points{{0.1, 0.1}, {0.9, 0.15}, {0.5, 0.9}});
+  const CostSeries cost{{0.0, 0.5, 1.0}, {0.3, 0.3, 0.3}};
+  FigureStyle style;
+  style.width = 200;
+  AnimationContent content;
+  content.density_over_time = &phi;
+  const WorldFrame f = world_frame(Q.hull(), style, true, true);
+  auto distance = [](Rgb a, Rgb b) { return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b); };
+  const Vec2 peak = f.to_pixel({0.5, 0.5});
+  const Image at0 = run_animation_frame(Q, 1, run, cost, style, content, 0, 2);
+  const Image at1 = run_animation_frame(Q, 1, run, cost, style, content, 2, 2);
+  EXPECT_LE(distance(pixel_at(at0, peak), colour_at(ColourMap::viridis, 1.0)), 12);
+  EXPECT_LE(distance(pixel_at(at1, peak), colour_at(ColourMap::viridis, 0.25)), 15);
+  EXPECT_GT(distance(pixel_at(at1, peak), colour_at(ColourMap::viridis, 1.0)), 100);
+  // Step 1 is not a frame when every = 2 (steps 0 and 2 are).
+  EXPECT_THROW(run_animation_frame(Q, 1, run, cost, style, content, 1, 2), InvalidInput);
+  EXPECT_THROW(run_animation_frame(Q, 1, run, cost, style, content, 0, 0), InvalidInput);
 }
 
 }  // namespace
