@@ -357,7 +357,8 @@ Scene partition_scene(const OrderKDiagram& diagram, const FigureStyle& style, co
   const Points outline = to_pixels(diagram.domain().outer(), frame);
   ColourRange range;
   if (heat) {
-    range = detail::colour_range(field->values, field->log_scale);
+    range = field->range ? detail::colour_range({(*field->range)[0], (*field->range)[1]}, field->log_scale)
+                         : detail::colour_range(field->values, field->log_scale);
     scene.add(heat_map(*field, range, style.colour_map, frame, outline));
   }
   if (style.layers.cells) {
@@ -555,7 +556,8 @@ void write_run_figures(const std::string& dir, const RunFigures& figures, const 
   if (!figures.initial || !figures.final) throw InvalidInput("write_run_figures: a partition is missing");
   const std::filesystem::path d(dir);
   PartitionPicture first, last;
-  first.density = last.density = figures.density;
+  first.density = figures.density;
+  last.density = figures.density_final != nullptr ? figures.density_final : figures.density;
   first.field = figures.field_initial;
   last.field = figures.field_final;
   first.obstacles = last.obstacles = figures.obstacles;

@@ -29,7 +29,9 @@
 /// Errors: InvalidInput (hovcov/error.hpp) for bad arguments, io::IoError for files that cannot
 /// be written, std::runtime_error if OSMesa cannot give a context or the label font cannot be
 /// loaded.
+#include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -152,6 +154,9 @@ struct ScalarField {
   std::vector<double> values;                  ///< nx * ny values (NaN: not drawn, lowest colour)
   std::string label;                           ///< the colour bar's label (UTF-8)
   bool log_scale = false;                      ///< colour by log10 (values <= 0 take the lowest colour)
+  /// A fixed colour scale [lo, hi] (e.g. one for all of an animation's frames); none: the
+  /// values' own range.
+  std::optional<std::array<double, 2>> range;
 };
 /// @param region  its bounding box is the field's rectangle.
 /// @param n       grid cells along the longer side (the other side in proportion, >= 1).
@@ -270,6 +275,9 @@ struct RunFigures {
   Trajectories trajectories;                ///< the agents' paths over the run
   CostSeries cost;                          ///< the cost over the run
   const Density* density = nullptr;         ///< heat map under the partitions if not nullptr
+  /// A density that moves: phi at the last step for the final partition (`density` is then
+  /// phi at t = 0, for the initial one); nullptr: `density` for both.
+  const Density* density_final = nullptr;
   const ScalarField* field_initial = nullptr;  ///< instead: the field view at t = 0 (and titles' H)
   const ScalarField* field_final = nullptr;    ///< and at the last step
   std::vector<Points> obstacles;            ///< filled in the region pictures
