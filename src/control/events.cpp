@@ -36,8 +36,7 @@ void apply_event(const Problem& problem, const AgentEvent& ev, RunState& s, std:
   s.H_window.clear();
 }
 
-void validate_events(const Problem& problem, const std::vector<AgentEvent>& events, const SimulationOptions& o) {
-  if (o.resume != nullptr) throw InvalidInput("events: a resume state is not supported with events");
+void validate_events(const Problem& problem, const std::vector<AgentEvent>& events) {
   for (std::size_t e = 0; e < events.size(); ++e) {
     const AgentEvent& ev = events[e];
     if (!std::isfinite(ev.t)) throw InvalidInput("events: event " + std::to_string(e) + ": time is not finite");
@@ -57,12 +56,33 @@ std::vector<std::vector<int>> discover(const Problem& problem, const Points& p, 
   return neighbour_sets(N, o.neighbours);
 }
 
+// The ids present at a resume state: the events with t <= resume.t have taken effect (an event
+// takes effect at the first step at or after its time, and every step is observed after them).
+std::size_t replay_ids(const std::vector<AgentEvent>& events, const RunState& resume, std::vector<int>& present,
+                       int& next_id) {
+  std::size_t next = 0;
+  for (; next < events.size() && events[next].t <= resume.t; ++next) {
+    if (events[next].kind == AgentEvent::Kind::arrive) {
+      present.push_back(next_id++);
+    } else {
+      const auto it = std::find(present.begin(), present.end(), events[next].agent);
+      if (it == present.end()) throw InvalidInput("events: the resume state does not match the events");
+      present.erase(it);
+    }
+  }
+  if (present.size() != resume.positions.size()) {
+    throw InvalidInput("events: the resume state has " + std::to_string(resume.positions.size()) +
+                       " agents, the events leave " + std::to_string(present.size()));
+  }
+  return next;
+}
+
 }  // namespace
 
 EventRunResult simulate_with_events(const Problem& problem, const Points& initial, const IntegratorOptions& in,
                                     const SimulationOptions& options, std::vector<AgentEvent> events,
                                     const EventObserver& observer) {
-  validate_events(problem, events, options);
+  validate_events(problem, events);
   std::stable_sort(events.begin(), events.end(), [](const AgentEvent& a, const AgentEvent& b) { return a.t < b.t; });
   EventRunResult out;
   RunState state;
@@ -75,6 +95,11 @@ EventRunResult simulate_with_events(const Problem& problem, const Points& initia
   for (int i = 0; i < static_cast<int>(initial.size()); ++i) out.present.push_back(i);
   int next_id = static_cast<int>(initial.size());
   std::size_t next = 0;
+  if (options.resume != nullptr && options.resume->step > 0) {
+    state = *options.resume;
+    next = replay_ids(events, state, out.present, next_id);
+    out.events_applied = static_cast<int>(next);
+  }
   long evaluations = 0;
   for (;;) {
     const bool changed = next < events.size() && events[next].t <= state.t;

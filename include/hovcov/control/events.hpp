@@ -19,6 +19,9 @@
 ///
 /// Determinism and resume: each stretch between events is one `simulate` continued from the
 /// previous stretch's RunState (with the event applied), so a run is the same for any threads.
+/// `options.resume` (a RunState the observer saw, step > 0, of a run of the same problem, initial
+/// positions and events) continues that run bit for bit: the events with t <= its time have taken
+/// effect, the others follow; `initial` must still be the run's initial positions (the ids).
 #include <functional>
 #include <vector>
 
@@ -49,7 +52,7 @@ struct EventRunResult {
 /// simulate with events (see the file comment).
 /// @throws InvalidInput  as simulate; an event time not finite; a leave of an id not present
 ///                       when it takes effect; an arrival outside Q; fewer than k + 1 agents
-///                       left; a resume state in `options` (not supported with events).
+///                       left; a resume state whose agents do not match the events.
 EventRunResult simulate_with_events(const Problem& problem, const Points& initial,
                                     const IntegratorOptions& integrator, const SimulationOptions& options,
                                     std::vector<AgentEvent> events, const EventObserver& observer = {});

@@ -104,6 +104,48 @@ TEST(Events, ARunAtRestWaitsForTheNextEvent) {
   EXPECT_EQ(seen.present[static_cast<std::size_t>(at - seen.t.begin())].size(), 5u);
 }
 
+// A run resumed from any state its observer saw (before, at and after the events) is the
+// uninterrupted run bit for bit: the same later steps, positions, H and ids.
+TEST(Events, ResumeFromAnySeenStateRepeatsTheRun) {
+  const control::Problem p = paper_problem();
+  control::IntegratorOptions in = paper_integrator();
+  in.t_end = 1.0;
+  const Points start = paper_agents(8, 8);
+  const std::vector<AgentEvent> events{{0.3, AgentEvent::Kind::leave, 2, {}},
+                                       {0.6, AgentEvent::Kind::arrive, 0, Vec2(0.4, 0.6)},
+                                       {0.6, AgentEvent::Kind::leave, 5, {}}};
+  std::vector<control::RunState> states;
+  Seen whole;
+  control::simulate_with_events(p, start, in, {}, events, [&](const control::StepState& s, const std::vector<int>& ids) {
+    states.push_back(*s.state);
+    whole.t.push_back(s.t);
+    whole.H.push_back(s.H);
+    whole.positions.push_back(s.positions);
+    whole.present.push_back(ids);
+    return true;
+  });
+  ASSERT_EQ(states.size(), 21u);
+  for (const std::size_t at : {std::size_t{3}, std::size_t{6}, std::size_t{7}, std::size_t{12}, std::size_t{19}}) {
+    control::SimulationOptions o;
+    o.resume = &states[at];
+    std::size_t s = at;
+    control::simulate_with_events(p, start, in, o, events, [&](const control::StepState& st, const std::vector<int>& ids) {
+      EXPECT_EQ(st.t, whole.t[s]);
+      EXPECT_EQ(st.H, whole.H[s]);
+      EXPECT_EQ(st.positions, whole.positions[s]);
+      EXPECT_EQ(ids, whole.present[s]);
+      ++s;
+      return true;
+    });
+    EXPECT_EQ(s, whole.t.size()) << "resumed at step " << at;
+  }
+  control::RunState wrong = states[12];
+  wrong.positions.pop_back();
+  control::SimulationOptions o;
+  o.resume = &wrong;
+  EXPECT_THROW(control::simulate_with_events(p, start, in, o, events), InvalidInput);
+}
+
 TEST(Events, BrokenEventsAreReported) {
   const control::Problem p = paper_problem();
   control::IntegratorOptions in = paper_integrator();
