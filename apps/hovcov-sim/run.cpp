@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -21,6 +22,7 @@
 #include "figure_options.hpp"
 #include "progress.hpp"
 #include "run_directory.hpp"
+#include "hovcov/control/events.hpp"
 #include "hovcov/control/simulation.hpp"
 #include "hovcov/coverage/evaluate.hpp"
 #include "hovcov/io/error.hpp"
@@ -66,6 +68,49 @@ struct ModelColumns {
   void append_tail(io::TextBuffer& out, std::size_t i) const;
 };
 const char* const cost_header = "t,H,grad_norm,min_separation\n";
+const char* const cost_header_events = "t,H,grad_norm,min_separation,agents\n";
+
+// With events: who is present when (agents.csv: per id the time of the first step it was present
+// at and of the first it was gone at, empty for not yet). Updated at every step.
+struct Presence {
+  std::vector<double> arrived, left;
+  void start(const io::Scenario& scenario) {
+    const std::size_t n = scenario.agents.positions.size();
+    std::size_t ids = n;
+    for (const io::EventSpec& e : scenario.events) ids += e.arrive.size();
+    arrived.assign(ids, std::nan(""));
+    left.assign(ids, std::nan(""));
+    for (std::size_t i = 0; i < n; ++i) arrived[i] = 0.0;
+  }
+  void observe(double t, const std::vector<int>& present) {
+    std::vector<char> here(arrived.size(), 0);
+    for (int id : present) here[static_cast<std::size_t>(id)] = 1;
+    for (std::size_t id = 0; id < arrived.size(); ++id) {
+      if (here[id] && std::isnan(arrived[id])) arrived[id] = t;
+      if (!here[id] && !std::isnan(arrived[id]) && std::isnan(left[id])) left[id] = t;
+    }
+  }
+  std::string csv() const {
+    io::TextBuffer out;
+    out << "agent,t_arrive,t_leave\n";
+    for (std::size_t id = 0; id < arrived.size(); ++id) {
+      out.integer(static_cast<long long>(id)) << ',';
+      if (!std::isnan(arrived[id])) out.plain_number(arrived[id]);
+      out << ',';
+      if (!std::isnan(left[id])) out.plain_number(left[id]);
+      out << '\n';
+    }
+    return std::string(out.view());
+  }
+};
+
+// Where each agent id was last written: the figures' trails hold an agent that has not arrived
+// at its arrival point and one that left where it was last written (every id in every step).
+Points initial_held(const io::Scenario& scenario) {
+  Points held = scenario.agents.positions;
+  for (const io::EventSpec& e : scenario.events) held.insert(held.end(), e.arrive.begin(), e.arrive.end());
+  return held;
+}
 
 std::vector<io::CellMass> cell_masses(const coverage::Evaluation& e) {
   std::vector<io::CellMass> m(e.cell_mass.size());
@@ -171,7 +216,7 @@ void ModelColumns::append_tail(io::TextBuffer& out, std::size_t i) const {
 }
 
 // The rows so far as the figures need them, read back from the logs (exact: shortest round-trip).
-void rebuild_series(const std::string& trajectory, const std::string& cost, int n,
+void rebuild_series(const std::string& trajectory, const std::string& cost, Points& held,
                     render::Trajectories& paths, render::CostSeries& series) {
   auto fields = [](std::string_view line, double* out, int count) {
     for (int f = 0; f < count; ++f) {
@@ -194,16 +239,19 @@ void rebuild_series(const std::string& trajectory, const std::string& cost, int 
   rest = trajectory;
   rest.remove_prefix(rest.find('\n') + 1);
   for (std::size_t step = 0; step < series.t.size(); ++step) {
-    Points p(static_cast<std::size_t>(n));
-    for (int i = 0; i < n && !rest.empty(); ++i) {
+    // The step's rows: those of its time (t, agent id, x, y, ...).
+    for (;;) {
       const auto end = rest.find('\n');
       double v[4] = {0, 0, 0, 0};
+      if (rest.empty()) break;
       fields(rest.substr(0, end), v, 4);
-      p[static_cast<std::size_t>(i)] = Vec2(v[2], v[3]);
+      const auto id = static_cast<std::size_t>(v[1]);
+      if (v[0] != series.t[step] || id >= held.size()) break;
+      held[id] = Vec2(v[2], v[3]);
       rest.remove_prefix(end + 1);
     }
     paths.times.push_back(series.t[step]);
-    paths.positions.push_back(std::move(p));
+    paths.positions.push_back(held);
   }
 }
 
@@ -216,28 +264,41 @@ class Recorder {
                                      : RowLog(setup.work / "trajectory.csv.partial",
                                               trajectory_header(setup.scenario.agents.dynamics.type))),
         cost_(setup.checkpoint ? RowLog(setup.work / "cost.csv.partial", setup.checkpoint->cost_bytes)
-                               : RowLog(setup.work / "cost.csv.partial", cost_header)),
+                               : RowLog(setup.work / "cost.csv.partial",
+                                        setup.scenario.events.empty() ? cost_header : cost_header_events)),
         every_(std::max(1, setup.scenario.output.every)),
+        held_(initial_held(setup.scenario)),
         last_checkpoint_(std::chrono::steady_clock::now()) {
+    if (!setup.scenario.events.empty()) presence_.start(setup.scenario);
     if (setup.checkpoint) {
       frames_ = setup.checkpoint->frames;
       start_step_ = setup.checkpoint->state.step;
       last_checkpoint_step_ = start_step_;
-      rebuild_series(trajectory_.text(), cost_.text(), setup.scenario.num_agents(), paths_, series_);
+      if (!setup.scenario.events.empty() && start_step_ > 0) {
+        if (setup.checkpoint->arrived.size() != presence_.arrived.size()) {
+          throw io::IoError((setup.work / "checkpoint.json").string(), "the agents' times do not match the events");
+        }
+        presence_.arrived = setup.checkpoint->arrived;
+        presence_.left = setup.checkpoint->left;
+      }
+      rebuild_series(trajectory_.text(), cost_.text(), held_, paths_, series_);
     }
   }
 
-  // The observer's work for one step; false: stop (a signal came).
-  bool observe(const control::StepState& s, Progress& progress) {
+  // The observer's work for one step (`present`: the ids of the slots, with events); false: stop
+  // (a signal came).
+  bool observe(const control::StepState& s, const std::vector<int>* present, Progress& progress) {
     // A step 0 checkpoint is the start one (no rows); a later one counts its own step's rows.
     const bool repeated = start_step_ > 0 && s.step == start_step_;
     const bool written = s.step % every_ == 0;
     const io::DynamicsType model = setup_.scenario.agents.dynamics.type;
+    if (present != nullptr) presence_.observe(s.t, *present);
+    ids_ = present != nullptr ? *present : std::vector<int>{};
     if (written && !repeated) {
-      write_row(s.t, s.H, s.gradient_norm, s.min_separation, s.positions, ModelColumns::of(s, model), s.diagram);
+      write_row(s.t, s.H, s.gradient_norm, s.min_separation, s.positions, ModelColumns::of(s, model), s.diagram, ids_);
     }
     if (!written) {
-      pending_ = Pending{s.step, s.t, s.H, s.gradient_norm, s.min_separation, s.positions, ModelColumns::of(s, model)};
+      pending_ = Pending{s.step, s.t, s.H, s.gradient_norm, s.min_separation, s.positions, ModelColumns::of(s, model), ids_};
     }
     if (written) pending_.step = -1;
     if (s.diagram != nullptr) {
@@ -269,7 +330,7 @@ class Recorder {
   void write_pending() {
     if (pending_.step < 0) return;
     write_row(pending_.t, pending_.H, pending_.g, pending_.sep, pending_.positions, pending_.model,
-              final_ ? &*final_ : nullptr);
+              final_ ? &*final_ : nullptr, pending_.ids);
   }
 
   void write_files(const control::SimulationResult& result, const OrderKDiagram& initial,
@@ -289,15 +350,19 @@ class Recorder {
     double t = 0, H = 0, g = 0, sep = 0;
     Points positions;
     ModelColumns model;
+    std::vector<int> ids;
   };
 
+  // `ids`: the agent id of each slot (empty: the slot, a run without events).
   void write_row(double t, double H, double g, double sep, const Points& p, const ModelColumns& model,
-                 const OrderKDiagram* diagram) {
+                 const OrderKDiagram* diagram, const std::vector<int>& ids) {
     // Through the one buffered writer (std::to_chars shortest round trip, no temporaries).
     rows_.clear();  // keeps its capacity from step to step
     for (std::size_t i = 0; i < p.size(); ++i) {
+      const std::size_t id = ids.empty() ? i : static_cast<std::size_t>(ids[i]);
+      held_[id] = p[i];
       rows_.plain_number(t) << ',';
-      rows_.integer(static_cast<long long>(i)) << ',';
+      rows_.integer(static_cast<long long>(id)) << ',';
       rows_.plain_number(p[i].x()) << ',';
       rows_.plain_number(p[i].y());
       model.append_tail(rows_, i);
@@ -308,10 +373,13 @@ class Recorder {
     rows_.plain_number(t) << ',';
     rows_.plain_number(H) << ',';
     rows_.plain_number(g) << ',';
-    rows_.plain_number(sep) << '\n';
+    rows_.plain_number(sep);
+    if (!setup_.scenario.events.empty()) rows_ << ',';
+    if (!setup_.scenario.events.empty()) rows_.integer(static_cast<long long>(p.size()));
+    rows_ << '\n';
     cost_.append(rows_.view());
     paths_.times.push_back(t);
-    paths_.positions.push_back(p);
+    paths_.positions.push_back(held_);
     series_.t.push_back(t);
     series_.H.push_back(H);
     if (setup_.scenario.output.frames) {
@@ -336,6 +404,8 @@ class Recorder {
     c.cost_bytes = cost_.text().size();
     c.scenario = setup_.scenario_arg;
     c.command = setup_.command;
+    c.arrived = presence_.arrived;
+    c.left = presence_.left;
     replace_file(setup_.work / "checkpoint.json", io::checkpoint_json(c));
   }
 
@@ -350,6 +420,9 @@ class Recorder {
   std::optional<OrderKDiagram> final_;
   std::vector<io::CellMass> final_masses_;
   Pending pending_;
+  Points held_;             // per agent id: where it was last written (the figures' trails)
+  Presence presence_;       // with events: agents.csv
+  std::vector<int> ids_;    // with events: the ids of the current step's slots
   long frames_ = 0;
   long start_step_ = 0;
   long last_checkpoint_step_ = 0;
@@ -367,6 +440,7 @@ void Recorder::write_files(const control::SimulationResult& result, const OrderK
   const fs::path& dir = setup_.work;
   io::write_output((dir / "trajectory.csv").string(), trajectory_.text());
   io::write_output((dir / "cost.csv").string(), cost_.text());
+  if (!setup_.scenario.events.empty()) io::write_output((dir / "agents.csv").string(), presence_.csv());
   io::write_output((dir / "partition_initial.json").string(),
                    io::partition_json(initial, uniform ? std::vector<io::CellMass>{} : initial_masses));
   io::write_output((dir / "partition_final.json").string(),
@@ -453,9 +527,16 @@ int simulate_and_write(const RunOptions& o, Setup& setup) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const auto start = std::chrono::steady_clock::now();
+  const std::vector<control::AgentEvent> events = io::agent_events(scenario);
   const control::SimulationResult result =
-      control::simulate(problem, scenario.agents.positions, sim.integrator, sim.simulation,
-                        [&](const control::StepState& s) { return recorder.observe(s, progress); });
+      events.empty()
+          ? control::simulate(problem, scenario.agents.positions, sim.integrator, sim.simulation,
+                              [&](const control::StepState& s) { return recorder.observe(s, nullptr, progress); })
+          : control::simulate_with_events(problem, scenario.agents.positions, sim.integrator, sim.simulation, events,
+                                          [&](const control::StepState& s, const std::vector<int>& present) {
+                                            return recorder.observe(s, &present, progress);
+                                          })
+                .result;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);

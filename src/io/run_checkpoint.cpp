@@ -52,6 +52,14 @@ std::string checkpoint_json(const RunCheckpoint& c) {
     for (double e : s.extra_state) extra.push_back(finite(e));
     j["model_state"] = extra;
   }
+  // Presence times (agents.csv), with null for "not yet".
+  if (!c.arrived.empty()) {
+    Json arrived = Json::array(), left = Json::array();
+    for (double t : c.arrived) arrived.push_back(std::isnan(t) ? Json(nullptr) : Json(finite(t)));
+    for (double t : c.left) left.push_back(std::isnan(t) ? Json(nullptr) : Json(finite(t)));
+    j["arrived"] = arrived;
+    j["left"] = left;
+  }
   return j.dump() + "\n";
 }
 
@@ -82,6 +90,16 @@ RunCheckpoint parse_checkpoint(std::string_view text, const std::string& file) {
     }
     s.neighbour_sets = j.at("neighbour_sets").get<std::vector<std::vector<int>>>();
     if (j.contains("model_state")) s.extra_state = j.at("model_state").get<std::vector<double>>();
+    if (j.contains("arrived")) {
+      auto times = [](const Json& list) {
+        std::vector<double> out;
+        for (const Json& t : list) out.push_back(t.is_null() ? std::nan("") : t.get<double>());
+        return out;
+      };
+      c.arrived = times(j.at("arrived"));
+      c.left = times(j.at("left"));
+      if (c.arrived.size() != c.left.size()) throw IoError(file, "not a hovcov checkpoint (arrived and left differ)");
+    }
   } catch (const nlohmann::json::exception& e) {
     throw IoError(file, std::string("not a hovcov checkpoint (") + e.what() + ")");
   }

@@ -901,6 +901,88 @@ OutputSpec read_output(const Reader& r, const Mapping& root, const std::filesyst
   return spec;
 }
 
+// ---- events ------------------------------------------------------------------------------------
+
+// Who is present while the events are read: the ids present, the next arrival's id, and for an
+// id that left, the event it left at.
+struct Team {
+  std::vector<int> left_at;  // per id: the event index it left at, -1 while present
+  int present = 0;
+};
+
+std::string time_text(double t) {
+  std::ostringstream out;
+  out << t;
+  return out.str();
+}
+
+void read_leaves(const Reader& r, const Value& value, std::size_t e, double t, Team& team, EventSpec& ev) {
+  for (const Value& item : r.sequence(value, "a list of agent ids [i, ...]")) {
+    const long long id = r.integer(item, 0, std::numeric_limits<int>::max(), "an agent id (an integer >= 0)");
+    const auto slot = static_cast<std::size_t>(id);
+    if (slot >= team.left_at.size()) {
+      r.fail(item, "agent " + std::to_string(id) + " does not exist at t = " + time_text(t) + " (ids 0.." +
+                       std::to_string(team.left_at.size() - 1) + " so far: the initial agents, then the arrivals)");
+    }
+    if (team.left_at[slot] >= 0) {
+      r.fail(item, "agent " + std::to_string(id) + " has already left (events[" + std::to_string(team.left_at[slot]) +
+                       "])");
+    }
+    team.left_at[slot] = static_cast<int>(e);
+    --team.present;
+    ev.leave.push_back(static_cast<int>(id));
+  }
+}
+
+void read_arrivals(const Reader& r, const Value& value, const Region& region, Team& team, EventSpec& ev) {
+  for (const Value& item : r.sequence(value, "a list of points [[x, y], ...]")) {
+    const Vec2 p = r.point(item);
+    if (!region.contains(p)) {
+      const bool in_hole = !region.holes().empty() && Region(region.outer(), {}).contains(p);
+      r.fail(item, in_hole ? "the arrival lies inside an obstacle (region.holes)" : "the arrival lies outside the region");
+    }
+    ev.arrive.push_back(p);
+    team.left_at.push_back(-1);
+    ++team.present;
+  }
+}
+
+// events: [{t, leave: [ids], arrive: [[x, y], ...]}, ...], times increasing in [0, t_end].
+std::vector<EventSpec> read_events(const Reader& r, const Mapping& root, const Scenario& s, const Region& region) {
+  std::vector<EventSpec> events;
+  const std::optional<Value> value = root.find("events");
+  if (!value) return events;
+  Team team{std::vector<int>(s.agents.positions.size(), -1), s.num_agents()};
+  const std::vector<Value> items = r.sequence(*value, "a list of events [{t, leave, arrive}, ...]");
+  for (std::size_t e = 0; e < items.size(); ++e) {
+    const Mapping m(r, items[e], {"t", "leave", "arrive"});
+    EventSpec ev;
+    ev.mark = source_mark(items[e]);
+    const Value t = m.require("t");
+    ev.t = r.number(t);
+    if (!(ev.t >= 0.0 && ev.t <= s.integrator.t_end)) {
+      r.fail_got(t, "a time in [0, integrator.t_end = " + time_text(s.integrator.t_end) + "]");
+    }
+    if (!events.empty() && !(ev.t > events.back().t)) {
+      r.fail_got(t, "a time after events[" + std::to_string(e - 1) + "].t = " + time_text(events.back().t));
+    }
+    if (!m.has("leave") && !m.has("arrive")) r.fail(items[e], "needs leave: [ids] or arrive: [[x, y], ...]");
+    if (const auto leave = m.find("leave")) read_leaves(r, *leave, e, ev.t, team, ev);
+    if (const auto arrive = m.find("arrive")) read_arrivals(r, *arrive, region, team, ev);
+    const int needed = std::max(2, s.order + 1);
+    if (team.present < needed) {
+      r.fail(items[e], "leaves " + std::to_string(team.present) + " agents at t = " + time_text(ev.t) + ", order " +
+                           std::to_string(s.order) + " needs at least " + std::to_string(needed));
+    }
+    events.push_back(std::move(ev));
+  }
+  if (!events.empty() && s.output.animation) {
+    r.fail(*value, "output.animation does not draw teams that change yet: leave it out with events "
+                   "(output.png and output.frames do)");
+  }
+  return events;
+}
+
 // Where the root node of each YAML document of `text` is, from an event pass that builds no nodes.
 // YAML::LoadAll would do, but yaml-cpp 0.7 (Debian 12) loops for ever, allocating, on some
 // invalid input such as a lone ',' (yaml-cpp issue #1040, fixed upstream in 0.8): its parser
@@ -1065,7 +1147,7 @@ Scenario parse_scenario(std::string_view yaml, const std::filesystem::path& file
   for (const Override& o : overrides) apply_override(r, document, o);
   const Mapping root(r, Value{document, "", document.Mark()},
                      {"region", "order", "agents", "density", "cost", "controller", "integrator",
-                      "quadrature", "output"});
+                      "quadrature", "output", "events"});
 
   Scenario s;
   s.source = file;
@@ -1081,6 +1163,7 @@ Scenario parse_scenario(std::string_view yaml, const std::filesystem::path& file
   s.integrator = read_integrator(r, root);
   s.quadrature = read_quadrature(r, root);
   s.output = read_output(r, root, file);
+  s.events = read_events(r, root, s, region);
   s.overrides = overrides;
   return s;
 }

@@ -157,6 +157,22 @@ void output_yaml(std::string& y, const OutputSpec& o) {
   }
 }
 
+// events, written only when there are some (a run without events has the scenario.yaml of before).
+void events_yaml(std::string& y, const std::vector<EventSpec>& events) {
+  if (events.empty()) return;
+  y += "events:\n";
+  for (const EventSpec& e : events) {
+    y += "  - {t: " + num(e.t);
+    if (!e.leave.empty()) {
+      y += ", leave: [";
+      for (std::size_t i = 0; i < e.leave.size(); ++i) y += (i ? ", " : "") + std::to_string(e.leave[i]);
+      y += "]";
+    }
+    if (!e.arrive.empty()) y += ", arrive: " + points(e.arrive);
+    y += "}\n";
+  }
+}
+
 }  // namespace
 
 std::string scenario_yaml(const Scenario& s) {
@@ -182,6 +198,7 @@ std::string scenario_yaml(const Scenario& s) {
   integrator_yaml(y, s.integrator);
   y += "quadrature:\n  tolerance: " + num(s.quadrature.tolerance) + "\n";
   output_yaml(y, s.output);
+  events_yaml(y, s.events);
   return y;
 }
 

@@ -67,6 +67,15 @@ control::AgentDynamics agent_dynamics(const DynamicsSpec& spec) {
   return d;
 }
 
+std::vector<control::AgentEvent> agent_events(const Scenario& scenario) {
+  std::vector<control::AgentEvent> out;
+  for (const EventSpec& e : scenario.events) {
+    for (int id : e.leave) out.push_back({e.t, control::AgentEvent::Kind::leave, id, Vec2::Zero()});
+    for (const Vec2& p : e.arrive) out.push_back({e.t, control::AgentEvent::Kind::arrive, 0, p});
+  }
+  return out;
+}
+
 control::Problem make_problem(const Scenario& scenario, const Density& density, const CostFunction& cost) {
   const Region q = scenario.region_shape();
   control::Problem p{q.hull(), scenario.order, &density, &cost, controller_options(scenario.controller)};

@@ -25,6 +25,9 @@ struct RunCheckpoint {
   std::uint64_t cost_bytes = 0;        ///< length of cost.csv's rows so far (header included)
   std::string scenario;                ///< the scenario file as first given (for summary.json)
   std::vector<std::string> command;    ///< the first run's command line (for summary.json)
+  /// With events: per agent id, the time of the first step it was present at and of the first
+  /// it was gone at (NaN: not yet; JSON null), as agents.csv says. Empty without events.
+  std::vector<double> arrived, left;
 };
 
 /// The checkpoint document.

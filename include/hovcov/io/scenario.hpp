@@ -210,6 +210,15 @@ struct OutputSpec {
   double checkpoint_seconds = 5.0;  ///< and at most this much wall time between them, > 0
 };
 
+/// `events[i]`: at time t the agents `leave` stop and leave the team, then agents appear at the
+/// points `arrive` (control/events.hpp). Ids: the initial agents are 0..n-1, each arrival takes
+/// the next unused id (n, n+1, ...) in file order.
+struct EventSpec {
+  double t = 0.0;           ///< in [0, integrator.t_end], increasing along the list
+  std::vector<int> leave;   ///< ids of agents present before the event, each leaving once
+  Points arrive;            ///< inside the region (not in an obstacle)
+  SourceMark mark;          ///< the event `{t, leave, arrive}` itself
+};
 /// One `--set KEY=VALUE` (or `--grid`, `--seed`) override, applied to the file before validation.
 struct Override {
   std::string key;    ///< dotted key path, e.g. `controller.gain`
@@ -235,6 +244,7 @@ struct Scenario {
   IntegratorSpec integrator;  ///< `integrator:`
   QuadratureSpec quadrature;  ///< `quadrature:`
   OutputSpec output;          ///< `output:`
+  std::vector<EventSpec> events;  ///< `events:` agents that leave or arrive; none by default
   std::vector<Override> overrides;  ///< the overrides applied (in order), for provenance
 
   /// n, the number of agents.

@@ -15,6 +15,7 @@
 ///   const io::SimulationSetup setup = io::simulation_setup(s);
 ///   control::simulate(io::make_problem(s, *phi, *f), s.agents.positions, setup.integrator,
 ///                     setup.simulation, observer);
+#include "hovcov/control/events.hpp"
 #include "hovcov/control/simulation.hpp"
 #include "hovcov/cost/cost_function.hpp"
 #include "hovcov/density/density.hpp"
@@ -41,6 +42,10 @@ struct SimulationSetup {
 
 /// The options of `scenario` (see the file comment).
 SimulationSetup simulation_setup(const Scenario& scenario);
+
+/// `events:` as the library's events: per entry its leaves, then its arrivals (so the arrivals
+/// take the ids n, n+1, ... in file order, as the scenario's ids say).
+std::vector<control::AgentEvent> agent_events(const Scenario& scenario);
 
 /// The problem (Q, k, phi, f, controller, agent model) of `scenario`; `density` and `cost` are borrowed and
 /// must outlive its use (normally make_density(scenario) and make_cost(scenario)).
