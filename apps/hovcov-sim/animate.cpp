@@ -109,6 +109,10 @@ int run_animate(const AnimateOptions& options) {
   const fs::path dir(options.dir);
   if (!fs::is_directory(dir)) throw io::IoError(dir.string(), "not a directory");
   const io::Scenario scenario = io::load_scenario((dir / "scenario.yaml").string());
+  if (!scenario.events.empty()) {  // the frames draw one team throughout (issue 23's events: not yet)
+    throw io::ScenarioError((dir / "scenario.yaml").string(), "a run with events (agents that leave or arrive) "
+                                                              "cannot be animated yet");
+  }
   const io::AnimationSpec spec = scenario.output.animation.value_or(io::AnimationSpec{"run.mp4"});
   const std::string name = options.file.empty() ? spec.file : options.file;
   render::animation_format(name);

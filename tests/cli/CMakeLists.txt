@@ -20,7 +20,8 @@ foreach(case help version usage same_agents explicit_agents missing_scenario unw
         broken_density_cost missing_raster run_outputs run_threads run_no_overwrite run_interrupt
         broken_values run_progress unwritable_out file_size_limit full_disk
         overrides override_errors unused_keys density_zero provenance new_keys force_stale
-        resume_usage kill_resume sweep figures animation)
+        resume_usage kill_resume sweep figures animation
+        events_run kill_resume_events events_redundancy)
   hovcov_cli_test(${case} ${case})
 endforeach()
 

@@ -1004,6 +1004,9 @@ def case_run_scenario(cli, a):
     # Rasters are named relative to the scenario file: make them absolute for the copy.
     text = re.sub(r"^(\s*)file:\s*(\S+)",
                   lambda m: f"{m.group(1)}file: {os.path.abspath(os.path.join(a.data, m.group(2)))}", text, flags=re.M)
+    # Events fall after two steps (their times are checked against t_end): without them here;
+    # the events_run and events_redundancy cases run them.
+    text = re.sub(r"^events:\n(?:[ -].*\n)*", "", text, flags=re.M)
     path = write_file(cli, a.arg, text)
     cli.expect(0, "run", path, "--quiet", "--out", os.path.join(cli.work, "out"))
     # trajectory.csv, cost.csv, summary.json and the partitions read back with csv and json.
@@ -1398,6 +1401,137 @@ def case_kill_resume(cli, a):
         proc.wait()
         cli.expect(0, "run", "--resume", "run", "--quiet")
         same_run_files(ref, run, "two kills")
+
+
+EVENTS_KILL_SCENARIO = KILL_SCENARIO + """events:
+  - {t: 0.5, leave: [1, 4]}
+  - {t: 1.0, arrive: [[0.5, 0.5]]}
+  - {t: 1.5, leave: [16, 7]}
+"""
+
+
+def read_events_run(out):
+    """trajectory.csv, cost.csv and agents.csv of a run with events, checked against each other:
+    rows only for the ids present, cost.csv's agents the count, agents.csv's times those rows'."""
+    header, traj = read_csv(os.path.join(out, "trajectory.csv"))
+    check(header[:4] == ["t", "agent", "x", "y"], f"trajectory.csv header {header}")
+    header, cost = read_csv(os.path.join(out, "cost.csv"))
+    check(header == ["t", "H", "grad_norm", "min_separation", "agents"], f"cost.csv header {header}")
+    header, agents = read_csv(os.path.join(out, "agents.csv"))
+    check(header == ["agent", "t_arrive", "t_leave"], f"agents.csv header {header}")
+    by_t = {}
+    for row in traj:
+        by_t.setdefault(row[0], []).append(int(row[1]))
+    check(list(by_t) == [r[0] for r in cost], "trajectory.csv and cost.csv have other steps")
+    for r in cost:
+        ids = by_t[r[0]]
+        check(ids == sorted(set(ids)) and len(ids) == int(r[4]), f"t = {r[0]}: ids {ids}, agents {r[4]}")
+        for a in agents:
+            arrived = a[1] != "" and float(a[1]) <= float(r[0])
+            gone = a[2] != "" and float(a[2]) <= float(r[0])
+            check((int(a[0]) in ids) == (arrived and not gone), f"t = {r[0]}: agent {a[0]} {a[1:]} but ids {ids}")
+    return by_t, cost, agents
+
+
+def case_events_run(cli, a):
+    """A run with events: who is present when, in agents.csv, trajectory.csv and cost.csv; every
+    output byte the same for 1 and 2 threads; scenario.yaml keeps the events; a broken event is one
+    located error line and leaves nothing behind."""
+    scenario = write_file(cli, "events.yaml", EVENTS_KILL_SCENARIO.replace("frames: true", "frames: false")
+                          .replace("every: 4", "every: 1"))
+    cli.expect(0, "run", scenario, "--quiet", "--out", "ev1", "--threads", "1")
+    cli.expect(0, "run", scenario, "--quiet", "--out", "ev2", "--threads", "2")
+    for name in ("trajectory.csv", "cost.csv", "agents.csv", "partition_final.json"):
+        check(open(os.path.join(cli.work, "ev1", name), "rb").read() == open(os.path.join(cli.work, "ev2", name), "rb").read(),
+              f"{name} differs between 1 and 2 threads")
+    by_t, cost, agents = read_events_run(os.path.join(cli.work, "ev1"))
+    # Effect at the first step at or after each event's time; ids 16 arrives, 1, 4, 16, 7 leave.
+    first_at = lambda t: min(float(r[0]) for r in cost if float(r[0]) >= t - 1e-12)
+    want = {1: ("0", first_at(0.5)), 4: ("0", first_at(0.5)), 7: ("0", first_at(1.5)),
+            16: (repr(first_at(1.0)), first_at(1.5))}
+    check(len(agents) == 17, f"{len(agents)} rows in agents.csv")
+    for row in agents:
+        i = int(row[0])
+        if i in want:
+            check(float(row[1]) == float(want[i][0]) and float(row[2]) == want[i][1], f"agents.csv row {row}, want {want[i]}")
+        else:
+            check(row[1:] == ["0", ""], f"agents.csv row {row}")
+    check(int(cost[0][4]) == 16 and int(cost[-1][4]) == 13, f"agents {cost[0][4]} .. {cost[-1][4]}")
+    check("events:" in open(os.path.join(cli.work, "ev1", "scenario.yaml")).read(), "scenario.yaml lost the events")
+    cli.expect(2, "animate", os.path.join(cli.work, "ev1"), stderr="cannot be animated yet")
+    # Broken: an unknown agent, a leave twice, an arrival in no man's land (exit 2, at the value).
+    for events, line, col, fragment in (
+            ("events:\n  - {t: 0.5, leave: [16]}\n", 10, 22, "events[0].leave[0]: agent 16 does not exist"),
+            ("events:\n  - {t: 0.5, leave: [3]}\n  - {t: 0.7, leave: [3]}\n", 11, 22, "events[1].leave[0]: agent 3 has already left (events[0])"),
+            ("events:\n  - {t: 0.5, arrive: [[2, 0.5]]}\n", 10, 23, "events[0].arrive[0]: the arrival lies outside the region"),
+            ("events:\n  - {t: 3, leave: [3]}\n", 10, 9, "events[0].t: must be a time in [0, integrator.t_end = 2]")):
+        bad = write_file(cli, "bad_events.yaml", KILL_SCENARIO.replace("dir: run", "dir: bad") + events)
+        cli.expect(2, "run", bad, "--quiet", stderr=located(bad, line, col, fragment))
+        check(not os.path.exists(os.path.join(cli.work, "bad")), "a broken scenario left an output directory")
+
+
+def case_kill_resume_events(cli, a):
+    """SIGKILL at random moments of a run with events (before, at and after them); --resume gives
+    the uninterrupted run's files byte for byte, agents.csv included."""
+    import signal
+    import time
+    scenario = write_file(cli, "kill.yaml", EVENTS_KILL_SCENARIO)
+    run = os.path.join(cli.work, "run")
+    ref = os.path.join(cli.work, "ref")
+    start = time.monotonic()
+    cli.expect(0, "run", scenario, "--quiet")
+    duration = time.monotonic() - start
+    os.rename(run, ref)
+    read_events_run(ref)
+    rng = random.Random(23)
+    resumed = 0
+    for trial in range(5):
+        shutil.rmtree(run, ignore_errors=True)
+        proc = subprocess.Popen([cli.exe, "run", scenario, "--quiet"], cwd=cli.work,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        time.sleep(rng.uniform(0.1, 1.0) * duration)
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(timeout=60)
+        code, _, err = cli.run("run", "--resume", "run", "--quiet")
+        if code == 3 and "nothing to resume" in err:
+            cli.expect(0, "run", scenario, "--quiet", *(["--force"] if os.path.exists(run) else []))
+        else:
+            check(code == 0, f"trial {trial}: --resume exit status {code}: {err}")
+            resumed += 1
+        same_run_files(ref, run, f"trial {trial}")
+        check(open(os.path.join(ref, "agents.csv"), "rb").read() == open(os.path.join(run, "agents.csv"), "rb").read(),
+              f"trial {trial}: agents.csv differs")
+    check(resumed >= 3, f"only {resumed} kills after the first checkpoint")
+
+
+def rows_at(traj, t):
+    return [(float(r[2]), float(r[3])) for r in traj if r[0] == t]
+
+
+def case_events_redundancy(cli, a):
+    """The shipped failures_order1/2 scenarios (shortened to the failure at t = 15): the
+    survivors' nearest-agent cost (evaluate at order 1 on their positions) rises less at order 2
+    than at order 1 (the library test measured x2.47 and x1.96)."""
+    rise = {}
+    for k in (1, 2):
+        path = os.path.join(a.data, f"failures_order{k}.yaml")
+        out = os.path.join(cli.work, f"f{k}")
+        cli.expect(0, "run", path, "--quiet", "--out", out, "--set", "integrator.t_end=15", "--set", "output.png=false")
+        _, traj = read_csv(os.path.join(out, "trajectory.csv"))
+        times = sorted({r[0] for r in traj}, key=float)
+        check(times[-1] == "15", f"last step at t = {times[-1]}")
+        H = []
+        for t in times[-2:]:
+            csv = os.path.join(cli.work, f"team{k}_{t}.csv")
+            with open(csv, "w") as f:
+                f.write("x,y\n" + "".join(f"{x!r},{y!r}\n" for x, y in rows_at(traj, t)))
+            doc = json.loads(cli.expect(0, "evaluate", path, "--set", "order=1", "--set", "events=[]",
+                                        "--set", "agents={file: " + csv + "}", "--json", "-")[0])
+            H.append(doc["H"])
+        check(len(rows_at(traj, times[-2])) == 18 and len(rows_at(traj, "15")) == 12, "not 18 then 12 agents")
+        rise[k] = H[1] / H[0]
+    print(f"nearest-agent cost of the survivors / of the team: order 1 x{rise[1]:.3f}, order 2 x{rise[2]:.3f}")
+    check(rise[2] < rise[1], f"order 2 rose x{rise[2]}, order 1 x{rise[1]}")
 
 
 def case_sweep(cli, a):
