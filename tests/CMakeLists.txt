@@ -17,7 +17,8 @@ if(HOVCOV_BUILD_TESTS AND HOVCOV_SANITIZE MATCHES "thread")
   add_executable(unit_threads
     unit/voronoi/parallel_build_test.cpp unit/voronoi/certified_vs_exact_test.cpp
     unit/voronoi/split_build_test.cpp unit/coverage/determinism_test.cpp
-    unit/control/simulation_test.cpp unit/control/decentralised_test.cpp)
+    unit/control/simulation_test.cpp unit/control/decentralised_test.cpp
+    unit/density/raster_sequence_test.cpp)
   target_link_libraries(unit_threads PRIVATE hovcov_core hovcov_io hovcov_test_support
     GTest::gtest GTest::gtest_main CGAL::CGAL TBB::tbb hovcov_warnings)
   gtest_discover_tests(unit_threads DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads)

@@ -498,9 +498,12 @@ void report_end(const RunOptions& o, const Setup& setup, const control::Simulati
 
 int simulate_and_write(const RunOptions& o, Setup& setup) {
   const io::Scenario& scenario = setup.scenario;
-  const std::unique_ptr<Density> density = io::make_density(scenario);
-  const std::unique_ptr<CostFunction> cost = io::make_cost(scenario);
   const std::unique_ptr<DensityOverTime> moving = io::make_density_over_time(scenario);
+  // A raster sequence's images are read once: phi at t = 0 is its own.
+  const std::shared_ptr<const Density> density = scenario.density.type == io::DensityType::raster_sequence
+                                                     ? moving->at(0.0)
+                                                     : std::shared_ptr<const Density>(io::make_density(scenario));
+  const std::unique_ptr<CostFunction> cost = io::make_cost(scenario);
   control::Problem problem = io::make_problem(scenario, *density, *cost);
   problem.density_over_time = moving.get();
   io::SimulationSetup sim = io::simulation_setup(scenario);

@@ -12,6 +12,7 @@
 #include "hovcov/control/control_config.hpp"
 
 #include "hovcov/quadrature/adaptive_integration.hpp"
+#include "hovcov/quadrature/raster_clipping.hpp"
 
 namespace hovcov::control {
 
@@ -23,6 +24,11 @@ Points centroid_rates(const OrderKDiagram& diagram, const coverage::Evaluation& 
   tbb::parallel_for(std::size_t{0}, cells.size(), [&](std::size_t c) {
     const OrderKCell& cell = cells[c];
     if (cell.polygon.size() < 3) return;  // narrower than the rounding: nothing to integrate
+    if (const RasterGrid* pixels = density.rate_grid(t)) {  // piecewise constant: exact
+      const PolygonMoments m = raster_moments(*pixels, cell.polygon);
+      moments[c] = Eigen::Vector3d(m.area, m.first.x(), m.first.y());
+      return;
+    }
     AdaptiveOptions o;
     o.rel_tol = rel_tol;
     o.abs_tol = rel_tol * (c < e.cell_mass.size() ? e.cell_mass[c] : 0.0);

@@ -17,6 +17,7 @@ std::string_view to_string(DensityType v) {
     case DensityType::uniform: return "uniform";
     case DensityType::gaussian_mixture: return "gaussian_mixture";
     case DensityType::raster: return "raster";
+    case DensityType::raster_sequence: return "raster_sequence";
   }
   return "?";
 }

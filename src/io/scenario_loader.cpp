@@ -622,6 +622,28 @@ void read_motion(const Reader& r, const Mapping& c, GaussianComponent& g) {
   if (!c.has("mean")) g.mean = g.waypoints.front().mean;
 }
 
+// density.frames: [{t, file}, ...], at least 2, times increasing (the images are read later,
+// by make_density_over_time, where their errors name the frame's file).
+void read_frames(const Reader& r, const Value& value, DensitySpec& spec) {
+  spec.frames_mark = source_mark(value);
+  const std::vector<Value> items = r.sequence(value, "a list of frames [{t, file}, ...]");
+  if (items.size() < 2) r.fail(value, "needs at least 2 frames (got " + std::to_string(items.size()) + ")");
+  for (std::size_t j = 0; j < items.size(); ++j) {
+    const Mapping m(r, items[j], {"t", "file"});
+    RasterFrameSpec f;
+    const Value t = m.require("t");
+    f.t = r.number(t);
+    if (j > 0 && !(f.t > spec.frames.back().t)) {
+      r.fail_got(t, "a time after frames[" + std::to_string(j - 1) + "].t = " + std::to_string(spec.frames.back().t));
+    }
+    const Value file = m.require("file");
+    f.file_mark = source_mark(file);
+    const std::filesystem::path path(r.string(file));
+    f.file = path.is_absolute() ? path : (r.base_dir() / path).lexically_normal();
+    spec.frames.push_back(std::move(f));
+  }
+}
+
 DensitySpec read_density(const Reader& r, const Mapping& root, const Points& region) {
   DensitySpec spec;
   const Bounds box = bounding_box(region);
@@ -629,14 +651,14 @@ DensitySpec read_density(const Reader& r, const Mapping& root, const Points& reg
   spec.bounds_max = box.hi;
   const std::optional<Value> value = root.find("density");
   if (!value) return spec;
-  const Mapping density(r, *value, {"type", "components", "file", "bounds"});
+  const Mapping density(r, *value, {"type", "components", "file", "bounds", "frames"});
   spec.mark = source_mark(*value);
   spec.type_mark = spec.components_mark = spec.file_mark = spec.bounds_mark = spec.mark;
   std::optional<Value> type_value = density.find("type");
   if (type_value) {
     spec.type_mark = source_mark(*type_value);
     spec.type = static_cast<DensityType>(
-        r.choice(*type_value, {"uniform", "gaussian_mixture", "raster"}));
+        r.choice(*type_value, {"uniform", "gaussian_mixture", "raster", "raster_sequence"}));
   }
 
   if (const auto components = density.find("components")) {
@@ -683,6 +705,7 @@ DensitySpec read_density(const Reader& r, const Mapping& root, const Points& reg
     const std::filesystem::path path(r.string(*file));
     spec.file = path.is_absolute() ? path : (r.base_dir() / path).lexically_normal();
   }
+  if (const auto frames = density.find("frames")) read_frames(r, *frames, spec);
   if (const auto bounds = density.find("bounds")) {
     spec.bounds_mark = source_mark(*bounds);
     const std::string expected = "[[xmin, ymin], [xmax, ymax]]";
@@ -699,12 +722,16 @@ DensitySpec read_density(const Reader& r, const Mapping& root, const Points& reg
   const std::string_view chosen = to_string(spec.type);
   only_for(r, density, "components", "type", "gaussian_mixture", chosen, !type_value);
   only_for(r, density, "file", "type", "raster", chosen, !type_value);
-  only_for(r, density, "bounds", "type", "raster", chosen, !type_value);
+  if (spec.type != DensityType::raster_sequence) only_for(r, density, "bounds", "type", "raster", chosen, !type_value);
+  only_for(r, density, "frames", "type", "raster_sequence", chosen, !type_value);
   if (spec.type == DensityType::gaussian_mixture && spec.components.empty()) {
     r.fail(density.mark(), density.origin(), density.path() + ".components: required key is missing (type gaussian_mixture)");
   }
   if (spec.type == DensityType::raster && spec.file.empty()) {
     r.fail(density.mark(), density.origin(), density.path() + ".file: required key is missing (type raster)");
+  }
+  if (spec.type == DensityType::raster_sequence && spec.frames.empty()) {
+    r.fail(density.mark(), density.origin(), density.path() + ".frames: required key is missing (type raster_sequence)");
   }
   return spec;
 }

@@ -10,6 +10,7 @@
 #include "hovcov/density/gaussian_mixture.hpp"
 #include "hovcov/density/grey_image.hpp"
 #include "hovcov/density/raster_density.hpp"
+#include "hovcov/density/raster_sequence.hpp"
 #include "hovcov/density/uniform_density.hpp"
 #include "hovcov/error.hpp"
 
@@ -103,6 +104,43 @@ std::unique_ptr<Density> make_raster(const DensitySpec& spec, const std::filesys
   }
 }
 
+// The raster sequence of density.frames: every image read once; errors at the frame's file (a
+// file that cannot be read: ScenarioInputError, exit 3).
+std::unique_ptr<RasterSequence> make_raster_sequence(const DensitySpec& spec, const std::filesystem::path& file) {
+  if (spec.frames.size() < 2) fail(file, spec.frames_mark, "density.frames: needs at least 2 frames");
+  const Vec2& lo = spec.bounds_min;
+  const Vec2& hi = spec.bounds_max;
+  if (!lo.allFinite() || !hi.allFinite() || !(lo.x() < hi.x()) || !(lo.y() < hi.y())) {
+    fail(file, spec.bounds_mark,
+         "density.bounds: must be [[xmin, ymin], [xmax, ymax]] with xmin < xmax and ymin < ymax");
+  }
+  std::vector<RasterFrame> frames;
+  for (std::size_t j = 0; j < spec.frames.size(); ++j) {
+    const RasterFrameSpec& f = spec.frames[j];
+    const std::string key = "density.frames[" + std::to_string(j) + "].file: ";
+    const SourceMark& m = f.file_mark;
+    try {
+      frames.push_back({f.t, RasterDensity::from_file(f.file, lo, hi).grid()});
+    } catch (const FileReadError& e) {
+      throw ScenarioInputError(f.file.string(), m.origin.empty() ? file.string() : m.origin,
+                               m.origin.empty() ? m.line : 0, m.origin.empty() ? m.column : 0, key + e.what());
+    } catch (const InvalidInput& e) {
+      fail(file, m, key + e.what());
+    }
+    const RasterGrid& first = frames.front().grid;
+    const RasterGrid& g = frames.back().grid;
+    if (g.width != first.width || g.height != first.height) {
+      fail(file, m, key + "the image is " + std::to_string(g.width) + "x" + std::to_string(g.height) +
+                        " pixels, frames[0]'s is " + std::to_string(first.width) + "x" + std::to_string(first.height));
+    }
+  }
+  try {
+    return std::make_unique<RasterSequence>(std::move(frames));
+  } catch (const InvalidInput& e) {  // times (checked by the loader already)
+    fail(file, spec.frames_mark, std::string("density.frames: ") + e.what());
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<Density> make_density(const DensitySpec& spec,
@@ -121,12 +159,16 @@ std::unique_ptr<Density> make_density(const DensitySpec& spec,
     }
     case DensityType::raster:
       return make_raster(spec, scenario_file);
+    case DensityType::raster_sequence:  // phi at t = 0
+      return std::make_unique<RasterDensity>(
+          static_cast<const RasterDensity&>(*make_raster_sequence(spec, scenario_file)->at(0.0)));
   }
   fail(scenario_file, spec.type_mark, "density.type: unknown value");
 }
 
 std::unique_ptr<DensityOverTime> make_density_over_time(const DensitySpec& spec,
                                                         const std::filesystem::path& scenario_file) {
+  if (spec.type == DensityType::raster_sequence) return make_raster_sequence(spec, scenario_file);
   if (spec.type != DensityType::gaussian_mixture) return nullptr;
   bool moves = false;
   for (const GaussianComponent& g : spec.components) moves = moves || g.moves();
@@ -184,9 +226,10 @@ void check_density_mass(const Scenario& scenario, double mass) {
   // A raster's phi is at most 1; clipping its pixels at an edge of Q that runs along a pixel
   // boundary leaves slivers of rounding size, so "zero" is below 1e-12 of Q's area there.
   const double area = scenario.region_shape().area();
-  const double zero = d.type == DensityType::raster ? 1e-12 * area : 0.0;
+  const bool raster = d.type == DensityType::raster || d.type == DensityType::raster_sequence;
+  const double zero = raster ? 1e-12 * area : 0.0;
   if (mass > zero) return;
-  if (d.type == DensityType::raster) {
+  if (raster) {
     fail(scenario.source, d.bounds_mark,
          "density.bounds: phi is zero over all of the region (the image spans [" + text(d.bounds_min.x()) +
              ", " + text(d.bounds_max.x()) + "] x [" + text(d.bounds_min.y()) + ", " + text(d.bounds_max.y()) +

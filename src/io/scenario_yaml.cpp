@@ -86,6 +86,14 @@ void density_yaml(std::string& y, const DensitySpec& d) {
     y += "  file: " + quoted(std::filesystem::absolute(d.file).lexically_normal().string()) + "\n";
     y += "  bounds: [" + point(d.bounds_min) + ", " + point(d.bounds_max) + "]\n";
   }
+  if (d.type == DensityType::raster_sequence) {
+    y += "  frames:\n";
+    for (const RasterFrameSpec& f : d.frames) {
+      y += "    - {t: " + num(f.t) + ", file: " + quoted(std::filesystem::absolute(f.file).lexically_normal().string()) +
+           "}\n";
+    }
+    y += "  bounds: [" + point(d.bounds_min) + ", " + point(d.bounds_max) + "]\n";
+  }
 }
 
 // agents.dynamics, written only for a model other than the default (a single-integrator run's

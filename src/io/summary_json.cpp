@@ -35,6 +35,12 @@ Json density_json(const DensitySpec& d) {
     }
     j["components"] = components;
   }
+  if (d.type == DensityType::raster_sequence) {
+    Json frames = Json::array();
+    for (const RasterFrameSpec& f : d.frames) frames.push_back({{"t", f.t}, {"file", f.file.string()}});
+    j["frames"] = frames;
+    j["bounds"] = Json::array({point(d.bounds_min), point(d.bounds_max)});
+  }
   if (d.type == DensityType::raster) {
     j["file"] = d.file.string();
     j["bounds"] = Json::array({point(d.bounds_min), point(d.bounds_max)});

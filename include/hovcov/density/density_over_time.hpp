@@ -14,6 +14,7 @@
 ///     the first / last waypoint outside their time span. dphi/dt is exact:
 ///       dphi/dt = sum_c [ dw_c/dt N_c(q) + w_c N_c(q) (q - m_c)^T Sigma_c^-1 dm_c/dt ],
 ///     taking at a waypoint time the derivative of the segment that starts there.
+///   - `RasterSequence` (raster_sequence.hpp): images with times, linear in time between them.
 ///   - `FunctionDensityOverTime`: any callable phi(q, t) (C++), with its derivative given, or
 ///     taken by central differences in t (step `config::density_time_step`).
 #include <functional>
@@ -22,6 +23,7 @@
 
 #include "hovcov/density/density.hpp"
 #include "hovcov/density/gaussian_mixture.hpp"
+#include "hovcov/density/raster_grid.hpp"
 #include "hovcov/geometry/vec2.hpp"
 
 namespace hovcov {
@@ -39,6 +41,13 @@ class DensityOverTime {
   virtual std::shared_ptr<const Density> at(double t) const = 0;
   /// dphi/dt at (q, t).
   virtual double rate(const Vec2& q, double t) const = 0;
+  /// dphi/dt(., t) as pixels when it is constant on each pixel of a grid (RasterSequence), else
+  /// null: the tracking law then integrates it exactly (raster_moments) instead of by quadrature.
+  /// Valid while the model lives.
+  virtual const RasterGrid* rate_grid(double t) const {
+    (void)t;
+    return nullptr;
+  }
 
  protected:
   /// @cond INTERNAL

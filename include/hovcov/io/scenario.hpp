@@ -62,7 +62,13 @@ struct AgentsSpec {
 };
 
 /// `density.type`.
-enum class DensityType { uniform, gaussian_mixture, raster };
+enum class DensityType { uniform, gaussian_mixture, raster, raster_sequence };
+/// `density.frames[j]` of a raster sequence: an image and its time.
+struct RasterFrameSpec {
+  double t = 0.0;              ///< strictly increasing along the frames
+  std::filesystem::path file;  ///< resolved against the scenario file's directory
+  SourceMark file_mark;        ///< `file`
+};
 
 /// `density.components[i].waypoints[j]`: where the component's mean is at time t.
 struct WaypointSpec {
@@ -101,6 +107,9 @@ struct DensitySpec {
   SourceMark components_mark;  ///< `density.components`
   SourceMark file_mark;        ///< `density.file`
   SourceMark bounds_mark;      ///< `density.bounds`
+  /// raster_sequence: the frames (>= 2), phi linear in time between them.
+  std::vector<RasterFrameSpec> frames;
+  SourceMark frames_mark;      ///< `density.frames`
 };
 
 /// `cost.type`.

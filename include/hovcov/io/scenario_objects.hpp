@@ -61,9 +61,12 @@ std::unique_ptr<CostFunction> make_cost(const CostSpec& spec, int order,
 void check_density_mass(const Scenario& scenario, double mass);
 
 /// phi(q, t) of `density:` when it moves (a gaussian_mixture with a component's `velocity` or
-/// `waypoints`), else null (then make_density is the whole story). make_density gives phi at
-/// t = 0 of a moving mixture (what `partition` and `evaluate` use).
-/// @throws ScenarioError  as make_density; waypoints whose weights are all zero at some time
+/// `waypoints`, or a raster_sequence: RasterSequence, each image read once), else null (then
+/// make_density is the whole story). make_density gives phi at t = 0 of a density that moves
+/// (what `partition` and `evaluate` use).
+/// @throws ScenarioError  as make_density; waypoints whose weights are all zero at some time;
+///         a frame's image that is broken or of another size than frames[0]'s (at its `file`)
+/// @throws ScenarioInputError  a frame's image that cannot be read (exit 3, at its `file`)
 std::unique_ptr<DensityOverTime> make_density_over_time(const DensitySpec& spec,
                                                         const std::filesystem::path& scenario_file);
 /// make_density_over_time(scenario.density, scenario.source).

@@ -18,6 +18,7 @@
 
 #include "hovcov/density/raster_density.hpp"
 #include "hovcov/io/scenario_loader.hpp"
+#include "hovcov/io/scenario_yaml.hpp"
 
 namespace hovcov::io {
 namespace {
@@ -298,6 +299,87 @@ TEST(ScenarioObjects, SpecsChangedInCodeAreCheckedAtTheirMarks) {
   cost_error(keep, 0, 12, "bistatic_radar", "cost.type: ");
   cost_error([](CostSpec& c) { c.type = CostType::pnorm; c.p = 0.5; }, 2, 12, "type:",
              "cost.p: must be a finite number >= 1 (got 0.5)");  // p not given: the cost mapping
+}
+
+}  // namespace
+}  // namespace hovcov::io
+
+// ---- density.type raster_sequence ------------------------------------------------------------
+
+namespace hovcov::io {
+namespace {
+
+// A sequence of two 2x2 frames at t = 1 and t = 3 (lines 6..10).
+std::string sequence_yaml(const std::string& first, const std::string& second, const std::string& t2 = "3") {
+  return kHead + "density:\n  type: raster_sequence\n  frames:\n    - {t: 1, file: " + first + "}\n    - {t: " + t2 +
+         ", file: " + second + "}\n";
+}
+
+TEST(ScenarioObjects, RasterSequenceIsReadOnceInterpolatedAndWrittenBack) {
+  const TempDir dir;
+  dir.write("a.pgm", "P2\n2 2\n4\n0 1\n2 4\n");
+  dir.write("b.pgm", "P2\n2 2\n4\n4 3\n2 0\n");
+  const fs::path file = dir.path() / "s.yaml";
+  const Scenario s = parse_scenario(sequence_yaml("a.pgm", "b.pgm"), file);
+  ASSERT_EQ(s.density.type, DensityType::raster_sequence);
+  ASSERT_EQ(s.density.frames.size(), 2u);
+  EXPECT_EQ(s.density.frames[1].file, dir.path() / "b.pgm");
+  const std::unique_ptr<DensityOverTime> moving = make_density_over_time(s);
+  ASSERT_NE(moving, nullptr);
+  // Top-left pixel: 0 at t = 1, 1 at t = 3; at t = 2 the mean, 0.5; its rate 0.5 per unit time.
+  const Vec2 top_left(0.25, 0.75);
+  EXPECT_EQ(moving->at(0.0)->value(top_left), 0.0);
+  EXPECT_DOUBLE_EQ(moving->at(2.0)->value(top_left), 0.5);
+  EXPECT_DOUBLE_EQ(moving->rate(top_left, 2.0), 0.5);
+  EXPECT_EQ(make_density(s)->value(Vec2(0.75, 0.25)), 1.0);  // phi at t = 0: the first frame's
+  // scenario.yaml writes the frames back (absolute paths) and reads back the same.
+  const Scenario back = parse_scenario(scenario_yaml(s), dir.path() / "again.yaml");
+  ASSERT_EQ(back.density.frames.size(), 2u);
+  EXPECT_EQ(back.density.frames[1].t, 3.0);
+  EXPECT_EQ(back.density.frames[1].file, s.density.frames[1].file);
+}
+
+TEST(ScenarioObjects, BrokenRasterSequencesAreLocated) {
+  const TempDir dir;
+  dir.write("a.pgm", "P2\n2 2\n4\n0 1\n2 4\n");
+  dir.write("wide.pgm", "P2\n3 2\n4\n0 1 2\n2 4 4\n");
+  dir.write("zero.pgm", "P2\n2 2\n4\n0 0\n0 0\n");
+  const fs::path file = dir.path() / "s.yaml";
+  auto expect_scenario_error = [&](const std::string& yaml, int line, int column, const std::string& fragment) {
+    try {
+      const Scenario s = parse_scenario(yaml, file);
+      (void)make_density_over_time(s);
+      ADD_FAILURE() << "no error, expected " << fragment;
+    } catch (const ScenarioInputError&) {
+      ADD_FAILURE() << "an input error, expected " << fragment;
+    } catch (const ScenarioError& e) {
+      expect_located(e, file, line, column, fragment);
+    }
+  };
+  const std::string seq = sequence_yaml("a.pgm", "wide.pgm");
+  expect_scenario_error(seq, 10, column_of(seq, 10, "wide.pgm"),
+                        "density.frames[1].file: the image is 3x2 pixels, frames[0]'s is 2x2");
+  const std::string order = sequence_yaml("a.pgm", "a.pgm", "0.5");
+  expect_scenario_error(order, 10, column_of(order, 10, "0.5"), "density.frames[1].t: must be a time after frames[0].t");
+  const std::string zero = sequence_yaml("a.pgm", "zero.pgm");
+  expect_scenario_error(zero, 10, column_of(zero, 10, "zero.pgm"), "density.frames[1].file: ");
+  expect_scenario_error(kHead + "density:\n  type: raster_sequence\n  frames: [{t: 0, file: a.pgm}]\n", 8, 11,
+                        "density.frames: needs at least 2 frames (got 1)");
+  expect_scenario_error(kHead + "density:\n  type: raster_sequence\n  frames: [{t: 0}, {t: 1, file: a.pgm}]\n", 8, 12,
+                        "density.frames[0].file: required key is missing");
+  expect_scenario_error(kHead + "density:\n  type: raster_sequence\n", 7, 3, "density.frames: required key is missing");
+  expect_scenario_error(kHead + "density:\n  type: raster\n  file: a.pgm\n"
+                                "  frames: [{t: 0, file: a.pgm}, {t: 1, file: a.pgm}]\n", 9, 11,
+                        "only density.type raster_sequence uses frames");
+  // A frame that cannot be read: an input error (exit 3) at its file.
+  const std::string missing = sequence_yaml("a.pgm", "missing.pgm");
+  try {
+    (void)make_density_over_time(parse_scenario(missing, file));
+    ADD_FAILURE() << "no error";
+  } catch (const ScenarioInputError& e) {
+    expect_located(e, file, 10, column_of(missing, 10, "missing.pgm"), "density.frames[1].file: image '");
+    EXPECT_EQ(e.path(), (dir.path() / "missing.pgm").string());
+  }
 }
 
 }  // namespace
