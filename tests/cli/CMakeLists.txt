@@ -21,7 +21,7 @@ foreach(case help version usage same_agents explicit_agents missing_scenario unw
         broken_values run_progress unwritable_out file_size_limit full_disk
         overrides override_errors unused_keys density_zero provenance new_keys force_stale
         resume_usage kill_resume sweep figures animation
-        events_run kill_resume_events events_redundancy)
+        events_run kill_resume_events events_redundancy raster_sequence)
   hovcov_cli_test(${case} ${case})
 endforeach()
 

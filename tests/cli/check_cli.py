@@ -1012,7 +1012,8 @@ def case_run_scenario(cli, a):
     # trajectory.csv, cost.csv, summary.json and the partitions read back with csv and json.
     uniform = scenario_density(os.path.join(a.data, a.arg)) == "uniform"
     # The repulsion is not part of H; a moving density and inertia make H rise legitimately.
-    monotone = not any(word in text for word in ("separation", "velocity:", "waypoints:", "double_integrator"))
+    monotone = not any(word in text for word in ("separation", "velocity:", "waypoints:", "double_integrator",
+                                                 "raster_sequence"))
     summary = check_run_dir(os.path.join(cli.work, "out"), len(json.loads(
         cli.expect(0, "partition", path, "--json", "-")[0])["sites"]), order=scenario_order(path),
         monotone=monotone, uniform=uniform)
@@ -1532,6 +1533,27 @@ def case_events_redundancy(cli, a):
         rise[k] = H[1] / H[0]
     print(f"nearest-agent cost of the survivors / of the team: order 1 x{rise[1]:.3f}, order 2 x{rise[2]:.3f}")
     check(rise[2] < rise[1], f"order 2 rose x{rise[2]}, order 1 x{rise[1]}")
+
+
+def case_raster_sequence(cli, a):
+    """density.type raster_sequence from the CLI: a missing frame exits 3 and a frame of another
+    size exits 2, each one error line at the frame's file; scenario.yaml keeps the frames."""
+    write_file(cli, "f0.pgm", "P2\n2 2\n4\n0 1\n2 4\n")
+    write_file(cli, "f1.pgm", "P2\n2 2\n4\n4 3\n2 0\n")
+    write_file(cli, "wide.pgm", "P2\n3 2\n4\n0 1 2\n2 4 4\n")
+    text = DENSITY_HEAD + "density:\n  type: raster_sequence\n  frames:\n    - {t: 0, file: f0.pgm}\n" \
+                          "    - {t: 1, file: %s}\n"
+    for frame, status, fragment in (("missing.pgm", 3, "density.frames[1].file: image '"),
+                                    ("wide.pgm", 2, "density.frames[1].file: the image is 3x2 pixels, frames[0]'s is 2x2")):
+        path = write_file(cli, "seq.yaml", text % frame)
+        for cmd in ("partition", "evaluate"):
+            cli.expect(status, cmd, path, stderr=located(path, 10, 20, fragment))
+        cli.expect(status, "run", path, "--quiet", "--out", "seq_bad", stderr=located(path, 10, 20, fragment))
+        check(not os.path.exists(os.path.join(cli.work, "seq_bad")), "a broken scenario left an output directory")
+    path = write_file(cli, "seq.yaml", text % "f1.pgm")
+    cli.expect(0, "run", path, "--quiet", "--out", "seq", "--set", "integrator.t_end=0.1", "--set", "output.png=false")
+    check(os.path.abspath(os.path.join(cli.work, "f1.pgm")) in open(os.path.join(cli.work, "seq", "scenario.yaml")).read(),
+          "scenario.yaml lost the frames")
 
 
 def case_sweep(cli, a):
