@@ -1,5 +1,5 @@
-# Wheeled robots: 20 unicycles at order 2 in the unit square (the office region with obstacles
-# is another issue's), gradient law applied to a point 0.05 ahead of each wheel axis
+# Wheeled robots: 20 unicycles at order 2 in the unit square (on the office floor with its
+# pillars: office_unicycles_order2.yaml), gradient law applied to a point 0.05 ahead of each wheel axis
 # (docs/mathematics.md, "Agent dynamics"); speed at most 0.2, turn rate at most 2 rad per time
 # unit, all starting with heading 0 (facing +x). trajectory.csv gains the heading theta.
 region:

@@ -49,9 +49,12 @@ void for_each_agent(int n, const Body& body) {
 
 // Every agent's step from `before` kept in Q's free space (Q not convex; move_in_free_space),
 // on the positions (the state's first 2n entries).
-void move_state(const Region& q, const State& before, State& x, int n) {
+// A unicycle cannot move sideways: its step stops at the wall it meets (heading kept; it turns
+// away on later steps) instead of sliding along it.
+void move_state(const Region& q, const State& before, State& x, int n, bool slide) {
   for_each_agent(n, [&](int i) {
-    const Vec2 p = move_in_free_space(q, Vec2(before[2 * i], before[2 * i + 1]), Vec2(x[2 * i], x[2 * i + 1]));
+    const Vec2 from(before[2 * i], before[2 * i + 1]), to(x[2 * i], x[2 * i + 1]);
+    const Vec2 p = slide ? move_in_free_space(q, from, to) : stop_in_free_space(q, from, to);
     x[2 * i] = p.x();
     x[2 * i + 1] = p.y();
   });
@@ -399,7 +402,7 @@ class StallWindow {
 // within a non-convex Q's free space from where the step began).
 void apply_step(const Problem& problem, const State& before, State& x, int n) {
   if (problem.free_space) {
-    move_state(*problem.free_space, before, x, n);
+    move_state(*problem.free_space, before, x, n, problem.dynamics.model != AgentModel::unicycle);
   } else {
     project_state(problem.region, x, n);
   }

@@ -108,4 +108,12 @@ Vec2 move_in_free_space(const Region& region, const Vec2& from, const Vec2& to) 
   return best;
 }
 
+Vec2 stop_in_free_space(const Region& region, const Vec2& from, const Vec2& to) {
+  const double slack = config::free_space_slack * std::max(1.0, largest_abs_coordinate(region.outer()));
+  const Vec2 start = in_free_space(region, from, slack) ? from : nearest_point_in(region, from);
+  const auto [t, edge] = first_exit(region, edges_of(region), start, to, slack);
+  if (edge < 0 && t >= 1.0 && in_free_space(region, to, slack)) return to;
+  return stop_at(region, start, to, std::min(t, 1.0), slack);
+}
+
 }  // namespace hovcov

@@ -30,4 +30,12 @@ inline constexpr double free_space_slack = 1e-12;
 /// @return the position after the step, in Q up to the slack
 Vec2 move_in_free_space(const Region& region, const Vec2& from, const Vec2& to);
 
+/// As move_in_free_space without the slide: the agent stops where its straight path first
+/// leaves Q (for agents that cannot move sideways, such as unicycles).
+/// @param[in] region  Q
+/// @param[in] from    the position before the step (in Q up to the slack)
+/// @param[in] to      the proposed position
+/// @return `to` when the whole path lies in Q, else the path's last point in Q (up to the slack)
+Vec2 stop_in_free_space(const Region& region, const Vec2& from, const Vec2& to);
+
 }  // namespace hovcov

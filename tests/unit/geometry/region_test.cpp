@@ -81,6 +81,23 @@ TEST(Region, ErrorsNameTheRingAndTheVertex) {
   EXPECT_NE(e.find("outer boundary"), std::string::npos) << e;
 }
 
+// stop_in_free_space (unicycles): the same first contact, no slide. The contact points are
+// where the straight path meets the wall's face x = 0.5 (y = 0.5 + 0.1 * 0.2 / 0.4) and the
+// outer ring x = 0 (y = 0.2 + 0.2 * 0.2 / 0.5).
+TEST(FreeSpaceMotion, StopWithoutSlideEndsAtTheFirstContact) {
+  const Region q(kSquare, {rect(0.5, 0.1, 0.5001, 0.9)});
+  const Vec2 wall = stop_in_free_space(q, {0.3, 0.5}, {0.7, 0.6});
+  EXPECT_DOUBLE_EQ(wall.x(), 0.5);
+  EXPECT_NEAR(wall.y(), 0.55, 1e-12);
+  const Vec2 out = stop_in_free_space(q, {0.2, 0.2}, {-0.3, 0.4});
+  EXPECT_NEAR(out.x(), 0.0, 1e-12);
+  EXPECT_NEAR(out.y(), 0.28, 1e-12);
+  EXPECT_TRUE(q.contains(out) || (nearest_point_in(q, out) - out).norm() < 1e-12);
+  EXPECT_EQ(stop_in_free_space(q, {0.2, 0.2}, {0.3, 0.25}), Vec2(0.3, 0.25));  // free: kept
+  EXPECT_EQ(stop_in_free_space(q, {0.5, 0.5}, {0.4, 0.5}), Vec2(0.4, 0.5));    // away from the wall
+  EXPECT_EQ(stop_in_free_space(q, {0.5, 0.5}, {0.6, 0.55}), Vec2(0.5, 0.5));   // into it: stays
+}
+
 TEST(FreeSpaceMotion, StopsAtAThinWallAndSlidesAlongIt) {
   const Region q(kSquare, {rect(0.5, 0.1, 0.5001, 0.9)});
   // Straight through the wall (1e-4 thick, step 0.4): stops on its face, slides up by 0.1.
