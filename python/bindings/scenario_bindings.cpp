@@ -97,6 +97,10 @@ py::object run_py(const py::handle& s_or_path, const py::handle& threads, const 
   PyScenario sc = scenario_of(s_or_path);
   if (!overrides.is_none()) sc = with_overrides(sc, overrides);
   const io::Scenario& s = sc.value;
+  if (!s.events.empty()) {  // not silently a run without them
+    throw InvalidInput("hovcov.run: scenario events (agents that leave or arrive) are not supported here yet: "
+                       "run it with hovcov-sim run, whose agents.csv says who was present when");
+  }
   const Region shape = s.region_shape();
   SimulationRequest q{shape.hull()};
   if (!shape.is_convex()) q.free_space = shape;  // the diagram cut to Q, agents kept in it

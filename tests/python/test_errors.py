@@ -119,6 +119,8 @@ CASES = [
 SCENARIO = ("region: {polygon: [[0,0],[1,0],[1,1],[0,1]]}\norder: 2\n"
             "agents: {random: {count: 5, seed: 1}}\nintegrator: {t_end: 0.2}\n")
 CASES += [
+    (lambda: hovcov.run(hovcov.parse_scenario(SCENARIO + "events: [{t: 0.1, leave: [0]}]\n")), ValueError,
+     "hovcov.run: scenario events"),
     (lambda: hovcov.parse_scenario(SCENARIO, overrides={"order": 5}), ValueError, "order"),
     (lambda: hovcov.parse_scenario(SCENARIO, overrides={"order.x": 1}), ValueError,
      "overrides['order.x'] = 1: order.x: order is not a mapping"),
