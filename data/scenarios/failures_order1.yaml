@@ -1,5 +1,5 @@
-# Redundancy against failures, the order-1 reference: failures_order2.yaml at order 1 (the
-# paper's Lloyd-like law). 18 agents, every third fails at t = 15; see failures_order2.yaml.
+# Redundancy against failures, the order-1 reference: failures_order2.yaml at order 1 (ordinary
+# Voronoi coverage). 18 agents, every third fails at t = 15; see failures_order2.yaml.
 region:
   polygon: [[0, 0], [1, 0], [1, 1], [0, 1]]
 order: 1
