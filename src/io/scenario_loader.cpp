@@ -622,6 +622,28 @@ void read_motion(const Reader& r, const Mapping& c, GaussianComponent& g) {
   if (!c.has("mean")) g.mean = g.waypoints.front().mean;
 }
 
+// density.frames: [{t, file}, ...], at least 2, times increasing (the images are read later,
+// by make_density_over_time, where their errors name the frame's file).
+void read_frames(const Reader& r, const Value& value, DensitySpec& spec) {
+  spec.frames_mark = source_mark(value);
+  const std::vector<Value> items = r.sequence(value, "a list of frames [{t, file}, ...]");
+  if (items.size() < 2) r.fail(value, "needs at least 2 frames (got " + std::to_string(items.size()) + ")");
+  for (std::size_t j = 0; j < items.size(); ++j) {
+    const Mapping m(r, items[j], {"t", "file"});
+    RasterFrameSpec f;
+    const Value t = m.require("t");
+    f.t = r.number(t);
+    if (j > 0 && !(f.t > spec.frames.back().t)) {
+      r.fail_got(t, "a time after frames[" + std::to_string(j - 1) + "].t = " + std::to_string(spec.frames.back().t));
+    }
+    const Value file = m.require("file");
+    f.file_mark = source_mark(file);
+    const std::filesystem::path path(r.string(file));
+    f.file = path.is_absolute() ? path : (r.base_dir() / path).lexically_normal();
+    spec.frames.push_back(std::move(f));
+  }
+}
+
 DensitySpec read_density(const Reader& r, const Mapping& root, const Points& region) {
   DensitySpec spec;
   const Bounds box = bounding_box(region);
@@ -629,14 +651,14 @@ DensitySpec read_density(const Reader& r, const Mapping& root, const Points& reg
   spec.bounds_max = box.hi;
   const std::optional<Value> value = root.find("density");
   if (!value) return spec;
-  const Mapping density(r, *value, {"type", "components", "file", "bounds"});
+  const Mapping density(r, *value, {"type", "components", "file", "bounds", "frames"});
   spec.mark = source_mark(*value);
   spec.type_mark = spec.components_mark = spec.file_mark = spec.bounds_mark = spec.mark;
   std::optional<Value> type_value = density.find("type");
   if (type_value) {
     spec.type_mark = source_mark(*type_value);
     spec.type = static_cast<DensityType>(
-        r.choice(*type_value, {"uniform", "gaussian_mixture", "raster"}));
+        r.choice(*type_value, {"uniform", "gaussian_mixture", "raster", "raster_sequence"}));
   }
 
   if (const auto components = density.find("components")) {
@@ -683,6 +705,7 @@ DensitySpec read_density(const Reader& r, const Mapping& root, const Points& reg
     const std::filesystem::path path(r.string(*file));
     spec.file = path.is_absolute() ? path : (r.base_dir() / path).lexically_normal();
   }
+  if (const auto frames = density.find("frames")) read_frames(r, *frames, spec);
   if (const auto bounds = density.find("bounds")) {
     spec.bounds_mark = source_mark(*bounds);
     const std::string expected = "[[xmin, ymin], [xmax, ymax]]";
@@ -699,12 +722,16 @@ DensitySpec read_density(const Reader& r, const Mapping& root, const Points& reg
   const std::string_view chosen = to_string(spec.type);
   only_for(r, density, "components", "type", "gaussian_mixture", chosen, !type_value);
   only_for(r, density, "file", "type", "raster", chosen, !type_value);
-  only_for(r, density, "bounds", "type", "raster", chosen, !type_value);
+  if (spec.type != DensityType::raster_sequence) only_for(r, density, "bounds", "type", "raster", chosen, !type_value);
+  only_for(r, density, "frames", "type", "raster_sequence", chosen, !type_value);
   if (spec.type == DensityType::gaussian_mixture && spec.components.empty()) {
     r.fail(density.mark(), density.origin(), density.path() + ".components: required key is missing (type gaussian_mixture)");
   }
   if (spec.type == DensityType::raster && spec.file.empty()) {
     r.fail(density.mark(), density.origin(), density.path() + ".file: required key is missing (type raster)");
+  }
+  if (spec.type == DensityType::raster_sequence && spec.frames.empty()) {
+    r.fail(density.mark(), density.origin(), density.path() + ".frames: required key is missing (type raster_sequence)");
   }
   return spec;
 }
@@ -901,6 +928,88 @@ OutputSpec read_output(const Reader& r, const Mapping& root, const std::filesyst
   return spec;
 }
 
+// ---- events ------------------------------------------------------------------------------------
+
+// Who is present while the events are read: the ids present, the next arrival's id, and for an
+// id that left, the event it left at.
+struct Team {
+  std::vector<int> left_at;  // per id: the event index it left at, -1 while present
+  int present = 0;
+};
+
+std::string time_text(double t) {
+  std::ostringstream out;
+  out << t;
+  return out.str();
+}
+
+void read_leaves(const Reader& r, const Value& value, std::size_t e, double t, Team& team, EventSpec& ev) {
+  for (const Value& item : r.sequence(value, "a list of agent ids [i, ...]")) {
+    const long long id = r.integer(item, 0, std::numeric_limits<int>::max(), "an agent id (an integer >= 0)");
+    const auto slot = static_cast<std::size_t>(id);
+    if (slot >= team.left_at.size()) {
+      r.fail(item, "agent " + std::to_string(id) + " does not exist at t = " + time_text(t) + " (ids 0.." +
+                       std::to_string(team.left_at.size() - 1) + " so far: the initial agents, then the arrivals)");
+    }
+    if (team.left_at[slot] >= 0) {
+      r.fail(item, "agent " + std::to_string(id) + " has already left (events[" + std::to_string(team.left_at[slot]) +
+                       "])");
+    }
+    team.left_at[slot] = static_cast<int>(e);
+    --team.present;
+    ev.leave.push_back(static_cast<int>(id));
+  }
+}
+
+void read_arrivals(const Reader& r, const Value& value, const Region& region, Team& team, EventSpec& ev) {
+  for (const Value& item : r.sequence(value, "a list of points [[x, y], ...]")) {
+    const Vec2 p = r.point(item);
+    if (!region.contains(p)) {
+      const bool in_hole = !region.holes().empty() && Region(region.outer(), {}).contains(p);
+      r.fail(item, in_hole ? "the arrival lies inside an obstacle (region.holes)" : "the arrival lies outside the region");
+    }
+    ev.arrive.push_back(p);
+    team.left_at.push_back(-1);
+    ++team.present;
+  }
+}
+
+// events: [{t, leave: [ids], arrive: [[x, y], ...]}, ...], times increasing in [0, t_end].
+std::vector<EventSpec> read_events(const Reader& r, const Mapping& root, const Scenario& s, const Region& region) {
+  std::vector<EventSpec> events;
+  const std::optional<Value> value = root.find("events");
+  if (!value) return events;
+  Team team{std::vector<int>(s.agents.positions.size(), -1), s.num_agents()};
+  const std::vector<Value> items = r.sequence(*value, "a list of events [{t, leave, arrive}, ...]");
+  for (std::size_t e = 0; e < items.size(); ++e) {
+    const Mapping m(r, items[e], {"t", "leave", "arrive"});
+    EventSpec ev;
+    ev.mark = source_mark(items[e]);
+    const Value t = m.require("t");
+    ev.t = r.number(t);
+    if (!(ev.t >= 0.0 && ev.t <= s.integrator.t_end)) {
+      r.fail_got(t, "a time in [0, integrator.t_end = " + time_text(s.integrator.t_end) + "]");
+    }
+    if (!events.empty() && !(ev.t > events.back().t)) {
+      r.fail_got(t, "a time after events[" + std::to_string(e - 1) + "].t = " + time_text(events.back().t));
+    }
+    if (!m.has("leave") && !m.has("arrive")) r.fail(items[e], "needs leave: [ids] or arrive: [[x, y], ...]");
+    if (const auto leave = m.find("leave")) read_leaves(r, *leave, e, ev.t, team, ev);
+    if (const auto arrive = m.find("arrive")) read_arrivals(r, *arrive, region, team, ev);
+    const int needed = std::max(2, s.order + 1);
+    if (team.present < needed) {
+      r.fail(items[e], "leaves " + std::to_string(team.present) + " agents at t = " + time_text(ev.t) + ", order " +
+                           std::to_string(s.order) + " needs at least " + std::to_string(needed));
+    }
+    events.push_back(std::move(ev));
+  }
+  if (!events.empty() && s.output.animation) {
+    r.fail(*value, "output.animation does not draw teams that change yet: leave it out with events "
+                   "(output.png and output.frames do)");
+  }
+  return events;
+}
+
 // Where the root node of each YAML document of `text` is, from an event pass that builds no nodes.
 // YAML::LoadAll would do, but yaml-cpp 0.7 (Debian 12) loops for ever, allocating, on some
 // invalid input such as a lone ',' (yaml-cpp issue #1040, fixed upstream in 0.8): its parser
@@ -1065,7 +1174,7 @@ Scenario parse_scenario(std::string_view yaml, const std::filesystem::path& file
   for (const Override& o : overrides) apply_override(r, document, o);
   const Mapping root(r, Value{document, "", document.Mark()},
                      {"region", "order", "agents", "density", "cost", "controller", "integrator",
-                      "quadrature", "output"});
+                      "quadrature", "output", "events"});
 
   Scenario s;
   s.source = file;
@@ -1081,6 +1190,7 @@ Scenario parse_scenario(std::string_view yaml, const std::filesystem::path& file
   s.integrator = read_integrator(r, root);
   s.quadrature = read_quadrature(r, root);
   s.output = read_output(r, root, file);
+  s.events = read_events(r, root, s, region);
   s.overrides = overrides;
   return s;
 }

@@ -86,6 +86,14 @@ void density_yaml(std::string& y, const DensitySpec& d) {
     y += "  file: " + quoted(std::filesystem::absolute(d.file).lexically_normal().string()) + "\n";
     y += "  bounds: [" + point(d.bounds_min) + ", " + point(d.bounds_max) + "]\n";
   }
+  if (d.type == DensityType::raster_sequence) {
+    y += "  frames:\n";
+    for (const RasterFrameSpec& f : d.frames) {
+      y += "    - {t: " + num(f.t) + ", file: " + quoted(std::filesystem::absolute(f.file).lexically_normal().string()) +
+           "}\n";
+    }
+    y += "  bounds: [" + point(d.bounds_min) + ", " + point(d.bounds_max) + "]\n";
+  }
 }
 
 // agents.dynamics, written only for a model other than the default (a single-integrator run's
@@ -157,6 +165,22 @@ void output_yaml(std::string& y, const OutputSpec& o) {
   }
 }
 
+// events, written only when there are some (a run without events has the scenario.yaml of before).
+void events_yaml(std::string& y, const std::vector<EventSpec>& events) {
+  if (events.empty()) return;
+  y += "events:\n";
+  for (const EventSpec& e : events) {
+    y += "  - {t: " + num(e.t);
+    if (!e.leave.empty()) {
+      y += ", leave: [";
+      for (std::size_t i = 0; i < e.leave.size(); ++i) y += (i ? ", " : "") + std::to_string(e.leave[i]);
+      y += "]";
+    }
+    if (!e.arrive.empty()) y += ", arrive: " + points(e.arrive);
+    y += "}\n";
+  }
+}
+
 }  // namespace
 
 std::string scenario_yaml(const Scenario& s) {
@@ -182,6 +206,7 @@ std::string scenario_yaml(const Scenario& s) {
   integrator_yaml(y, s.integrator);
   y += "quadrature:\n  tolerance: " + num(s.quadrature.tolerance) + "\n";
   output_yaml(y, s.output);
+  events_yaml(y, s.events);
   return y;
 }
 

@@ -62,7 +62,13 @@ struct AgentsSpec {
 };
 
 /// `density.type`.
-enum class DensityType { uniform, gaussian_mixture, raster };
+enum class DensityType { uniform, gaussian_mixture, raster, raster_sequence };
+/// `density.frames[j]` of a raster sequence: an image and its time.
+struct RasterFrameSpec {
+  double t = 0.0;              ///< strictly increasing along the frames
+  std::filesystem::path file;  ///< resolved against the scenario file's directory
+  SourceMark file_mark;        ///< `file`
+};
 
 /// `density.components[i].waypoints[j]`: where the component's mean is at time t.
 struct WaypointSpec {
@@ -101,6 +107,9 @@ struct DensitySpec {
   SourceMark components_mark;  ///< `density.components`
   SourceMark file_mark;        ///< `density.file`
   SourceMark bounds_mark;      ///< `density.bounds`
+  /// raster_sequence: the frames (>= 2), phi linear in time between them.
+  std::vector<RasterFrameSpec> frames;
+  SourceMark frames_mark;      ///< `density.frames`
 };
 
 /// `cost.type`.
@@ -210,6 +219,15 @@ struct OutputSpec {
   double checkpoint_seconds = 5.0;  ///< and at most this much wall time between them, > 0
 };
 
+/// `events[i]`: at time t the agents `leave` stop and leave the team, then agents appear at the
+/// points `arrive` (control/events.hpp). Ids: the initial agents are 0..n-1, each arrival takes
+/// the next unused id (n, n+1, ...) in file order.
+struct EventSpec {
+  double t = 0.0;           ///< in [0, integrator.t_end], increasing along the list
+  std::vector<int> leave;   ///< ids of agents present before the event, each leaving once
+  Points arrive;            ///< inside the region (not in an obstacle)
+  SourceMark mark;          ///< the event `{t, leave, arrive}` itself
+};
 /// One `--set KEY=VALUE` (or `--grid`, `--seed`) override, applied to the file before validation.
 struct Override {
   std::string key;    ///< dotted key path, e.g. `controller.gain`
@@ -235,6 +253,7 @@ struct Scenario {
   IntegratorSpec integrator;  ///< `integrator:`
   QuadratureSpec quadrature;  ///< `quadrature:`
   OutputSpec output;          ///< `output:`
+  std::vector<EventSpec> events;  ///< `events:` agents that leave or arrive; none by default
   std::vector<Override> overrides;  ///< the overrides applied (in order), for provenance
 
   /// n, the number of agents.
