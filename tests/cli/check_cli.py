@@ -1353,44 +1353,60 @@ output: {dir: run, every: 4, png: true, frames: true, checkpoint: {every: 3, sec
 """
 
 
-def case_kill_resume(cli, a):
-    """SIGKILL at 20 random moments of a run (8 in the sanitizer builds); --resume after each
-    gives the uninterrupted run's files byte for byte (summary.json apart from wall_seconds and
-    threads)."""
-    import signal
+def reference_run(cli, text):
+    """Writes the scenario `text` and runs it whole: (scenario path, run dir, reference dir, seconds)."""
     import time
-    scenario = write_file(cli, "kill.yaml", KILL_SCENARIO)
+    scenario = write_file(cli, "kill.yaml", text)
     run = os.path.join(cli.work, "run")
     ref = os.path.join(cli.work, "ref")
     start = time.monotonic()
     cli.expect(0, "run", scenario, "--quiet")
     duration = time.monotonic() - start
     os.rename(run, ref)
+    return scenario, run, ref, duration
+
+
+def kill_then_resume(cli, scenario, run, ref, delay, what, files=()):
+    """SIGKILL a fresh run after `delay` s, then --resume it (or, killed before its first
+    checkpoint, start it again); its files must equal the reference's byte for byte. True when it
+    resumed."""
+    import signal
+    import time
+    shutil.rmtree(run, ignore_errors=True)
+    for n in os.listdir(cli.work):
+        if n.startswith(".run."):
+            shutil.rmtree(os.path.join(cli.work, n))
+    proc = subprocess.Popen([cli.exe, "run", scenario, "--quiet"], cwd=cli.work,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    time.sleep(delay)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait(timeout=60)
+    code, _, err = cli.run("run", "--resume", "run", "--quiet")
+    resumed = not (code == 3 and "nothing to resume" in err)
+    if resumed:
+        check(code == 0, f"{what}: --resume exit status {code}: {err}")
+    else:  # the same command starts it again
+        check(not os.path.exists(os.path.join(run, "summary.json")), "a run without a checkpoint has a summary")
+        cli.expect(0, "run", scenario, "--quiet", *(["--force"] if os.path.exists(run) else []))
+    same_run_files(ref, run, what)
+    for f in files:
+        check(open(os.path.join(ref, f), "rb").read() == open(os.path.join(run, f), "rb").read(),
+              f"{what}: {f} differs")
+    return resumed
+
+
+def case_kill_resume(cli, a):
+    """SIGKILL at 20 random moments of a run (8 in the sanitizer builds); --resume after each
+    gives the uninterrupted run's files byte for byte (summary.json apart from wall_seconds and
+    threads)."""
+    import time
+    scenario, run, ref, duration = reference_run(cli, KILL_SCENARIO)
     check(summary_of(ref)["rejected_steps"] >= 0 and len(os.listdir(os.path.join(ref, "frames"))) >= 5, "too short a run")
     rng = random.Random(21)
-    kinds = {"before its first checkpoint": 0, "resumed": 0}
     trials = 8 if a.sanitized else 20
-    for trial in range(trials):
-        shutil.rmtree(run, ignore_errors=True)
-        for n in os.listdir(cli.work):
-            if n.startswith(".run."):
-                shutil.rmtree(os.path.join(cli.work, n))
-        proc = subprocess.Popen([cli.exe, "run", scenario, "--quiet"], cwd=cli.work,
-                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-        time.sleep(rng.uniform(0.0, duration))
-        proc.send_signal(signal.SIGKILL)
-        proc.wait(timeout=60)
-        code, _, err = cli.run("run", "--resume", "run", "--quiet")
-        if code == 3 and "nothing to resume" in err:
-            # Killed before its first checkpoint: the same command starts it again.
-            kinds["before its first checkpoint"] += 1
-            check(not os.path.exists(os.path.join(run, "summary.json")), "a run without a checkpoint has a summary")
-            cli.expect(0, "run", scenario, "--quiet", *(["--force"] if os.path.exists(run) else []))
-        else:
-            check(code == 0, f"trial {trial}: --resume exit status {code}: {err}")
-            kinds["resumed"] += 1
-        same_run_files(ref, run, f"trial {trial}")
-    check(kinds["resumed"] >= trials // 2, f"too few kills after the first checkpoint: {kinds}")
+    resumed = sum(kill_then_resume(cli, scenario, run, ref, rng.uniform(0.0, duration), f"trial {trial}")
+                  for trial in range(trials))
+    check(resumed >= trials // 2, f"too few kills after the first checkpoint: {resumed} of {trials} resumed")
     # Twice in a row: kill the resumed run as well.
     shutil.rmtree(run)
     proc = subprocess.Popen([cli.exe, "run", scenario, "--quiet"], cwd=cli.work, stderr=subprocess.DEVNULL)
@@ -1476,34 +1492,12 @@ def case_events_run(cli, a):
 def case_kill_resume_events(cli, a):
     """SIGKILL at random moments of a run with events (before, at and after them); --resume gives
     the uninterrupted run's files byte for byte, agents.csv included."""
-    import signal
-    import time
-    scenario = write_file(cli, "kill.yaml", EVENTS_KILL_SCENARIO)
-    run = os.path.join(cli.work, "run")
-    ref = os.path.join(cli.work, "ref")
-    start = time.monotonic()
-    cli.expect(0, "run", scenario, "--quiet")
-    duration = time.monotonic() - start
-    os.rename(run, ref)
+    scenario, run, ref, duration = reference_run(cli, EVENTS_KILL_SCENARIO)
     read_events_run(ref)
     rng = random.Random(23)
-    resumed = 0
-    for trial in range(5):
-        shutil.rmtree(run, ignore_errors=True)
-        proc = subprocess.Popen([cli.exe, "run", scenario, "--quiet"], cwd=cli.work,
-                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-        time.sleep(rng.uniform(0.1, 1.0) * duration)
-        proc.send_signal(signal.SIGKILL)
-        proc.wait(timeout=60)
-        code, _, err = cli.run("run", "--resume", "run", "--quiet")
-        if code == 3 and "nothing to resume" in err:
-            cli.expect(0, "run", scenario, "--quiet", *(["--force"] if os.path.exists(run) else []))
-        else:
-            check(code == 0, f"trial {trial}: --resume exit status {code}: {err}")
-            resumed += 1
-        same_run_files(ref, run, f"trial {trial}")
-        check(open(os.path.join(ref, "agents.csv"), "rb").read() == open(os.path.join(run, "agents.csv"), "rb").read(),
-              f"trial {trial}: agents.csv differs")
+    resumed = sum(kill_then_resume(cli, scenario, run, ref, rng.uniform(0.1, 1.0) * duration, f"trial {trial}",
+                                   files=("agents.csv",))
+                  for trial in range(5))
     check(resumed >= 3, f"only {resumed} kills after the first checkpoint")
 
 
