@@ -86,7 +86,8 @@ DetectionProbability BistaticRadarCost::detection_at_root(double u) const {
   if (!(u <= root_max_)) return {1.0, 0.0};  // saturated, or inf
   if (u == 0) return {pfa_, 0.25 * threshold_ * pfa_};
   if (!fitted_) return detection_series(u * u);
-  return {std::exp(fits_(0, u)), std::exp(fits_(1, u))};
+  const auto logs = fits_.all(u);
+  return {std::exp(logs[0]), std::exp(logs[1])};
 }
 
 DetectionProbability BistaticRadarCost::detection_series(double lambda) const {

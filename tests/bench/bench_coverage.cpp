@@ -6,7 +6,7 @@
 // density: 0 uniform, 1 gaussian mixture, 2 raster (64 x 64). rel_tol = 1e-8 (the target's
 // "Gaussian mixture at 1e-8"); closed forms need none. Counters: `x_build` = evaluation time /
 // CPU time of building the same diagram (measured beside the benchmark loop, median of 5),
-// `elements`, `cells`.
+// `elements`, `evaluations` (integrand calls), `cells`.
 // cost 5: the radar through its reference series (hovcov's cost before the Chebyshev fits of
 // P_D), the same-run peer of cost 4.
 // BM_EvaluateRaster/n/size: n agents, order 1, sum_sq, on a size x size raster of four Gaussian
@@ -122,12 +122,14 @@ void run_evaluate(benchmark::State& state, int threads) {
   hovcov::coverage::EvaluateOptions o;
   o.rel_tol = 1e-8;
   o.threads = threads;
-  long elements = 0;
+  long elements = 0, evaluations = 0;
   for (auto _ : state) {
     const auto ev = hovcov::coverage::evaluate(diagram, *density, *cost, o);
     elements = ev.stats.elements;
+    evaluations = ev.stats.evaluations;
     benchmark::DoNotOptimize(ev.H);
   }
+  state.counters["evaluations"] = static_cast<double>(evaluations);
   state.counters["cells"] = static_cast<double>(diagram.cells().size());
   state.counters["elements"] = static_cast<double>(elements);
   // build / (seconds per iteration), inverted: seconds per iteration / build seconds.

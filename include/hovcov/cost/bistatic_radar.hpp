@@ -20,7 +20,7 @@
 /// `PiecewiseChebyshev` of `config::radar_chebyshev_degree` coefficients per piece to the series,
 /// within `config::radar_log_p_tolerance` and `config::radar_log_dp_tolerance` (absolute, in the
 /// logarithms, i.e. relative in P_D and dP_D/dlambda). A call is then u = sqrt(K)/(d_1 d_2), two
-/// Clenshaw sums and two exp. Stated bound (checked against Boost.Math's noncentral chi-square
+/// Clenshaw sums (interleaved, `PiecewiseChebyshev::all`) and two exp. Stated bound (checked against Boost.Math's noncentral chi-square
 /// over the whole range in tests/unit/cost/radar_chebyshev_test.cpp): relative error of P_D
 /// <= `config::radar_p_bound`, of dP_D/dlambda <= `config::radar_dp_bound`, for 0 <= lambda <= inf.
 /// Building the fits costs 1 to 40 ms of series calls (more pieces as pfa falls). Below pfa ~
@@ -48,7 +48,7 @@ namespace config {
 /// below exp(-12^2/2) ~ 5e-32).
 inline constexpr double radar_saturation_gap = 12.0;
 /// Chebyshev coefficients per piece of the fits of ln P_D and ln dP_D/dlambda in sqrt(lambda).
-inline constexpr int radar_chebyshev_degree = 16;
+inline constexpr int radar_chebyshev_degree = 10;
 /// Fitting tolerances (absolute in the logarithms) on the check points of the fits.
 inline constexpr double radar_log_p_tolerance = 3e-13;
 inline constexpr double radar_log_dp_tolerance = 1e-12;

@@ -51,6 +51,30 @@ class PiecewiseChebyshev {
     const double y = 2.0 * (t - static_cast<double>(i)) - 1.0;
     return clenshaw(&coef_[(c * pieces_ + i) * degree_], degree_, y);
   }
+  /// All C functions at x in one pass: the C recurrences interleaved, so that their
+  /// dependency chains overlap (the cost's hot path evaluates both fits at every node).
+  Sample all(double x) const {
+    double t = x * inv_width_;
+    std::size_t i = t > 0 ? static_cast<std::size_t>(t) : 0;
+    if (i >= pieces_) i = pieces_ - 1;
+    const double y = 2.0 * (t - static_cast<double>(i)) - 1.0, y2 = 2.0 * y;
+    const std::size_t n = degree_;
+    std::array<const double*, C> c;
+    Sample b1, b2{};
+    for (std::size_t f = 0; f < C; ++f) {
+      c[f] = &coef_[(f * pieces_ + i) * n];
+      b1[f] = c[f][n - 1];
+    }
+    for (std::size_t j = n - 2; j >= 1; --j)
+      for (std::size_t f = 0; f < C; ++f) {
+        const double next = y2 * b1[f] - b2[f] + c[f][j];
+        b2[f] = b1[f];
+        b1[f] = next;
+      }
+    Sample out;
+    for (std::size_t f = 0; f < C; ++f) out[f] = y * b1[f] - b2[f] + 0.5 * c[f][0];
+    return out;
+  }
   /// sum_k c_k T_k(y) with c_0 halved, |y| <= 1, n >= 2 coefficients.
   static double clenshaw(const double* c, std::size_t n, double y) {
     double b1 = c[n - 1], b2 = 0;
