@@ -19,6 +19,7 @@
 #include "hovcov/quadrature/fan_triangulation.hpp"
 #include "hovcov/quadrature/polygon_moments.hpp"
 #include "hovcov/quadrature/raster_clipping.hpp"
+#include "hovcov/quadrature/raster_distance_moments.hpp"
 #include "hovcov/quadrature/raster_row_sums.hpp"
 #include "hovcov/quadrature/triangle_rule.hpp"
 #include "with_threads.hpp"
@@ -604,7 +605,10 @@ void distance_form_cell(const Context& ctx, const OrderKCell& cell, CellResult& 
     // The cell's convex parts (its polygon, or its triangles when Q's boundary cuts it), each
     // cut by the bisectors where the partials change (max).
     std::vector<Points> pieces;
+    const bool row_sums = ctx.raster && ctx.row_sums;  // moments per part, distances per piece
     for (Points& part : convex_parts(cell)) {
+      if (row_sums)
+        mom += raster_moments_about(*ctx.raster, *ctx.row_sums, canonical_outline(part), o, &res.pieces);
       if (ctx.cost.linear_form() != CostFunction::LinearForm::between_bisectors) {
         pieces.push_back(std::move(part));
         continue;
@@ -612,16 +616,31 @@ void distance_form_cell(const Context& ctx, const OrderKCell& cell, CellResult& 
       std::vector<Points> cut = detail::cut_by_bisectors(part, sites);
       pieces.insert(pieces.end(), std::make_move_iterator(cut.begin()), std::make_move_iterator(cut.end()));
     }
+    std::vector<DistanceMoments> D(K);
+    Points active;  // the sites with c_t != 0 on the piece
     for (const Points& piece : pieces) {
       Vec2 inside = Vec2::Zero();
       for (const Vec2& v : piece) inside += v;
       partials_at(inside / static_cast<double>(piece.size()));  // constant on the piece
-      if (ctx.raster)
+      if (row_sums) {
+        // Whole pixels from the prefix sums (above), distances from the grid's segments (no
+        // clipping per pixel): the same integrals as pixel by pixel, up to rounding.
+        active.clear();
+        for (std::size_t t = 0; t < K; ++t)
+          if (c[t] != 0) active.push_back(sites[t]);
+        raster_distance_moments(*ctx.raster, piece, active, std::span(D).first(active.size()));
+        for (std::size_t t = 0, a = 0; t < K; ++t) {
+          if (c[t] == 0) continue;
+          H += c[t] * D[a].distance;
+          gradient[t] += c[t] * D[a++].towards;
+        }
+      } else if (ctx.raster) {
         for_each_raster_piece(*ctx.raster, piece, [&](int row, int col, const Points& pixel_piece) {
           add(pixel_piece, ctx.raster->at(row, col));
         });
-      else
+      } else {
         add(piece, ctx.uniform_phi);
+      }
     }
   }
   res.H = H;

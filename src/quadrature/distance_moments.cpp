@@ -4,28 +4,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "distance_edge_term.hpp"
 #include "hovcov/quadrature/polygon_moments.hpp"
 #include "hovcov/quadrature/quadrature_config.hpp"
 
 namespace hovcov {
 namespace {
-
-// ln(t + rho), rho = sqrt(h^2 + t^2), without cancellation for t < 0 (h != 0 there).
-double log_t_plus_rho(double t, double rho, double log_abs_h) {
-  return t >= 0 ? std::log(t + rho) : 2.0 * log_abs_h - std::log(rho - t);
-}
-
-// ln((tb + rb) / (ta + ra)) on an edge a -> b of length len at distance |h| > 0 from p. With
-// both ends on one side of the foot the ratio is near 1 for a short edge far from p: log1p of
-// its excess, rb - ra = (b - a).(b + a) / (ra + rb) and tb - ta = len, so no cancellation.
-double log_ratio(const Vec2& a, double ta, double ra, const Vec2& b, double tb, double rb,
-                 double len, double h) {
-  const double drho = (b - a).dot(b + a) / (ra + rb);
-  if (ta >= 0 && tb >= 0) return std::log1p((len + drho) / (ta + ra));
-  if (ta < 0 && tb < 0) return std::log1p((len - drho) / (rb - tb));  // (ra - ta)/(rb - tb)
-  const double log_abs_h = std::log(std::abs(h));
-  return log_t_plus_rho(tb, rb, log_abs_h) - log_t_plus_rho(ta, ra, log_abs_h);
-}
 
 // Twice the signed area and the bounding box's diagonal.
 double twice_area(std::span<const Vec2> p) {
@@ -67,18 +51,7 @@ DistanceMoments distance_moments(std::span<const Vec2> polygon, const Vec2& p) {
   for (std::size_t i = 0; i < m; ++i) {
     const Vec2 b = polygon[i] - p;
     const double rb = b.norm();
-    const Vec2 e = b - a;
-    const double len = e.norm();
-    if (len > 0) {
-      const Vec2 u = e / len;
-      const Vec2 n(u.y(), -u.x());  // outward for a counter-clockwise outline
-      const double h = a.dot(n), ta = a.dot(u), tb = b.dot(u);
-      double I = tb * rb - ta * ra;
-      if (h != 0 && ra > 0 && rb > 0) I += h * h * log_ratio(a, ta, ra, b, tb, rb, len, h);
-      I *= 0.5;
-      distance3 += h * I;
-      out.towards -= I * n;
-    }
+    detail::add_distance_edge_term(a, ra, b, rb, 1.0, distance3, out.towards);
     a = b;
     ra = rb;
   }

@@ -21,10 +21,13 @@
 ///     (`RasterDensity` does), else every pixel clipped (`for_each_raster_piece`).
 ///   - distance_moments: sum or max (costs linear in the distances where their order is fixed,
 ///     `CostFunction::linear_form`) under a uniform or raster density: the cell is cut along the
-///     bisectors among its own sites (max only), a raster cell further into pixel pieces, and on
-///     each piece H and the gradient parts are sums of c_t times the exact integrals of |q - p_t|
-///     and of its unit vector (`distance_moments`), c_t = df/dd_t on the piece; masses and
-///     centroids from the exact polygon moments. Exact up to rounding (see distance_moments.hpp).
+///     bisectors among its own sites (max only), and on each piece H and the gradient parts are
+///     sums of c_t times the exact integrals of |q - p_t| and of its unit vector
+///     (`distance_moments`), c_t = df/dd_t on the piece; masses and centroids from the exact
+///     polygon moments. Under a raster the distance integrals come from the grid segments the
+///     piece covers (`raster_distance_moments`, no clipping per pixel) and the moments from the
+///     prefix sums when the density keeps them, else pixel piece by pixel piece. Exact up to
+///     rounding (see distance_moments.hpp).
 ///   - adaptive: everything else. Each cell is cut along the bisectors among its own sites
 ///     (inside each piece the order of the k distances is fixed, so max-type costs are smooth
 ///     there), a raster cell is further clipped against the pixels (phi constant on each piece),
