@@ -292,8 +292,9 @@ void decide_in_intervals(const CellContext& x, int c, ClipChunkScratch& chunk) {
   }
   if (interior) {
     // Certified: the power cell has interior, lies strictly inside Q, and touches every
-    // triangulation neighbour along an edge.
+    // triangulation neighbour along an edge (`interior` tells region_cut.cpp so).
     x.out.has_cell[c] = 1;
+    x.out.interior[c] = 1;
     work.kind[c] = kInterior;
     Points& polygon = x.out.polygon[c];
     polygon.reserve(x.lt.neighbors(c).size());

@@ -123,7 +123,8 @@ struct LevelCells {
   Lists empty_circle_neighbors;
   // between levels, per candidate: its power cell is certainly strictly inside Q with no
   // degenerate vertex, so it is its true order-j cell and its triangulation neighbours are its
-  // true neighbour cells (empty_circle_neighbors). 0 when unknown.
+  // true neighbour cells (empty_circle_neighbors). 0 when unknown. At the final level of the
+  // certified path likewise: every cell it touches shares an edge of positive length with it.
   std::vector<char> interior;
   // LevelInput::record: the finite faces as in LevelStructure; empty when not recordable.
   std::vector<int> faces;
@@ -142,6 +143,9 @@ struct KSetCell {
   Points polygon;          // exact vertices rounded to double, ccw, no collinear vertices
   // area and centroid of the exact polygon, for cells too small for the rounded one
   std::optional<std::pair<double, Vec2>> moments;
+  // Certified: every cell in `adjacency` shares an edge of positive length with this one (no
+  // cell touches it at a point only). False when unknown.
+  bool edges_certified = false;
   // Q not convex (region_cut.hpp): the pieces of V(T) ∩ Q and, for a cell cut by Q's boundary
   // (polygon then empty), their triangles
   std::vector<CellPiece> pieces;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "epeck_power.hpp"
 #include "for_chunks.hpp"
@@ -39,8 +40,10 @@ Box box_of(const Points& p) {
   return b;
 }
 
-// How a cell of C lies in Q.
-enum class Placement : char { inside, outside, cut };
+// How a cell of C lies in Q: `inside` clear of Q's boundary (by the filter, so the closed cell
+// lies in Q's interior), `touching` in closed Q but perhaps touching its boundary (the exact cut
+// found the whole cell), `cut` by Q's boundary, `outside` with no interior in Q.
+enum class Placement : char { inside, touching, outside, cut };
 
 // Q's boundary as far as it can cut a cell of C (the outer ring's edges off C's boundary and
 // every hole's edges), binned on a grid over C's box for the filter.
@@ -60,16 +63,52 @@ class Boundary {
         Box box;
         box.add(a), box.add(b);
         boxes_.push_back(box);
+        edges_.emplace_back(exact(a), exact(b));
       }
     };
     add_ring(q.outer(), true);
     for (const Points& h : q.holes()) add_ring(h, false);
+    auto exact_ring = [](const Points& ring) {
+      std::vector<EPoint> e;
+      for (const Vec2& v : ring) e.push_back(exact(v));
+      return e;
+    };
+    if (q.outer().size() != hull.size()) rings_.push_back(exact_ring(q.outer()));
+    for (const Points& h : q.holes()) rings_.push_back(exact_ring(h));
+    outer_is_hull_ = q.outer().size() == hull.size();
     bins_.resize(static_cast<std::size_t>(kGrid * kGrid));
     for (int e = 0; e < static_cast<int>(boxes_.size()); ++e) {
       const auto [i0, j0, i1, j1] = bin_range(boxes_[e]);
       for (int i = i0; i <= i1; ++i)
         for (int j = j0; j <= j1; ++j) bins_[static_cast<std::size_t>(i * kGrid + j)].push_back(e);
     }
+  }
+  // Exact: some boundary edge meets the closed convex polygon `poly` (ccw, >= 3 corners, in
+  // the box `b`): an end of the edge lies in it, or the edge meets one of its edges.
+  bool meets(const std::vector<EPoint>& poly, const Box& b) const {
+    const auto [i0, j0, i1, j1] = bin_range(b);
+    for (int i = i0; i <= i1; ++i)
+      for (int j = j0; j <= j1; ++j)
+        for (int e : bins_[static_cast<std::size_t>(i * kGrid + j)]) {
+          if (!boxes_[e].meets(b)) continue;
+          const ESegment& edge = edges_[static_cast<std::size_t>(e)];
+          bool in = true;
+          for (std::size_t v = 0; v < poly.size() && in; ++v)
+            in = CGAL::orientation(poly[v], poly[(v + 1) % poly.size()], edge.source()) != CGAL::RIGHT_TURN;
+          if (in) return true;
+          for (std::size_t v = 0; v < poly.size(); ++v)
+            if (CGAL::do_intersect(edge, ESegment(poly[v], poly[(v + 1) % poly.size()]))) return true;
+        }
+    return false;
+  }
+  // Exact, for a point off Q's boundary: it lies in Q.
+  bool in_region(const EPoint& p) const {
+    const std::size_t first_hole = outer_is_hull_ ? 0 : 1;
+    if (first_hole == 1 && CGAL::bounded_side_2(rings_[0].begin(), rings_[0].end(), p, Epeck()) != CGAL::ON_BOUNDED_SIDE)
+      return false;
+    for (std::size_t r = first_hole; r < rings_.size(); ++r)
+      if (CGAL::bounded_side_2(rings_[r].begin(), rings_[r].end(), p, Epeck()) == CGAL::ON_BOUNDED_SIDE) return false;
+    return true;
   }
   // True when some edge's box meets `b`.
   bool near(const Box& b) const {
@@ -94,6 +133,9 @@ class Boundary {
   }
   Box extent_;
   std::vector<Box> boxes_;
+  std::vector<ESegment> edges_;            // the edges whose boxes are boxes_
+  std::vector<std::vector<EPoint>> rings_;  // the outer ring (when not C's boundary), the holes
+  bool outer_is_hull_ = true;
   std::vector<std::vector<int>> bins_;
 };
 
@@ -202,10 +244,17 @@ Points rounded_ring(const Range& ring, double scale) {
   return out;
 }
 
-// The cut cell's pieces, triangles and moments; false when V(T) ∩ Q has no interior, or when
-// it is the whole of V(T) ∩ C (then `wholly_inside`).
+// The exact edges of a ring (no closing repeat).
+template <class Range>
+void add_edges(const Range& ring, std::vector<ESegment>& edges) {
+  const auto begin = std::begin(ring), end = std::end(ring);
+  for (auto v = begin; v != end; ++v) edges.emplace_back(*v, std::next(v) == end ? *begin : *std::next(v));
+}
+
+// The cut cell's pieces, triangles, moments and exact boundary edges (`edges`); false when
+// V(T) ∩ Q has no interior, or when it is the whole of V(T) ∩ C (then `wholly_inside`).
 bool cut_cell(KSetCell& cell, const std::vector<EPoint>& poly, const Region& q, const std::vector<Box>& hole_boxes,
-              double scale, bool& wholly_inside) {
+              double scale, bool& wholly_inside, std::vector<ESegment>& edges) {
   wholly_inside = false;
   EPolygon p(poly.begin(), poly.end());
   if (poly.size() < 3 || p.area() <= 0) return false;
@@ -221,6 +270,7 @@ bool cut_cell(KSetCell& cell, const std::vector<EPoint>& poly, const Region& q, 
   if (parts.empty()) return false;
   if (parts.size() == 1 && !parts[0].has_holes() && parts[0].outer_boundary().area() == p.area()) {
     wholly_inside = true;
+    add_edges(poly, edges);
     return false;
   }
   cell.polygon.clear();
@@ -231,7 +281,11 @@ bool cut_cell(KSetCell& cell, const std::vector<EPoint>& poly, const Region& q, 
   CGAL::Polygon_triangulation_decomposition_2<Epeck> triangulate;
   for (const EPwh& part : parts) {
     CellPiece piece{rounded_ring(part.outer_boundary(), scale), {}};
-    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) piece.holes.push_back(rounded_ring(*h, scale));
+    add_edges(part.outer_boundary().vertices(), edges);
+    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) {
+      piece.holes.push_back(rounded_ring(*h, scale));
+      add_edges(h->vertices(), edges);
+    }
     cell.pieces.push_back(std::move(piece));
     std::vector<EPolygon> tris;
     triangulate(part, std::back_inserter(tris));
@@ -254,54 +308,84 @@ bool cut_cell(KSetCell& cell, const std::vector<EPoint>& poly, const Region& q, 
   return true;
 }
 
-// Closed Q, exactly: in or on the outer ring and not strictly inside a hole.
-class ExactRegion {
- public:
-  explicit ExactRegion(const Region& q) {
-    auto add = [&](const Points& ring) {
-      rings_.emplace_back();
-      for (const Vec2& v : ring) rings_.back().push_back(exact(v));
-      Box b = box_of(ring);
-      boxes_.push_back(b);
-    };
-    add(q.outer());
-    for (const Points& h : q.holes()) add(h);
-  }
-  bool contains(const EPoint& p) const {
-    if (CGAL::bounded_side_2(rings_[0].begin(), rings_[0].end(), p, Epeck()) == CGAL::ON_UNBOUNDED_SIDE) return false;
-    for (std::size_t h = 1; h < rings_.size(); ++h)
-      if (CGAL::bounded_side_2(rings_[h].begin(), rings_[h].end(), p, Epeck()) == CGAL::ON_BOUNDED_SIDE) return false;
-    return true;
-  }
-  // True when the segment meets Q's boundary.
-  bool meets_boundary(const ESegment& s, const Box& sbox) const {
-    for (std::size_t r = 0; r < rings_.size(); ++r) {
-      if (!boxes_[r].meets(sbox)) continue;
-      const auto& ring = rings_[r];
-      for (std::size_t i = 0; i < ring.size(); ++i)
-        if (CGAL::do_intersect(s, ESegment(ring[i], ring[(i + 1) % ring.size()]))) return true;
+// The closed convex cells P and R (exact, ccw) share a segment of positive length: their
+// intersection (a segment or a point: disjoint interiors) has two distinct points.
+bool share_segment(const std::vector<EPoint>& p, const std::vector<EPoint>& r) {
+  std::vector<EPoint> s = p;
+  for (std::size_t i = 0; i < r.size() && s.size() >= 2; ++i) clip_closed(s, Epeck::Line_2(r[i], r[(i + 1) % r.size()]));
+  return s.size() >= 2;
+}
+
+// Two regularised cells whose boundaries (exact edges) share a segment of positive length:
+// two collinear edges that overlap in more than a point.
+bool share_boundary_segment(const std::vector<ESegment>& a, const std::vector<ESegment>& b) {
+  for (const ESegment& e : a) {
+    const CGAL::Bbox_2 eb = e.bbox();
+    for (const ESegment& f : b) {
+      if (!CGAL::do_overlap(eb, f.bbox())) continue;
+      if (CGAL::orientation(e.source(), e.target(), f.source()) != CGAL::COLLINEAR ||
+          CGAL::orientation(e.source(), e.target(), f.target()) != CGAL::COLLINEAR)
+        continue;
+      // Collinear: lexicographic order is the order along the line.
+      const EPoint lo = std::max(std::min(e.source(), e.target()), std::min(f.source(), f.target()));
+      const EPoint hi = std::min(std::max(e.source(), e.target()), std::max(f.source(), f.target()));
+      if (lo < hi) return true;
     }
+  }
+  return false;
+}
+
+// Adjacency in Q (issue 20): a shared boundary segment of positive length inside Q. The pieces
+// of a cut or touching cell are regularised (CGAL's Boolean operations), so that where two
+// cells meet only inside an obstacle, across its corner or along its edge, their pieces share
+// no boundary segment. A cell clear of Q's boundary lies in Q's interior: with it, a segment
+// shared in C is one inside Q.
+class AdjacencyInRegion {
+ public:
+  AdjacencyInRegion(const KSetResult& raw, const std::vector<Placement>& placement,
+                    const std::vector<std::vector<EPoint>>& exact_polygon, const std::vector<std::vector<ESegment>>& edges)
+      : raw_(raw), placement_(placement), exact_polygon_(exact_polygon), edges_(edges) {}
+  // The cells (indices into raw) whose exact polygon the test of a pair will need beyond those
+  // the cut computed: a cell clear of Q's boundary with a neighbour, neither certified.
+  bool needs_exact_polygon(int c) const {
+    const KSetCell& cell = raw_.cells[static_cast<std::size_t>(c)];
+    if (placement_[static_cast<std::size_t>(c)] != Placement::inside || cell.edges_certified) return false;
+    for (int d : raw_.adjacency[static_cast<std::size_t>(c)])
+      if (!raw_.cells[static_cast<std::size_t>(d)].edges_certified) return true;
     return false;
+  }
+  // Cells c and d (kept, adjacent in C) are adjacent in Q.
+  bool operator()(int c, int d) const {
+    const auto uc = static_cast<std::size_t>(c), ud = static_cast<std::size_t>(d);
+    if (placement_[uc] == Placement::inside || placement_[ud] == Placement::inside) {
+      if (raw_.cells[uc].edges_certified || raw_.cells[ud].edges_certified) return true;
+      return share_segment(exact_polygon_[uc], exact_polygon_[ud]);
+    }
+    return share_boundary_segment(edges_[uc], edges_[ud]);
   }
 
  private:
-  std::vector<std::vector<EPoint>> rings_;
-  std::vector<Box> boxes_;
+  const KSetResult& raw_;
+  const std::vector<Placement>& placement_;
+  const std::vector<std::vector<EPoint>>& exact_polygon_;
+  const std::vector<std::vector<ESegment>>& edges_;
 };
 
-// The closed cells P and R (exact, convex, ccw) share a point of closed Q.
-bool touch_in_region(const std::vector<EPoint>& p, const std::vector<EPoint>& r, const ExactRegion& q) {
-  std::vector<EPoint> s = p;
-  for (std::size_t i = 0; i < r.size() && !s.empty(); ++i) clip_closed(s, Epeck::Line_2(r[i], r[(i + 1) % r.size()]));
-  if (s.empty()) return false;
-  for (const EPoint& v : s)
-    if (q.contains(v)) return true;
-  for (std::size_t i = 0; s.size() >= 2 && i < s.size(); ++i) {
-    const ESegment seg(s[i], s[(i + 1) % s.size()]);
-    const CGAL::Bbox_2 b = seg.bbox();
-    if (q.meets_boundary(seg, Box{b.xmin(), b.ymin(), b.xmax(), b.ymax()})) return true;
+// A cell of C (exact, convex, ccw) that Q's boundary does not meet lies in Q's interior or
+// outside closed Q: which, by one exact point test (its corners' mean is strictly inside it).
+// nullopt when the boundary meets it (or it has no interior: the cut decides).
+std::optional<Placement> clear_of_boundary(const std::vector<EPoint>& poly, const Boundary& boundary) {
+  if (poly.size() < 3 || !has_positive_area(poly)) return std::nullopt;
+  Box b;
+  for (const EPoint& v : poly) {
+    const CGAL::Interval_nt<false> x = CGAL::approx(v.x()), y = CGAL::approx(v.y());  // copies: x() is a temporary
+    b.add(Vec2(x.inf(), y.inf())), b.add(Vec2(x.sup(), y.sup()));
   }
-  return false;
+  if (boundary.meets(poly, b)) return std::nullopt;
+  EFT sx = 0, sy = 0;
+  for (const EPoint& v : poly) sx += v.x(), sy += v.y();
+  const EFT m = static_cast<int>(poly.size());
+  return boundary.in_region(EPoint(sx / m, sy / m)) ? Placement::inside : Placement::outside;
 }
 
 }  // namespace
@@ -316,6 +400,7 @@ void cut_to_region(KSetResult& raw, const Points& sites, const Region& region, c
   for (const Points& h : region.holes()) hole_boxes.push_back(box_of(h));
   std::vector<Placement> placement(static_cast<std::size_t>(nc));
   std::vector<std::vector<EPoint>> exact_polygon(static_cast<std::size_t>(nc));
+  std::vector<std::vector<ESegment>> edges(static_cast<std::size_t>(nc));  // of the cut or touching cells
   for_chunks(parallel, nc, 64, [&](int begin, int end) {
     for (int c = begin; c < end; ++c) {
       KSetCell& cell = raw.cells[static_cast<std::size_t>(c)];
@@ -324,17 +409,25 @@ void cut_to_region(KSetResult& raw, const Points& sites, const Region& region, c
       if (where != Placement::cut) continue;
       std::vector<EPoint>& poly = exact_polygon[static_cast<std::size_t>(c)];
       poly = exact_cell(raw, c, sites, hull);
+      if (const auto clear = clear_of_boundary(poly, boundary)) {
+        where = *clear;  // most cells the box filter sends here: exact and cheap
+        continue;
+      }
       bool wholly_inside = false;
-      if (!cut_cell(cell, poly, region, hole_boxes, scale, wholly_inside))
-        where = wholly_inside ? Placement::inside : Placement::outside;
+      if (!cut_cell(cell, poly, region, hole_boxes, scale, wholly_inside, edges[static_cast<std::size_t>(c)]))
+        where = wholly_inside ? Placement::touching : Placement::outside;
     }
+  });
+  const AdjacencyInRegion adjacent(raw, placement, exact_polygon, edges);
+  for_chunks(parallel, nc, 64, [&](int begin, int end) {
+    for (int c = begin; c < end; ++c)
+      if (adjacent.needs_exact_polygon(c)) exact_polygon[static_cast<std::size_t>(c)] = exact_cell(raw, c, sites, hull);
   });
   // Renumber the kept cells (still sorted by T) and decide their adjacency in Q.
   std::vector<int> renumber(static_cast<std::size_t>(nc), -1);
   int kept = 0;
   for (int c = 0; c < nc; ++c)
     if (placement[static_cast<std::size_t>(c)] != Placement::outside) renumber[static_cast<std::size_t>(c)] = kept++;
-  const ExactRegion exact_region(region);
   KSetResult out;
   out.stats = std::move(raw.stats);
   out.cells.resize(static_cast<std::size_t>(kept));
@@ -344,17 +437,14 @@ void cut_to_region(KSetResult& raw, const Points& sites, const Region& region, c
     if (nc_new < 0) continue;
     for (int d : raw.adjacency[static_cast<std::size_t>(c)]) {
       const int nd_new = renumber[static_cast<std::size_t>(d)];
-      if (nd_new < 0 || d < c) continue;
-      const bool both_cut = placement[static_cast<std::size_t>(c)] == Placement::cut &&
-                            placement[static_cast<std::size_t>(d)] == Placement::cut;
-      if (both_cut && !touch_in_region(exact_polygon[static_cast<std::size_t>(c)],
-                                       exact_polygon[static_cast<std::size_t>(d)], exact_region))
-        continue;
+      if (nd_new < 0 || d < c || !adjacent(c, d)) continue;
       out.adjacency[static_cast<std::size_t>(nc_new)].push_back(nd_new);
       out.adjacency[static_cast<std::size_t>(nd_new)].push_back(nc_new);
     }
-    out.cells[static_cast<std::size_t>(nc_new)] = std::move(raw.cells[static_cast<std::size_t>(c)]);
   }
+  for (int c = 0; c < nc; ++c)
+    if (renumber[static_cast<std::size_t>(c)] >= 0)
+      out.cells[static_cast<std::size_t>(renumber[static_cast<std::size_t>(c)])] = std::move(raw.cells[static_cast<std::size_t>(c)]);
   for (auto& list : out.adjacency) std::sort(list.begin(), list.end());
   raw = std::move(out);
 }

@@ -7,8 +7,8 @@
 // inside Q (kept as it is) or wholly outside (dropped) by one exact point test; every other cell
 // is rebuilt exactly (Epeck: C clipped by the bisectors with the members of its adjacent cells)
 // and intersected with Q exactly (CGAL's regularised Boolean operations), so that which cells
-// have positive area in Q is exact for the given doubles. Two cells stay adjacent when their
-// closed cells share a point of Q: always when one lies wholly in Q, else tested exactly.
+// have positive area in Q is exact for the given doubles. Two cells are adjacent in Q when they
+// share a boundary segment of positive length inside Q (issue 20), decided exactly.
 #include "hovcov/geometry/region.hpp"
 #include "level.hpp"
 

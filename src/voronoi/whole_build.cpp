@@ -195,6 +195,7 @@ KSetResult assemble(FinalLevel& last, int n, int k, const Parallelism& parallel,
       cell.sites.assign(ts.data() + static_cast<std::ptrdiff_t>(i) * k, ts.data() + static_cast<std::ptrdiff_t>(i + 1) * k);
       cell.polygon = std::move(level.polygon[c]);
       cell.moments = level.moments[c];
+      cell.edges_certified = level.interior[c] != 0;
     }
   });
   adjacency_of(level, cell_of, num_cells, parallel, result.adjacency);

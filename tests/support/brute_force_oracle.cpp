@@ -527,31 +527,46 @@ std::vector<EPoint> ccw_exact(const Points& ring) {
   return v;
 }
 
-bool in_closed_region(const EPoint& p, const std::vector<EPoint>& outer, const std::vector<std::vector<EPoint>>& holes) {
-  if (CGAL::bounded_side_2(outer.begin(), outer.end(), p, Kernel()) == CGAL::ON_UNBOUNDED_SIDE) return false;
+// Strictly inside Q: strictly inside the outer ring and strictly outside every hole.
+bool in_open_region(const EPoint& p, const std::vector<EPoint>& outer, const std::vector<std::vector<EPoint>>& holes) {
+  if (CGAL::bounded_side_2(outer.begin(), outer.end(), p, Kernel()) != CGAL::ON_BOUNDED_SIDE) return false;
   for (const auto& h : holes)
-    if (CGAL::bounded_side_2(h.begin(), h.end(), p, Kernel()) == CGAL::ON_BOUNDED_SIDE) return false;
+    if (CGAL::bounded_side_2(h.begin(), h.end(), p, Kernel()) != CGAL::ON_UNBOUNDED_SIDE) return false;
   return true;
 }
 
-// The closed convex cells a and b share a point of the closed region.
-bool share_point_in_region(const std::vector<EPoint>& a, const std::vector<EPoint>& b, const std::vector<EPoint>& outer,
-                           const std::vector<std::vector<EPoint>>& holes) {
-  const std::vector<EPoint> s = clip_chain(a, b);
-  for (const EPoint& p : s)
-    if (in_closed_region(p, outer, holes)) return true;
-  auto crosses = [&](const Kernel::Segment_2& seg, const std::vector<EPoint>& ring) {
-    for (std::size_t i = 0; i < ring.size(); ++i)
-      if (CGAL::do_intersect(seg, Kernel::Segment_2(ring[i], ring[(i + 1) % ring.size()]))) return true;
-    return false;
+// The closed convex cells a and b share a segment of positive length inside Q (issue 20's
+// rule). Their intersection s is a segment or a point (disjoint interiors). Where s runs in
+// Q's interior the cells lie on both sides of it within Q; where it runs inside a hole, outside
+// the outer ring or along Q's boundary (Q then on one side only) they do not meet in Q. So: cut
+// s at every point where it meets a ring's edge (edges along s give both ends) and test the
+// middle of each sub-segment for Q's interior.
+bool share_segment_in_region(const std::vector<EPoint>& a, const std::vector<EPoint>& b,
+                             const std::vector<EPoint>& outer, const std::vector<std::vector<EPoint>>& holes) {
+  std::vector<EPoint> s = clip_chain(a, b);
+  std::sort(s.begin(), s.end());
+  s.erase(std::unique(s.begin(), s.end()), s.end());
+  if (s.size() < 2) return false;
+  const EPoint p = s.front(), q = s.back();  // lexicographic extremes: the segment's ends
+  const Kernel::Segment_2 seg(p, q);
+  std::vector<EPoint> cuts = {p, q};
+  auto add_cuts = [&](const std::vector<EPoint>& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const auto x = CGAL::intersection(seg, Kernel::Segment_2(ring[i], ring[(i + 1) % ring.size()]));
+      if (!x) continue;
+      if (const EPoint* pt = boost::get<EPoint>(&*x)) cuts.push_back(*pt);
+      else if (const auto* overlap = boost::get<Kernel::Segment_2>(&*x)) {
+        cuts.push_back(overlap->source());
+        cuts.push_back(overlap->target());
+      }
+    }
   };
-  for (std::size_t i = 0; s.size() >= 2 && i < s.size(); ++i) {
-    if (s[i] == s[(i + 1) % s.size()]) continue;
-    const Kernel::Segment_2 seg(s[i], s[(i + 1) % s.size()]);
-    if (crosses(seg, outer)) return true;
-    for (const auto& h : holes)
-      if (crosses(seg, h)) return true;
-  }
+  add_cuts(outer);
+  for (const auto& h : holes) add_cuts(h);
+  std::sort(cuts.begin(), cuts.end());  // lexicographic order is the order along the segment
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
+    if (in_open_region(CGAL::midpoint(cuts[i], cuts[i + 1]), outer, holes)) return true;
   return false;
 }
 
@@ -588,7 +603,7 @@ OracleDiagram brute_force_order_k_with_holes(const Points& sites, const Points& 
   for (std::size_t a = 0; a < kept.size(); ++a)
     for (std::size_t b = a + 1; b < kept.size(); ++b) {
       const auto &ca = all.cells[kept[a]], &cb = all.cells[kept[b]];
-      if (!touch_exact(ca, cb) || !share_point_in_region(ca, cb, q_outer, q_holes)) continue;
+      if (!touch_exact(ca, cb) || !share_segment_in_region(ca, cb, q_outer, q_holes)) continue;
       result.adjacency[a].push_back(static_cast<int>(b));
       result.adjacency[b].push_back(static_cast<int>(a));
     }

@@ -47,8 +47,11 @@ OracleDiagram brute_force_order_k(const Points& sites, const Points& region_ccw,
 /// The same for a region with holes: V(T) is clipped exactly in the outer ring's bounding box
 /// (as above), then |V(T) ∩ Q| and its centroid are the moments of V(T) ∩ outer minus those of
 /// V(T) ∩ each hole (Sutherland-Hodgman of each ring by the convex V(T), exact). Cells have no
-/// `polygon`. Adjacency: the closed cells share a point of closed Q (exact). No validation of
-/// the rings (the library's Region does that): pass a valid region.
+/// `polygon`. Adjacency (issue 20's rule, not the convex one): the cells share a boundary
+/// segment of positive length inside Q, decided exactly on V(T) ∩ V(U) (a segment or a point):
+/// some part of it of positive length lies in Q's interior. Cells that touch at a point, or meet
+/// only inside an obstacle, outside the outer ring or along Q's boundary, are not adjacent. No
+/// validation of the rings (the library's Region does that): pass a valid region.
 OracleDiagram brute_force_order_k_with_holes(const Points& sites, const Points& outer, const std::vector<Points>& holes,
                                              int k);
 

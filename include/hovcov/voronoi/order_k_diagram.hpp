@@ -7,7 +7,8 @@
 /// In: n >= 2 sites p_0..p_{n-1} (finite, |coordinates| <= 1e150, coincident allowed, inside Q or
 /// not), a convex region Q, an order 1 <= k <= n-1. Out: the cells V(T) ∩ Q of positive area
 /// (docs/mathematics.md, "Order-k cells"), sorted by T, each with its polygon (counter-clockwise),
-/// area and centroid; the adjacency of cells (closures that share a point); P_i (`cells_of`),
+/// area and centroid; the adjacency of cells (closures that share a point; a boundary segment of
+/// positive length inside Q when Q is not convex); P_i (`cells_of`),
 /// N_i (`neighbors`) and |W_i| (`area_W`).
 ///
 /// Guarantees. Which k-sets have cells, which cells touch, and zero-area rejection are exact for
@@ -146,8 +147,9 @@ class OrderKDiagram {
   const std::vector<OrderKCell>& cells() const { return cells_; }
   /// @return one list per cell c (same indexing as cells()): the indices of the cells whose
   ///         closure shares a point with cell c, ascending, without c. In a region that is
-  ///         not convex the closed cells V(T) ∩ Q must share a point of Q: cells that meet
-  ///         only inside an obstacle (or outside the outer ring) are not adjacent.
+  ///         not convex (holes, or a non-convex outer ring) the cells must share a boundary
+  ///         segment of positive length inside Q (issue 20): cells that touch at one point, or
+  ///         meet only inside an obstacle, across its corner or along its edge, are not adjacent.
   const std::vector<std::vector<int>>& adjacency() const { return adjacency_; }
   /// P_i as cell indices.
   /// @param[in] agent i, 0 <= i < n.

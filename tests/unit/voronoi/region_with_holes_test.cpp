@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Order-k diagrams in regions with holes and non-convex outer rings, against the brute-force
 // oracle extended with holes (every k-subset clipped exactly, then cut by the outer ring and the
-// holes): the same T, adjacency (closed cells sharing a point of Q), P_i and N_i, areas and
+// holes): the same T, adjacency (a shared boundary segment of positive length inside Q, issue
+// 20), P_i and N_i, areas and
 // centroids, on random and degenerate layouts, built whole and split.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -199,6 +201,58 @@ TEST(RegionWithHoles, CellsMeetingOnlyInsideAnObstacleAreNotAdjacent) {
   const OrderKDiagram holed(sites, Region(kSquare, holes), 1);
   expect_agrees(sites, kSquare, holes, 1);
   EXPECT_GE(convex.adjacency()[2].size(), holed.adjacency()[2].size());
+}
+
+// Issue 20's adjacency rule: a shared boundary segment of positive length inside Q. Four
+// dyadic sites around (0.5, 0.5): a, b left and right, c, d above and below; the order-1 cells
+// of a and b share the segment x = 0.5, 0.40625 <= y <= 0.59375 (exact), the others meet them
+// along edges. Under the rule of closed cells sharing a point of Q, a and b stay adjacent in
+// the two regions below (the segment's ends, or all of it, lie in closed Q).
+const Points kAcrossSites = {{0.375, 0.5}, {0.625, 0.5}, {0.5, 0.75}, {0.5, 0.25}};
+
+TEST(RegionWithHoles, CellsMeetingOnlyAcrossAnObstacleCornerAreNotAdjacent) {
+  // A diamond holding the shared segment, its top and bottom corners at the segment's ends.
+  const std::vector<Points> holes = {{{0.5, 0.40625}, {0.5625, 0.5}, {0.5, 0.59375}, {0.4375, 0.5}}};
+  const OrderKDiagram d(kAcrossSites, Region(kSquare, holes), 1);
+  ASSERT_EQ(d.cells().size(), 4u);
+  EXPECT_EQ(d.adjacency()[0], (std::vector<int>{2, 3}));
+  EXPECT_EQ(d.adjacency()[1], (std::vector<int>{2, 3}));
+  EXPECT_EQ(d.neighbors(0), (std::vector<int>{2, 3}));
+  for (int k = 1; k <= 3; ++k) expect_agrees(kAcrossSites, kSquare, holes, k);
+}
+
+TEST(RegionWithHoles, CellsMeetingOnlyAlongAnObstacleEdgeAreNotAdjacent) {
+  // The shared segment lies on the hole's left edge: the obstacle is between the two cells.
+  const std::vector<Points> holes = {rect(0.5, 0.375, 0.5625, 0.625)};
+  const OrderKDiagram d(kAcrossSites, Region(kSquare, holes), 1);
+  ASSERT_EQ(d.cells().size(), 4u);
+  EXPECT_EQ(d.adjacency()[0], (std::vector<int>{2, 3}));
+  EXPECT_EQ(d.neighbors(1), (std::vector<int>{2, 3}));
+  for (int k = 1; k <= 3; ++k) expect_agrees(kAcrossSites, kSquare, holes, k);
+}
+
+TEST(RegionWithHoles, CellsTouchingAtOnePointInsideQAreNotAdjacent) {
+  // Co-circular sites: the four order-1 cells meet at (0.5, 0.5), far from the hole; the
+  // diagonal pairs touch there only. At order 2, {0, 1} and {2, 3} likewise.
+  const Points sites = {{0.25, 0.25}, {0.75, 0.25}, {0.75, 0.75}, {0.25, 0.75}};
+  const std::vector<Points> holes = {rect(0.05, 0.05, 0.1, 0.1)};
+  const OrderKDiagram d(sites, Region(kSquare, holes), 1);
+  ASSERT_EQ(d.cells().size(), 4u);
+  EXPECT_EQ(d.adjacency()[0], (std::vector<int>{1, 3}));
+  EXPECT_EQ(d.adjacency()[1], (std::vector<int>{0, 2}));
+  EXPECT_EQ(d.neighbors(0), (std::vector<int>{1, 3}));
+  // The convex square keeps the convex rule (closed cells share a point): all four touch.
+  EXPECT_EQ(OrderKDiagram(sites, ConvexPolygon(kSquare), 1).adjacency()[0], (std::vector<int>{1, 2, 3}));
+  const OrderKDiagram d2(sites, Region(kSquare, holes), 2);
+  for (std::size_t c = 0; c < d2.cells().size(); ++c)
+    for (int e : d2.adjacency()[c]) {
+      std::vector<int> both = d2.cells()[c].sites;
+      both.insert(both.end(), d2.cells()[static_cast<std::size_t>(e)].sites.begin(),
+                  d2.cells()[static_cast<std::size_t>(e)].sites.end());
+      std::sort(both.begin(), both.end());
+      EXPECT_NE(std::unique(both.begin(), both.end()), both.end()) << "disjoint T adjacent at order 2";
+    }
+  for (int k = 1; k <= 3; ++k) expect_agrees(sites, kSquare, holes, k);
 }
 
 TEST(RegionWithHoles, PiecesHaveHolesAroundObstacles) {
