@@ -200,6 +200,49 @@ void clip_closed(std::vector<EPoint>& poly, const Epeck::Line_2& line) {
   poly = std::move(kept);
 }
 
+// A convex polygon kept with the line of each edge (edge i from corner i to corner i + 1), so
+// that a clip forms each new corner from two lines of the input: the lazy values stay shallow
+// (clipping a segment whose ends were formed by earlier clips nests them, and evaluating such a
+// nest exactly, as the Boolean operations then do, dominated the cut).
+struct LinedPolygon {
+  std::vector<EPoint> corner;
+  std::vector<Epeck::Line_2> edge;
+};
+
+EPoint meet(const Epeck::Line_2& l, const Epeck::Line_2& m) {
+  const EFT d = l.a() * m.b() - m.a() * l.b();
+  return EPoint((l.b() * m.c() - m.b() * l.c()) / d, (m.a() * l.c() - l.a() * m.c()) / d);
+}
+
+// `poly` becomes its part on the closed positive side of `line`.
+void clip_lined(LinedPolygon& poly, const Epeck::Line_2& line) {
+  const std::size_t m = poly.corner.size();
+  std::vector<CGAL::Oriented_side> side(m);
+  bool any_out = false;
+  for (std::size_t i = 0; i < m; ++i) {
+    side[i] = line.oriented_side(poly.corner[i]);
+    any_out |= side[i] == CGAL::ON_NEGATIVE_SIDE;
+  }
+  if (!any_out) return;
+  LinedPolygon out;
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t i1 = (i + 1) % m;
+    const bool in = side[i] != CGAL::ON_NEGATIVE_SIDE, next_out = side[i1] == CGAL::ON_NEGATIVE_SIDE;
+    if (in) {
+      out.corner.push_back(poly.corner[i]);
+      out.edge.push_back(side[i] == CGAL::ON_ORIENTED_BOUNDARY && next_out ? line : poly.edge[i]);
+    }
+    if (side[i] == CGAL::ON_POSITIVE_SIDE && next_out) {
+      out.corner.push_back(meet(poly.edge[i], line));
+      out.edge.push_back(line);
+    } else if (!in && side[i1] == CGAL::ON_POSITIVE_SIDE) {
+      out.corner.push_back(meet(poly.edge[i], line));
+      out.edge.push_back(poly.edge[i]);
+    }
+  }
+  poly = std::move(out);
+}
+
 // V(T) ∩ C exactly: C clipped by the bisectors of each t in T with each member s of an adjacent
 // cell outside T (the cell across each edge of V(T) is adjacent, so these include every edge).
 std::vector<EPoint> exact_cell(const KSetResult& raw, int c, const Points& sites, const Points& hull) {
@@ -210,16 +253,23 @@ std::vector<EPoint> exact_cell(const KSetResult& raw, int c, const Points& sites
       if (!std::binary_search(T.begin(), T.end(), s)) others.push_back(s);
   std::sort(others.begin(), others.end());
   others.erase(std::unique(others.begin(), others.end()), others.end());
-  std::vector<EPoint> poly;
-  for (const Vec2& v : hull) poly.push_back(exact(v));
+  LinedPolygon poly;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    poly.corner.push_back(exact(hull[i]));
+    poly.edge.emplace_back(exact(hull[i]), exact(hull[(i + 1) % hull.size()]));
+  }
   for (int t : T)
     for (int s : others) {
       const Vec2 &pt = sites[static_cast<std::size_t>(t)], &ps = sites[static_cast<std::size_t>(s)];
       if (pt == ps) continue;  // coincident: the tie rule, decided by the build
-      clip_closed(poly, CGAL::bisector(exact(pt), exact(ps)));  // p_t on the positive side
-      if (poly.size() < 3) return poly;
+      clip_lined(poly, CGAL::bisector(exact(pt), exact(ps)));  // p_t on the positive side
+      if (poly.corner.size() < 3) break;
     }
-  return poly;
+  std::vector<EPoint> kept;  // a cell without interior can repeat a corner
+  for (const EPoint& p : poly.corner)
+    if (kept.empty() || kept.back() != p) kept.push_back(p);
+  while (kept.size() > 1 && kept.back() == kept.front()) kept.pop_back();
+  return kept;
 }
 
 EPolygon ccw_polygon(const Points& ring) {
