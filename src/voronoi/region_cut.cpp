@@ -173,33 +173,6 @@ Placement place_by_filter(const Points& polygon, const Region& q, const Boundary
   return Placement::inside;
 }
 
-// `poly` (convex, ccw, possibly degenerate) becomes its part on the closed positive side of `line`.
-void clip_closed(std::vector<EPoint>& poly, const Epeck::Line_2& line) {
-  std::vector<EPoint> out;
-  const std::size_t m = poly.size();
-  std::vector<CGAL::Oriented_side> side(m);
-  bool any_out = false;
-  for (std::size_t i = 0; i < m; ++i) {
-    side[i] = line.oriented_side(poly[i]);
-    any_out |= side[i] == CGAL::ON_NEGATIVE_SIDE;
-  }
-  if (!any_out) return;
-  for (std::size_t i = 0; i < m; ++i) {
-    const std::size_t i1 = (i + 1) % m;
-    if (side[i] != CGAL::ON_NEGATIVE_SIDE) out.push_back(poly[i]);
-    if ((side[i] == CGAL::ON_NEGATIVE_SIDE && side[i1] == CGAL::ON_POSITIVE_SIDE) ||
-        (side[i] == CGAL::ON_POSITIVE_SIDE && side[i1] == CGAL::ON_NEGATIVE_SIDE)) {
-      const auto x = CGAL::intersection(Epeck::Segment_2(poly[i], poly[i1]), line);
-      out.push_back(*boost::get<EPoint>(&*x));
-    }
-  }
-  std::vector<EPoint> kept;
-  for (const EPoint& p : out)
-    if (kept.empty() || kept.back() != p) kept.push_back(p);
-  while (kept.size() > 1 && kept.back() == kept.front()) kept.pop_back();
-  poly = std::move(kept);
-}
-
 // A convex polygon kept with the line of each edge (edge i from corner i to corner i + 1), so
 // that a clip forms each new corner from two lines of the input: the lazy values stay shallow
 // (clipping a segment whose ends were formed by earlier clips nests them, and evaluating such a
@@ -358,14 +331,6 @@ bool cut_cell(KSetCell& cell, const std::vector<EPoint>& poly, const Region& q, 
   return true;
 }
 
-// The closed convex cells P and R (exact, ccw) share a segment of positive length: their
-// intersection (a segment or a point: disjoint interiors) has two distinct points.
-bool share_segment(const std::vector<EPoint>& p, const std::vector<EPoint>& r) {
-  std::vector<EPoint> s = p;
-  for (std::size_t i = 0; i < r.size() && s.size() >= 2; ++i) clip_closed(s, Epeck::Line_2(r[i], r[(i + 1) % r.size()]));
-  return s.size() >= 2;
-}
-
 // Two regularised cells whose boundaries (exact edges) share a segment of positive length:
 // two collinear edges that overlap in more than a point.
 bool share_boundary_segment(const std::vector<ESegment>& a, const std::vector<ESegment>& b) {
@@ -383,6 +348,15 @@ bool share_boundary_segment(const std::vector<ESegment>& a, const std::vector<ES
     }
   }
   return false;
+}
+
+// The closed convex cells P and R (exact, ccw, disjoint interiors) share a segment of positive
+// length: it lies along an edge of each (predicates only: no point is constructed).
+bool share_segment(const std::vector<EPoint>& p, const std::vector<EPoint>& r) {
+  std::vector<ESegment> a, b;
+  add_edges(p, a);
+  add_edges(r, b);
+  return share_boundary_segment(a, b);
 }
 
 // Adjacency in Q (issue 20): a shared boundary segment of positive length inside Q. The pieces
