@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <utility>
 
 #include "epeck_power.hpp"
 #include "for_chunks.hpp"
@@ -63,18 +64,14 @@ class Boundary {
         Box box;
         box.add(a), box.add(b);
         boxes_.push_back(box);
-        edges_.emplace_back(exact(a), exact(b));
+        edges_.push_back({a, b});
       }
     };
     add_ring(q.outer(), true);
     for (const Points& h : q.holes()) add_ring(h, false);
-    auto exact_ring = [](const Points& ring) {
-      std::vector<EPoint> e;
-      for (const Vec2& v : ring) e.push_back(exact(v));
-      return e;
-    };
-    if (q.outer().size() != hull.size()) rings_.push_back(exact_ring(q.outer()));
-    for (const Points& h : q.holes()) rings_.push_back(exact_ring(h));
+    if (q.outer().size() != hull.size()) rings_.push_back(q.outer());
+    for (const Points& h : q.holes()) rings_.push_back(h);
+    for (const Points& r : rings_) ring_boxes_.push_back(box_of(r));
     outer_is_hull_ = q.outer().size() == hull.size();
     bins_.resize(static_cast<std::size_t>(kGrid * kGrid));
     for (int e = 0; e < static_cast<int>(boxes_.size()); ++e) {
@@ -91,7 +88,8 @@ class Boundary {
       for (int j = j0; j <= j1; ++j)
         for (int e : bins_[static_cast<std::size_t>(i * kGrid + j)]) {
           if (!boxes_[e].meets(b)) continue;
-          const ESegment& edge = edges_[static_cast<std::size_t>(e)];
+          const auto& [ea, eb] = edges_[static_cast<std::size_t>(e)];
+          const ESegment edge(exact(ea), exact(eb));  // per call: no lazy object shared by threads
           bool in = true;
           for (std::size_t v = 0; v < poly.size() && in; ++v)
             in = CGAL::orientation(poly[v], poly[(v + 1) % poly.size()], edge.source()) != CGAL::RIGHT_TURN;
@@ -103,11 +101,19 @@ class Boundary {
   }
   // Exact, for a point off Q's boundary: it lies in Q.
   bool in_region(const EPoint& p) const {
+    const CGAL::Interval_nt<false> x = CGAL::approx(p.x()), y = CGAL::approx(p.y());
+    auto side = [&](std::size_t r) {
+      std::vector<EPoint> ring;
+      for (const Vec2& v : rings_[r]) ring.push_back(exact(v));
+      return CGAL::bounded_side_2(ring.begin(), ring.end(), p, Epeck());
+    };
     const std::size_t first_hole = outer_is_hull_ ? 0 : 1;
-    if (first_hole == 1 && CGAL::bounded_side_2(rings_[0].begin(), rings_[0].end(), p, Epeck()) != CGAL::ON_BOUNDED_SIDE)
-      return false;
-    for (std::size_t r = first_hole; r < rings_.size(); ++r)
-      if (CGAL::bounded_side_2(rings_[r].begin(), rings_[r].end(), p, Epeck()) == CGAL::ON_BOUNDED_SIDE) return false;
+    if (first_hole == 1 && side(0) != CGAL::ON_BOUNDED_SIDE) return false;
+    for (std::size_t r = first_hole; r < rings_.size(); ++r) {
+      const Box& b = ring_boxes_[r];  // a point surely outside a ring's box is outside the ring
+      if (x.sup() < b.x0 || x.inf() > b.x1 || y.sup() < b.y0 || y.inf() > b.y1) continue;
+      if (side(r) == CGAL::ON_BOUNDED_SIDE) return false;
+    }
     return true;
   }
   // True when some edge's box meets `b`.
@@ -133,8 +139,9 @@ class Boundary {
   }
   Box extent_;
   std::vector<Box> boxes_;
-  std::vector<ESegment> edges_;            // the edges whose boxes are boxes_
-  std::vector<std::vector<EPoint>> rings_;  // the outer ring (when not C's boundary), the holes
+  std::vector<std::pair<Vec2, Vec2>> edges_;  // the edges whose boxes are boxes_
+  std::vector<Points> rings_;  // the outer ring (when not C's boundary), the holes
+  std::vector<Box> ring_boxes_;
   bool outer_is_hull_ = true;
   std::vector<std::vector<int>> bins_;
 };

@@ -10,6 +10,7 @@
 #include "diagram_vs_oracle.hpp"
 #include "hovcov/error.hpp"
 #include "hovcov/geometry/convex_polygon.hpp"
+#include "hovcov/geometry/region.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
 #include "support/bit_identical_diagrams.hpp"
 #include "support/built_diagram.hpp"
@@ -60,6 +61,34 @@ TEST(ParallelBuild, EveryThreadCountGivesTheSameBits) {
         EXPECT_EQ(stats.exact_levels, serial_stats.exact_levels);
         EXPECT_STREQ(stats.fallback_reason, serial_stats.fallback_reason);
         EXPECT_EQ(stats.candidates, serial_stats.candidates);
+      }
+    }
+  }
+}
+
+// A region with holes: the cut (src/voronoi/region_cut.cpp) runs its cells in parallel too;
+// cells, pieces, triangles and adjacency are the same bits for every thread count and chunking.
+TEST(ParallelBuild, RegionWithHolesGivesTheSameBitsForEveryThreadCount) {
+  const Points square = region_outline(RegionKind::square);
+  std::vector<Points> holes;
+  for (int h = 0; h < 6; ++h) {
+    const double x = 0.1 + 0.3 * (h % 3), y = 0.2 + 0.4 * (h / 3);
+    holes.push_back({{x, y}, {x + 0.12, y + 0.01}, {x + 0.1, y + 0.13}, {x - 0.01, y + 0.09}});
+  }
+  const Region q(square, holes);
+  const Points sites = random_sites_in(square, 200, 20);
+  const OrderKDiagram serial(sites, q, 2, with_grain(1, 0));
+  for (const OrderKOptions& options : {with_grain(2, 5), with_grain(0, 0)}) {
+    const OrderKDiagram parallel(sites, q, 2, options);
+    EXPECT_TRUE(bit_identical(serial, parallel));
+    ASSERT_EQ(serial.cells().size(), parallel.cells().size());
+    for (std::size_t c = 0; c < serial.cells().size(); ++c) {
+      const OrderKCell &a = serial.cells()[c], &b = parallel.cells()[c];
+      EXPECT_EQ(a.triangles, b.triangles) << "cell " << c;
+      ASSERT_EQ(a.pieces.size(), b.pieces.size()) << "cell " << c;
+      for (std::size_t i = 0; i < a.pieces.size(); ++i) {
+        EXPECT_EQ(a.pieces[i].outer, b.pieces[i].outer) << "cell " << c;
+        EXPECT_EQ(a.pieces[i].holes, b.pieces[i].holes) << "cell " << c;
       }
     }
   }
