@@ -127,10 +127,11 @@ Trajectory run_simulation(const SimulationRequest& q) {
     return has_observer ? call_observer(q.observer, s) : true;
   };
   std::optional<PythonLaw> law;
-  const control::VelocityLaw* own_law = q.controller_fn.is_none() ? nullptr : &law.emplace(q.controller_fn);
-  const control::Problem problem{q.region,     q.order,    q.density.get(),
-                                 q.cost.get(), q.controller, own_law,
-                                 q.dynamics,   q.density_over_time.get(), q.free_space};
+  control::Problem problem{q.region, q.order, q.density.get(), q.cost.get(), q.controller};
+  if (!q.controller_fn.is_none()) problem.law = &law.emplace(q.controller_fn);
+  problem.dynamics = q.dynamics;
+  problem.free_space = q.free_space;
+  problem.density_over_time = q.density_over_time.get();
   control::SimulationOptions options = q.options;
   if (is_function_density(*q.density)) options.evaluator = &evaluate_without_gil;  // batched phi
   const auto start = std::chrono::steady_clock::now();

@@ -171,7 +171,7 @@ struct Problem {
   /// (move_in_free_space: it stops where its path first meets the boundary and slides along
   /// it), and the centroid law steers to the nearest point of Q when C_{W_i} is outside it.
   /// Empty: Q = region (convex).
-  std::optional<Region> free_space;
+  std::optional<Region> free_space{};
 };
 
 /// One step as the observer sees it. References are valid during the call only.
