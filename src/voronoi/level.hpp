@@ -105,7 +105,7 @@ struct LevelInput {
   const Candidates& candidates;
   const Points& region;   // ccw, validated
   bool final_level;       // polygons and touching pairs are wanted
-  Parallelism parallel;
+  Parallelism parallel{};
   // Warm start: faces of an earlier triangulation of the same candidates, tried instead of
   // building one; the level is nullopt (to be built afresh) when they do not certify.
   const std::vector<int>* hint_faces = nullptr;
@@ -174,7 +174,7 @@ struct KSetResult {
 // How a build runs. The result does not depend on `parallel`; the split (region_split.hpp)
 // changes only the rounding of the joined cells' vertices.
 struct BuildSettings {
-  Parallelism parallel;
+  Parallelism parallel{};
   bool force_exact = false;  // skip the certified fast path (tests compare the two)
   int split_min_sites = config::split_build_min_sites;  // builds of at least this many are split
   std::optional<double> split_at;  // where to split (default: the sites' median)

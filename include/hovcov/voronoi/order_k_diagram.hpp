@@ -90,7 +90,7 @@ struct OrderKOptions {
   /// Worker threads: 0 = oneTBB's default (all cores, or a tbb::global_control limit);
   /// n >= 1 runs in a tbb::task_arena of n threads (1 = the calling thread only).
   int threads = 0;
-  OrderKTuning tuning;  ///< split and chunking (speed only)
+  OrderKTuning tuning{};  ///< split and chunking (speed only)
 };
 
 /// How the levels of a build were decided (OrderKBuilder::last_stats; for tests and benchmarks).

@@ -54,7 +54,9 @@ TEST(FreeSpaceSimulation, AWallThinnerThanAStepIsNeverCrossed) {
               << "agent " << i << " at " << b.transpose();
           moved_far |= (b - a).norm() > 0.001;
           // From the left of the wall to its right only around its ends.
-          if (a.x() <= 0.5 && b.x() >= 0.501) EXPECT_TRUE(std::max(a.y(), b.y()) >= 0.98 || std::min(a.y(), b.y()) <= 0.02);
+          if (a.x() <= 0.5 && b.x() >= 0.501) {
+            EXPECT_TRUE(std::max(a.y(), b.y()) >= 0.98 || std::min(a.y(), b.y()) <= 0.02);
+          }
         }
       EXPECT_TRUE(moved_far) << "steps longer than the wall is thick";
       // Pressed against the wall: some agent ends on its face.
@@ -90,7 +92,9 @@ TEST(FreeSpaceSimulation, UnicyclesStopAtTheWallInsteadOfSliding) {
       const Vec2 a = path[s][i], b = path[s + 1][i];
       EXPECT_TRUE(problem.free_space->contains(b) || (nearest_point_in(*problem.free_space, b) - b).norm() < 1e-12)
           << "agent " << i << " at " << b.transpose();
-      if (a.x() <= 0.5 && b.x() >= 0.501) EXPECT_TRUE(std::max(a.y(), b.y()) >= 0.98 || std::min(a.y(), b.y()) <= 0.02);
+      if (a.x() <= 0.5 && b.x() >= 0.501) {
+        EXPECT_TRUE(std::max(a.y(), b.y()) >= 0.98 || std::min(a.y(), b.y()) <= 0.02);
+      }
       if (std::abs(a.x() - 0.5) < 1e-9 && std::abs(b.x() - 0.5) < 1e-9) {
         EXPECT_EQ(a, b) << "agent " << i << " slid along the wall at step " << s;
         ++held_on_wall;
