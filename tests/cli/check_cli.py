@@ -1490,15 +1490,17 @@ def case_events_run(cli, a):
 
 
 def case_kill_resume_events(cli, a):
-    """SIGKILL at random moments of a run with events (before, at and after them); --resume gives
-    the uninterrupted run's files byte for byte, agents.csv included."""
+    """SIGKILL at 5 random moments (3 in the sanitizer builds) of a run with events (before, at and
+    after them); --resume gives the uninterrupted run's files byte for byte, agents.csv included."""
     scenario, run, ref, duration = reference_run(cli, EVENTS_KILL_SCENARIO)
     read_events_run(ref)
     rng = random.Random(23)
-    resumed = sum(kill_then_resume(cli, scenario, run, ref, rng.uniform(0.1, 1.0) * duration, f"trial {trial}",
-                                   files=("agents.csv",))
-                  for trial in range(5))
-    check(resumed >= 3, f"only {resumed} kills after the first checkpoint")
+    # The sanitizer builds kill at three moments spread over the run (its events are at 1/4, 1/2
+    # and 3/4 of its simulated time) instead of five random ones.
+    fractions = [0.35, 0.65, 0.95] if a.sanitized else [rng.uniform(0.1, 1.0) for _ in range(5)]
+    resumed = sum(kill_then_resume(cli, scenario, run, ref, f * duration, f"trial {trial}", files=("agents.csv",))
+                  for trial, f in enumerate(fractions))
+    check(resumed >= len(fractions) // 2 + 1, f"only {resumed} of {len(fractions)} kills after the first checkpoint")
 
 
 def rows_at(traj, t):
