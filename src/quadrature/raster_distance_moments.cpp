@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "distance_edge_term.hpp"
@@ -11,13 +12,15 @@
 namespace hovcov {
 namespace {
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 // Polylines one after the other, a weight per segment: point i -> i + 1 has weight w[i], NaN
 // between two polylines (no segment).
 struct Polyline {
   Points points;
   std::vector<double> w;
   std::vector<double> scratch;
-  void end_line() { w.push_back(NAN); }
+  void end_line() { w.push_back(std::numeric_limits<double>::quiet_NaN()); }
 };
 
 // The grid's lines: x_edge(j), j = 0..width, y_edge(i), i = 0..height (decreasing).
@@ -84,8 +87,8 @@ void boundary_parts(const Lines& L, const Points& poly, Polyline& out) {
 
 // [lo, hi] of the convex polygon's section by the line coordinate[axis] = value (inside it).
 void chord(const Points& poly, int axis, double value, double& lo, double& hi) {
-  lo = INFINITY;
-  hi = -INFINITY;
+  lo = kInf;
+  hi = -kInf;
   const int other = 1 - axis;
   for (std::size_t i = 0; i < poly.size(); ++i) {
     const Vec2 a = poly[i], b = poly[(i + 1) % poly.size()];
@@ -148,7 +151,7 @@ void raster_distance_moments(const RasterGrid& grid, const Points& polygon,
   // Inside the grid's bounds (phi = 0 beyond), counter-clockwise.
   Points poly = polygon;
   for (int axis = 0; axis < 2 && poly.size() >= 3; ++axis) {
-    double lo = INFINITY, hi = -INFINITY;
+    double lo = kInf, hi = -kInf;
     for (const Vec2& v : poly) {
       lo = std::min(lo, v[axis]);
       hi = std::max(hi, v[axis]);
