@@ -10,6 +10,7 @@
 #include "hovcov/io/scenario_objects.hpp"
 #include "hovcov/io/scenario_yaml.hpp"
 #include "hovcov/io/simulation_setup.hpp"
+#include "located_error.hpp"
 
 namespace hovcov::io {
 namespace {
@@ -27,14 +28,7 @@ Scenario parse(const std::string& yaml) { return parse_scenario(yaml, kFile); }
 
 // A ScenarioError on `line` whose message contains `fragment`.
 void expect_error(const std::string& yaml, int line, const std::string& fragment) {
-  try {
-    const Scenario s = parse(yaml);
-    (void)make_density_over_time(s);
-    ADD_FAILURE() << "no error for:\n" << yaml;
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(e.line(), line) << e.what();
-    EXPECT_NE(e.message().find(fragment), std::string::npos) << "message '" << e.message() << "' lacks '" << fragment << "'";
-  }
+  test::expect_located_error([&] { (void)make_density_over_time(parse(yaml)); }, yaml, line, 0, fragment);
 }
 
 TEST(DynamicsKeys, DefaultIsTheSingleIntegrator) {

@@ -10,6 +10,7 @@
 #include "hovcov/io/scenario_loader.hpp"
 #include "hovcov/io/scenario_yaml.hpp"
 #include "hovcov/io/simulation_setup.hpp"
+#include "located_error.hpp"
 
 namespace hovcov::io {
 namespace {
@@ -30,14 +31,7 @@ Scenario parse(const std::string& yaml) { return parse_scenario(yaml, kFile); }
 
 // A ScenarioError at line:column whose message contains `fragment`.
 void expect_error(const std::string& events, int line, int column, const std::string& fragment) {
-  try {
-    (void)parse(kHead + events);
-    ADD_FAILURE() << "no error for:\n" << events;
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(e.line(), line) << e.what();
-    EXPECT_EQ(e.column(), column) << e.what();
-    EXPECT_NE(e.message().find(fragment), std::string::npos) << "message '" << e.message() << "' lacks '" << fragment << "'";
-  }
+  test::expect_located_error([&] { (void)parse(kHead + events); }, events, line, column, fragment);
 }
 
 TEST(EventsKeys, NoEventsByDefaultAndScenarioYamlAsBefore) {

@@ -21,6 +21,7 @@
 #include "hovcov/io/error.hpp"
 #include "hovcov/io/scenario_loader.hpp"
 #include "hovcov/io/text_buffer.hpp"
+#include "located_error.hpp"
 
 namespace hovcov::io {
 namespace {
@@ -44,16 +45,10 @@ class Dir {
 void expect_csv_error(const std::string& text, int line, int column, const std::string& fragment) {
   const Dir dir;
   const auto file = dir.write("p.csv", text);
-  try {
-    read_positions_csv(file);
-    ADD_FAILURE() << "no error for:\n" << text;
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(e.file(), file.string());
-    EXPECT_EQ(e.line(), line) << e.what();
-    EXPECT_EQ(e.column(), column) << e.what();
-    EXPECT_NE(e.message().find(fragment), std::string::npos) << e.what();
-    EXPECT_EQ(e.message().rfind("agents.file: ", 0), 0u) << e.what();
-  }
+  const auto e = test::expect_located_error([&] { (void)read_positions_csv(file); }, text, line, column, fragment);
+  if (!e) return;
+  EXPECT_EQ(e->file(), file.string());
+  EXPECT_EQ(e->message().rfind("agents.file: ", 0), 0u) << e->what();
 }
 
 TEST(PositionsCsv, ReadsEveryValidForm) {

@@ -10,6 +10,7 @@
 #include "hovcov/io/partition_json.hpp"
 #include "hovcov/io/scenario_loader.hpp"
 #include "hovcov/io/scenario_yaml.hpp"
+#include "located_error.hpp"
 
 namespace hovcov::io {
 namespace {
@@ -17,14 +18,7 @@ namespace {
 const std::filesystem::path kFile = "scenarios/holes.yaml";
 
 void expect_error(const std::string& yaml, int line, int column, const std::string& fragment) {
-  try {
-    parse_scenario(yaml, kFile);
-    ADD_FAILURE() << "no error for:\n" << yaml;
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(e.line(), line) << e.what();
-    EXPECT_EQ(e.column(), column) << e.what();
-    EXPECT_NE(e.message().find(fragment), std::string::npos) << "message '" << e.message() << "' lacks '" << fragment << "'";
-  }
+  test::expect_located_error([&] { (void)parse_scenario(yaml, kFile); }, yaml, line, column, fragment);
 }
 
 const std::string kAgents = "order: 1\nagents:\n  positions: [[0.1, 0.1], [0.9, 0.9], [0.9, 0.1]]\n";

@@ -11,6 +11,8 @@
 #include <string>
 #include <unistd.h>
 
+#include "located_error.hpp"
+
 namespace hovcov::io {
 namespace {
 
@@ -20,19 +22,11 @@ Scenario parse(const std::string& yaml) { return parse_scenario(yaml, kFile); }
 
 // Parses `yaml`, expects a ScenarioError at line:column whose message contains `fragment`.
 void expect_error(const std::string& yaml, int line, int column, const std::string& fragment) {
-  try {
-    parse(yaml);
-    ADD_FAILURE() << "no error for:\n" << yaml;
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(e.file(), kFile.string());
-    EXPECT_EQ(e.line(), line) << e.what();
-    EXPECT_EQ(e.column(), column) << e.what();
-    EXPECT_NE(e.message().find(fragment), std::string::npos)
-        << "message '" << e.message() << "' lacks '" << fragment << "'";
-    const std::string prefix =
-        kFile.string() + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
-    EXPECT_EQ(std::string(e.what()).rfind(prefix, 0), 0u) << e.what();
-  }
+  const auto e = test::expect_located_error([&] { (void)parse(yaml); }, yaml, line, column, fragment);
+  if (!e) return;
+  EXPECT_EQ(e->file(), kFile.string());
+  const std::string prefix = kFile.string() + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+  EXPECT_EQ(std::string(e->what()).rfind(prefix, 0), 0u) << e->what();
 }
 
 const std::string kMinimal =
