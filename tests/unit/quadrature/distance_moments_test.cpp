@@ -15,21 +15,12 @@
 
 #include "hovcov/geometry/convex_polygon.hpp"
 #include "hovcov/quadrature/adaptive_integration.hpp"
+#include "random_convex.hpp"
 
 namespace hovcov {
 namespace {
 
-// A random convex polygon: m points on an ellipse, in angle order (counter-clockwise).
-Points random_convex(std::mt19937& rng, int m, const Vec2& centre, double radius) {
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<double> angles;
-  for (int i = 0; i < m; ++i) angles.push_back(2 * M_PI * u(rng));
-  std::sort(angles.begin(), angles.end());
-  const double ax = radius, ay = radius * (0.3 + 0.7 * u(rng));
-  Points out;
-  for (double a : angles) out.emplace_back(centre + Vec2(ax * std::cos(a), ay * std::sin(a)));
-  return out;
-}
+using test::random_convex;
 
 // The same integrals by adaptive quadrature, fanned from p when p is in the polygon.
 DistanceMoments by_quadrature(const Points& poly, const Vec2& p) {

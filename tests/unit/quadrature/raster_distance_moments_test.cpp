@@ -14,20 +14,12 @@
 #include <gtest/gtest.h>
 
 #include "hovcov/quadrature/raster_clipping.hpp"
+#include "random_convex.hpp"
 
 namespace hovcov {
 namespace {
 
-Points random_convex(std::mt19937& rng, int m, const Vec2& centre, double radius) {
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<double> angles;
-  for (int i = 0; i < m; ++i) angles.push_back(2 * M_PI * u(rng));
-  std::sort(angles.begin(), angles.end());
-  const double ay = radius * (0.3 + 0.7 * u(rng));
-  Points out;
-  for (double a : angles) out.emplace_back(centre + Vec2(radius * std::cos(a), ay * std::sin(a)));
-  return out;
-}
+using test::random_convex;
 
 RasterGrid random_grid(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0, 1);
