@@ -79,16 +79,6 @@ RasterDensity RasterDensity::from_file(const std::filesystem::path& path, const 
   return RasterDensity(std::move(grid));
 }
 
-double RasterDensity::value(const Vec2& q) const {
-  const RasterGrid& g = grid_;
-  if (!(q.x() >= g.lower.x() && q.x() <= g.upper.x() && q.y() >= g.lower.y() &&
-        q.y() <= g.upper.y()))
-    return 0.0;
-  const int col = std::min(
-      g.width - 1, static_cast<int>((q.x() - g.lower.x()) / (g.upper.x() - g.lower.x()) * g.width));
-  const int row = std::min(
-      g.height - 1, static_cast<int>((g.upper.y() - q.y()) / (g.upper.y() - g.lower.y()) * g.height));
-  return g.at(std::max(row, 0), std::max(col, 0));
-}
+double RasterDensity::value(const Vec2& q) const { return grid_.value_at(q); }
 
 }  // namespace hovcov

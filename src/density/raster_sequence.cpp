@@ -76,12 +76,7 @@ const RasterGrid* RasterSequence::rate_grid(double t) const {
 }
 
 double RasterSequence::rate(const Vec2& q, double t) const {
-  const RasterGrid& g = *rate_grid(t);
-  // The pixel of q by RasterDensity::value's rule (the same pixel phi(q, t) is read from).
-  if (!(q.x() >= g.lower.x() && q.x() <= g.upper.x() && q.y() >= g.lower.y() && q.y() <= g.upper.y())) return 0.0;
-  const int col = std::min(g.width - 1, static_cast<int>((q.x() - g.lower.x()) / (g.upper.x() - g.lower.x()) * g.width));
-  const int row = std::min(g.height - 1, static_cast<int>((g.upper.y() - q.y()) / (g.upper.y() - g.lower.y()) * g.height));
-  return g.at(std::max(row, 0), std::max(col, 0));
+  return rate_grid(t)->value_at(q);  // the pixel phi(q, t) is read from
 }
 
 }  // namespace hovcov

@@ -8,6 +8,7 @@
 ///   x in [x_edge(col), x_edge(col+1)],  y in [y_edge(row+1), y_edge(row)],
 /// with x_edge(0) = lower.x, x_edge(width) = upper.x exactly, y_edge(0) = upper.y,
 /// y_edge(height) = lower.y exactly. A plain value: validation happens in `RasterDensity`.
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -35,6 +36,14 @@ struct RasterGrid {
   /// Top edge of row `row` (0..height); y decreases with the row.
   double y_edge(int row) const {
     return row >= height ? lower.y() : upper.y() - (upper.y() - lower.y()) * row / height;
+  }
+  /// The value of the pixel holding q; 0 outside the rectangle. A point on an edge between two
+  /// pixels reads the one to its right and below (the last column and row hold their far edges).
+  double value_at(const Vec2& q) const {
+    if (!(q.x() >= lower.x() && q.x() <= upper.x() && q.y() >= lower.y() && q.y() <= upper.y())) return 0.0;
+    const int col = std::min(width - 1, static_cast<int>((q.x() - lower.x()) / (upper.x() - lower.x()) * width));
+    const int row = std::min(height - 1, static_cast<int>((upper.y() - q.y()) / (upper.y() - lower.y()) * height));
+    return at(std::max(row, 0), std::max(col, 0));
   }
   /// Area of one pixel (region units squared).
   double pixel_area() const {
