@@ -468,7 +468,10 @@ void Recorder::write_files(const control::SimulationResult& result, const OrderK
     const DensityOverTime* moving = problem_.density_over_time;
     const std::shared_ptr<const Density> first_phi = moving ? moving->at(series_.t.front()) : nullptr;
     const std::shared_ptr<const Density> last_phi = moving ? moving->at(result.t_final) : nullptr;
-    if (fig.density != nullptr && moving) fig.density = first_phi.get(), fig.density_final = last_phi.get();
+    if (fig.density != nullptr && moving) {
+      fig.density = first_phi.get();
+      fig.density_final = last_phi.get();
+    }
     render::CostPlotOptions cost_options;
     cost_options.log_scale = out.figure.log_cost;
     render::write_run_figures(dir.string(), fig, figure_style(out.figure), cost_options);
