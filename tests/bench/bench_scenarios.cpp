@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // BM_ScenarioRun/<name>: every shipped scenario (data/scenarios/*.yaml, loaded as `hovcov-sim run`
-// loads it: its density, cost, controller and integrator) simulated for a fixed number of steps
+// loads it: density, cost, controller, agent model, quadrature tolerance, events) simulated for a fixed number of steps
 // (max_steps = kSteps; one thread, no output files; CPU time, the machine being shared), beside
 // BM_PaperScenario/1 (the paper's whole run). Counters: `steps` taken, `per_step` seconds, `run_steps` the scenario's own whole run
 // (t_end / dt), `x_paper_run` = per_step * run_steps / the whole paper run's time measured in the
@@ -14,12 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "hovcov/control/events.hpp"
 #include "hovcov/control/simulation.hpp"
 #include "hovcov/cost/sum_sq.hpp"
 #include "hovcov/density/uniform_density.hpp"
 #include "hovcov/io/random_agents.hpp"
 #include "hovcov/io/scenario_loader.hpp"
 #include "hovcov/io/scenario_objects.hpp"
+#include "hovcov/io/simulation_setup.hpp"
 
 namespace {
 
@@ -54,45 +56,25 @@ double paper_run_seconds() {
   return seconds;
 }
 
-hovcov::control::IntegratorOptions integrator_of(const hovcov::io::IntegratorSpec& s) {
-  hovcov::control::IntegratorOptions in;
-  switch (s.method) {
-    case hovcov::io::IntegratorMethod::euler: in.method = hovcov::control::Method::euler; break;
-    case hovcov::io::IntegratorMethod::rk4: in.method = hovcov::control::Method::rk4; break;
-    case hovcov::io::IntegratorMethod::dopri5: in.method = hovcov::control::Method::dopri5; break;
-  }
-  in.dt = s.dt;
-  in.t_end = s.t_end;
-  in.tolerance = s.tolerance;
-  return in;
-}
-
-hovcov::control::ControllerOptions controller_of(const hovcov::io::ControllerSpec& s) {
-  hovcov::control::ControllerOptions c;
-  c.law = s.type == hovcov::io::ControllerType::gradient ? hovcov::control::Law::gradient
-                                                         : hovcov::control::Law::centroid;
-  c.gain = s.gain;
-  c.max_speed = s.max_speed;
-  if (s.separation) c.separation = hovcov::control::Separation{s.separation->radius, s.separation->gain};
-  return c;
-}
-
+// The run as `hovcov-sim run` sets it up (io::simulation_setup, io::make_problem: controller,
+// agent model, free space, mode, quadrature tolerance, events), one thread, kSteps steps.
 void scenario_run(benchmark::State& state, const std::filesystem::path& file) {
   const hovcov::io::Scenario scenario = hovcov::io::load_scenario(file);
   const auto density = hovcov::io::make_density(scenario);
   const auto cost = hovcov::io::make_cost(scenario);
-  const hovcov::Region q = scenario.region_shape();
-  hovcov::control::Problem problem{q.hull(), scenario.order, density.get(), cost.get(),
-                                   controller_of(scenario.controller), {}};
-  if (!q.is_convex()) problem.free_space = q;
-  hovcov::control::IntegratorOptions in = integrator_of(scenario.integrator);
-  const double run_steps = std::ceil(in.t_end / in.dt - 1e-9);
-  in.max_steps = kSteps;
-  hovcov::control::SimulationOptions o;
-  o.threads = 1;
+  const hovcov::control::Problem problem = hovcov::io::make_problem(scenario, *density, *cost);
+  hovcov::io::SimulationSetup setup = hovcov::io::simulation_setup(scenario);
+  const std::vector<hovcov::control::AgentEvent> events = hovcov::io::agent_events(scenario);
+  const double run_steps = std::ceil(setup.integrator.t_end / setup.integrator.dt - 1e-9);
+  setup.integrator.max_steps = kSteps;
+  setup.simulation.threads = 1;
   long steps = 0;
   for (auto _ : state) {
-    const auto r = hovcov::control::simulate(problem, scenario.agents.positions, in, o);
+    const auto r = events.empty() ? hovcov::control::simulate(problem, scenario.agents.positions, setup.integrator,
+                                                              setup.simulation)
+                                  : hovcov::control::simulate_with_events(problem, scenario.agents.positions,
+                                                                          setup.integrator, setup.simulation, events)
+                                        .result;
     steps = r.steps;
     benchmark::DoNotOptimize(r.H_final);
   }
