@@ -16,6 +16,7 @@
 #include "hovcov/io/error.hpp"
 #include "hovcov/io/scenario_loader.hpp"
 #include "hovcov/io/scenario_objects.hpp"
+#include "hovcov/io/simulation_setup.hpp"
 #include "hovcov/render/animation.hpp"
 #include "hovcov/render/run_animation.hpp"
 
@@ -78,28 +79,47 @@ std::vector<std::vector<double>> read_columns(const fs::path& p, const std::vect
   return rows;
 }
 
-// The steps of trajectory.csv (n rows each, agents 0..n-1) and their t and H from cost.csv.
-void read_run(const fs::path& dir, int n, render::Trajectories& paths, render::CostSeries& series) {
-  const auto cost = read_columns(dir / "cost.csv", {"t", "H"});
+// The steps of trajectory.csv and their t and H from cost.csv. Without events each step has the
+// rows of agents 0..n-1; with events those of the agents present (cost.csv's `agents` of them,
+// ids ascending), and every other id is held where it was last, or will arrive (the trails).
+void read_run(const fs::path& dir, const io::Scenario& scenario, render::Trajectories& paths,
+              render::CostSeries& series) {
+  const bool events = !scenario.events.empty();
+  const auto cost = read_columns(dir / "cost.csv", events ? std::vector<std::string>{"t", "H", "agents"}
+                                                          : std::vector<std::string>{"t", "H"});
   const auto rows = read_columns(dir / "trajectory.csv", {"t", "agent", "x", "y"});
-  if (rows.size() != cost.size() * static_cast<std::size_t>(n)) {
-    throw InvalidInput((dir / "trajectory.csv").string() + ": " + std::to_string(rows.size()) + " rows, but " +
-                       std::to_string(cost.size()) + " steps in cost.csv of " + std::to_string(n) + " agents");
-  }
-  for (std::size_t s = 0; s < cost.size(); ++s) {
-    Points p(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-      const std::vector<double>& r = rows[s * static_cast<std::size_t>(n) + static_cast<std::size_t>(i)];
-      if (r[1] != i || r[0] != cost[s][0]) {
-        throw InvalidInput((dir / "trajectory.csv").string() + ":" + std::to_string(s * n + i + 2) +
-                           ": expected agent " + std::to_string(i) + " at t = " + std::to_string(cost[s][0]));
+  const std::string where = (dir / "trajectory.csv").string();
+  Points held = io::first_positions(scenario);
+  std::size_t r = 0;
+  for (const std::vector<double>& step : cost) {
+    const std::size_t count = events ? static_cast<std::size_t>(std::max(0.0, step[2])) : held.size();
+    std::vector<int> present;
+    for (; present.size() < count; ++r) {
+      if (r == rows.size()) {
+        throw InvalidInput(where + ": " + std::to_string(rows.size()) + " rows end before the steps of cost.csv");
       }
-      p[static_cast<std::size_t>(i)] = Vec2(r[2], r[3]);
+      const std::vector<double>& row = rows[r];
+      const int id = static_cast<int>(row[1]);
+      const bool ok = row[0] == step[0] && row[1] == id && id >= 0 && static_cast<std::size_t>(id) < held.size() &&
+                      (present.empty() || id > present.back()) && (events || id == static_cast<int>(present.size()));
+      if (!ok) {
+        throw InvalidInput(where + ":" + std::to_string(r + 2) + ": expected " +
+                           (events ? std::string("the next agent present")
+                                   : "agent " + std::to_string(present.size())) +
+                           " at t = " + std::to_string(step[0]));
+      }
+      held[static_cast<std::size_t>(id)] = Vec2(row[2], row[3]);
+      present.push_back(id);
     }
-    paths.times.push_back(cost[s][0]);
-    paths.positions.push_back(std::move(p));
-    series.t.push_back(cost[s][0]);
-    series.H.push_back(cost[s][1]);
+    paths.times.push_back(step[0]);
+    paths.positions.push_back(held);
+    if (events) paths.present.push_back(std::move(present));
+    series.t.push_back(step[0]);
+    series.H.push_back(step[1]);
+  }
+  if (r != rows.size()) {
+    throw InvalidInput(where + ": " + std::to_string(rows.size()) + " rows, but the " + std::to_string(cost.size()) +
+                       " steps of cost.csv have " + std::to_string(r));
   }
 }
 
@@ -109,16 +129,12 @@ int run_animate(const AnimateOptions& options) {
   const fs::path dir(options.dir);
   if (!fs::is_directory(dir)) throw io::IoError(dir.string(), "not a directory");
   const io::Scenario scenario = io::load_scenario((dir / "scenario.yaml").string());
-  if (!scenario.events.empty()) {  // the frames draw one team throughout (issue 23's events: not yet)
-    throw io::ScenarioError((dir / "scenario.yaml").string(), "a run with events (agents that leave or arrive) "
-                                                              "cannot be animated yet");
-  }
   const io::AnimationSpec spec = scenario.output.animation.value_or(io::AnimationSpec{"run.mp4"});
   const std::string name = options.file.empty() ? spec.file : options.file;
   render::animation_format(name);
   render::Trajectories paths;
   render::CostSeries series;
-  read_run(dir, scenario.num_agents(), paths, series);
+  read_run(dir, scenario, paths, series);
   const std::unique_ptr<Density> density = io::make_density(scenario);
   const std::unique_ptr<CostFunction> cost = io::make_cost(scenario);
   const std::unique_ptr<DensityOverTime> moving = io::make_density_over_time(scenario);

@@ -104,14 +104,6 @@ struct Presence {
   }
 };
 
-// Where each agent id was last written: the figures' trails hold an agent that has not arrived
-// at its arrival point and one that left where it was last written (every id in every step).
-Points initial_held(const io::Scenario& scenario) {
-  Points held = scenario.agents.positions;
-  for (const io::EventSpec& e : scenario.events) held.insert(held.end(), e.arrive.begin(), e.arrive.end());
-  return held;
-}
-
 std::vector<io::CellMass> cell_masses(const coverage::Evaluation& e) {
   std::vector<io::CellMass> m(e.cell_mass.size());
   for (std::size_t c = 0; c < m.size(); ++c) m[c] = {e.cell_mass[c], e.cell_mass_centroid[c]};
@@ -216,7 +208,7 @@ void ModelColumns::append_tail(io::TextBuffer& out, std::size_t i) const {
 }
 
 // The rows so far as the figures need them, read back from the logs (exact: shortest round-trip).
-void rebuild_series(const std::string& trajectory, const std::string& cost, Points& held,
+void rebuild_series(const std::string& trajectory, const std::string& cost, bool with_events, Points& held,
                     render::Trajectories& paths, render::CostSeries& series) {
   auto fields = [](std::string_view line, double* out, int count) {
     for (int f = 0; f < count; ++f) {
@@ -240,6 +232,7 @@ void rebuild_series(const std::string& trajectory, const std::string& cost, Poin
   rest.remove_prefix(rest.find('\n') + 1);
   for (std::size_t step = 0; step < series.t.size(); ++step) {
     // The step's rows: those of its time (t, agent id, x, y, ...).
+    std::vector<int> present;
     for (;;) {
       const auto end = rest.find('\n');
       double v[4] = {0, 0, 0, 0};
@@ -248,10 +241,12 @@ void rebuild_series(const std::string& trajectory, const std::string& cost, Poin
       const auto id = static_cast<std::size_t>(v[1]);
       if (v[0] != series.t[step] || id >= held.size()) break;
       held[id] = Vec2(v[2], v[3]);
+      present.push_back(static_cast<int>(id));
       rest.remove_prefix(end + 1);
     }
     paths.times.push_back(series.t[step]);
     paths.positions.push_back(held);
+    if (with_events) paths.present.push_back(std::move(present));
   }
 }
 
@@ -267,7 +262,7 @@ class Recorder {
                                : RowLog(setup.work / "cost.csv.partial",
                                         setup.scenario.events.empty() ? cost_header : cost_header_events)),
         every_(std::max(1, setup.scenario.output.every)),
-        held_(initial_held(setup.scenario)),
+        held_(io::first_positions(setup.scenario)),
         last_checkpoint_(std::chrono::steady_clock::now()) {
     if (!setup.scenario.events.empty()) presence_.start(setup.scenario);
     if (setup.checkpoint) {
@@ -281,7 +276,7 @@ class Recorder {
         presence_.arrived = setup.checkpoint->arrived;
         presence_.left = setup.checkpoint->left;
       }
-      rebuild_series(trajectory_.text(), cost_.text(), held_, paths_, series_);
+      rebuild_series(trajectory_.text(), cost_.text(), !setup.scenario.events.empty(), held_, paths_, series_);
     }
   }
 
@@ -380,6 +375,7 @@ class Recorder {
     cost_.append(rows_.view());
     paths_.times.push_back(t);
     paths_.positions.push_back(held_);
+    if (!ids.empty()) paths_.present.push_back(ids);
     series_.t.push_back(t);
     series_.H.push_back(H);
     if (setup_.scenario.output.frames) {
@@ -422,7 +418,7 @@ class Recorder {
   std::optional<OrderKDiagram> final_;
   std::vector<io::CellMass> final_masses_;
   Pending pending_;
-  Points held_;             // per agent id: where it was last written (the figures' trails)
+  Points held_;             // per agent id: where it was last written, or will arrive (the trails)
   Presence presence_;       // with events: agents.csv
   std::vector<int> ids_;    // with events: the ids of the current step's slots
   long frames_ = 0;

@@ -1003,10 +1003,6 @@ std::vector<EventSpec> read_events(const Reader& r, const Mapping& root, const S
     }
     events.push_back(std::move(ev));
   }
-  if (!events.empty() && s.output.animation) {
-    r.fail(*value, "output.animation does not draw teams that change yet: leave it out with events "
-                   "(output.png and output.frames do)");
-  }
   return events;
 }
 

@@ -76,6 +76,12 @@ std::vector<control::AgentEvent> agent_events(const Scenario& scenario) {
   return out;
 }
 
+Points first_positions(const Scenario& scenario) {
+  Points out = scenario.agents.positions;
+  for (const EventSpec& e : scenario.events) out.insert(out.end(), e.arrive.begin(), e.arrive.end());
+  return out;
+}
+
 control::Problem make_problem(const Scenario& scenario, const Density& density, const CostFunction& cost) {
   const Region q = scenario.region_shape();
   control::Problem p{q.hull(), scenario.order, &density, &cost, controller_options(scenario.controller)};

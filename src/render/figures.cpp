@@ -84,6 +84,34 @@ void check_trajectories(const Trajectories& trajectories, const char* what) {
   }
 }
 
+}  // namespace
+
+Points present_positions(const Trajectories& trajectories, std::size_t s) {
+  if (s >= trajectories.positions.size()) {
+    throw InvalidInput("trajectories: step " + std::to_string(s) + " of " +
+                       std::to_string(trajectories.positions.size()));
+  }
+  const Points& all = trajectories.positions[s];
+  if (trajectories.present.empty()) return all;
+  if (trajectories.present.size() != trajectories.positions.size()) {
+    throw InvalidInput("trajectories: " + std::to_string(trajectories.present.size()) + " present lists for " +
+                       std::to_string(trajectories.positions.size()) + " steps");
+  }
+  Points out;
+  int last = -1;
+  for (int i : trajectories.present[s]) {
+    if (i <= last || i >= static_cast<int>(all.size())) {
+      throw InvalidInput("trajectories: step " + std::to_string(s) + ": agent " + std::to_string(i) +
+                         (i <= last ? " is not after the one before" : " does not exist"));
+    }
+    out.push_back(all[static_cast<std::size_t>(i)]);
+    last = i;
+  }
+  return out;
+}
+
+namespace {
+
 void add_trails(Scene& scene, const Trajectories& trajectories, const WorldFrame& frame, double width, Rgb colour) {
   const std::size_t agents = trajectories.positions.front().size();
   for (std::size_t i = 0; i < agents; ++i) {

@@ -25,6 +25,7 @@ void check_run(const Trajectories& trajectories, const CostSeries& cost, int eve
                        " cost samples");
   }
   if (every < 1) throw InvalidInput("animation: every = " + std::to_string(every) + " must be >= 1");
+  for (std::size_t s = 0; s < steps && !trajectories.present.empty(); ++s) present_positions(trajectories, s);
 }
 
 // Every `every`-th step and the last.
@@ -66,9 +67,10 @@ Image frame_of(const Region& region, int order, const Trajectories& trajectories
   picture.density = content.density;
   picture.obstacles = content.obstacles;
   picture.title = title_line(cost.t[s], cost.H[s]);
+  const Points now = present_positions(trajectories, s);  // the team of this step (events)
   ScalarField field;
   if (content.field) {
-    field = content.field(trajectories.positions[s]);
+    field = content.field(now);
     picture.field = &field;
   } else if (content.density_over_time != nullptr) {  // phi at the frame's time, on the frames' scale
     field = phi_at(region, *content.density_over_time, cost.t[s]);
@@ -80,7 +82,7 @@ Image frame_of(const Region& region, int order, const Trajectories& trajectories
     trail.positions.assign(trajectories.positions.begin(), trajectories.positions.begin() + static_cast<std::ptrdiff_t>(s) + 1);
     picture.trail = &trail;
   }
-  return render_partition(OrderKDiagram(trajectories.positions[s], region, order), style, picture);
+  return render_partition(OrderKDiagram(now, region, order), style, picture);
 }
 
 }  // namespace

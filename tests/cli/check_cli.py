@@ -1422,7 +1422,8 @@ def case_kill_resume(cli, a):
         same_run_files(ref, run, "two kills")
 
 
-EVENTS_KILL_SCENARIO = KILL_SCENARIO + """events:
+EVENTS_KILL_SCENARIO = KILL_SCENARIO.replace(
+    "seconds: 0.05}}", "seconds: 0.05}, animation: {file: run.gif, fps: 10, every: 2, width: 120}}") + """events:
   - {t: 0.5, leave: [1, 4]}
   - {t: 1.0, arrive: [[0.5, 0.5]]}
   - {t: 1.5, leave: [16, 7]}
@@ -1459,7 +1460,8 @@ def case_events_run(cli, a):
     scenario = write_file(cli, "events.yaml", EVENTS_KILL_SCENARIO.replace("frames: true", "frames: false")
                           .replace("every: 4", "every: 1"))
     cli.expect(0, "run", scenario, "--quiet", "--out", "ev1", "--threads", "1")
-    cli.expect(0, "run", scenario, "--quiet", "--out", "ev2", "--threads", "2")
+    cli.expect(0, "run", scenario, "--quiet", "--out", "ev2", "--threads", "2", "--set",
+               "output.animation={file: run.gif, fps: 10, every: 3, width: 160}")
     for name in ("trajectory.csv", "cost.csv", "agents.csv", "partition_final.json"):
         check(open(os.path.join(cli.work, "ev1", name), "rb").read() == open(os.path.join(cli.work, "ev2", name), "rb").read(),
               f"{name} differs between 1 and 2 threads")
@@ -1477,7 +1479,16 @@ def case_events_run(cli, a):
             check(row[1:] == ["0", ""], f"agents.csv row {row}")
     check(int(cost[0][4]) == 16 and int(cost[-1][4]) == 13, f"agents {cost[0][4]} .. {cost[-1][4]}")
     check("events:" in open(os.path.join(cli.work, "ev1", "scenario.yaml")).read(), "scenario.yaml lost the events")
-    cli.expect(2, "animate", os.path.join(cli.work, "ev1"), stderr="cannot be animated yet")
+    # The animation of a changing team (each frame the diagram of the agents present): from the
+    # run and from its files, the same bytes.
+    cli.expect(0, "animate", os.path.join(cli.work, "ev2"), "--file", "again.gif")
+    gif = open(os.path.join(cli.work, "ev2", "run.gif"), "rb").read()
+    check(gif.startswith(b"GIF89a") and open(os.path.join(cli.work, "ev2", "again.gif"), "rb").read() == gif,
+          "animate DIR of a run with events differs from the run's animation")
+    with open(os.path.join(cli.work, "ev1", "trajectory.csv"), "a") as f:
+        f.write(f"{cost[-1][0]},5,0.5,0.5\n")  # an agent that has left, after the last step
+    cli.expect(2, "animate", os.path.join(cli.work, "ev1"), "--file", "broken.gif", stderr="trajectory.csv")
+    check(not os.path.exists(os.path.join(cli.work, "ev1", "broken.gif")), "an animation from a broken run")
     # Broken: an unknown agent, a leave twice, an arrival in no man's land (exit 2, at the value).
     for events, line, col, fragment in (
             ("events:\n  - {t: 0.5, leave: [16]}\n", 10, 22, "events[0].leave[0]: agent 16 does not exist"),
@@ -1491,14 +1502,15 @@ def case_events_run(cli, a):
 
 def case_kill_resume_events(cli, a):
     """SIGKILL at 5 random moments (3 in the sanitizer builds) of a run with events (before, at and
-    after them); --resume gives the uninterrupted run's files byte for byte, agents.csv included."""
+    after them); --resume gives the uninterrupted run's files byte for byte, agents.csv and the
+    animation (drawn from the rows read back, with who was present) included."""
     scenario, run, ref, duration = reference_run(cli, EVENTS_KILL_SCENARIO)
     read_events_run(ref)
     rng = random.Random(23)
     # The sanitizer builds kill at three moments spread over the run (its events are at 1/4, 1/2
     # and 3/4 of its simulated time) instead of five random ones.
     fractions = [0.35, 0.65, 0.95] if a.sanitized else [rng.uniform(0.1, 1.0) for _ in range(5)]
-    resumed = sum(kill_then_resume(cli, scenario, run, ref, f * duration, f"trial {trial}", files=("agents.csv",))
+    resumed = sum(kill_then_resume(cli, scenario, run, ref, f * duration, f"trial {trial}", files=("agents.csv", "run.gif"))
                   for trial, f in enumerate(fractions))
     check(resumed >= len(fractions) // 2 + 1, f"only {resumed} of {len(fractions)} kills after the first checkpoint")
 

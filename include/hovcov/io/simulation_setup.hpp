@@ -47,6 +47,10 @@ SimulationSetup simulation_setup(const Scenario& scenario);
 /// take the ids n, n+1, ... in file order, as the scenario's ids say).
 std::vector<control::AgentEvent> agent_events(const Scenario& scenario);
 
+/// Every agent id's first position: the initial agents' (ids 0..n-1), then each arrival's point
+/// in file order (ids n, n+1, ...), as agent_events numbers them.
+Points first_positions(const Scenario& scenario);
+
 /// The problem (Q, k, phi, f, controller, agent model) of `scenario`; `density` and `cost` are borrowed and
 /// must outlive its use (normally make_density(scenario) and make_cost(scenario)).
 control::Problem make_problem(const Scenario& scenario, const Density& density, const CostFunction& cost);

@@ -140,11 +140,20 @@ std::vector<int> cell_colouring(const OrderKDiagram& diagram);
 Rgb pastel_colour(int index);
 
 /// Agents' positions over time: positions[s][i] is agent i at times[s]. Every step has the same
-/// number of agents.
+/// number of agents; in a run where agents leave or arrive (events), every agent id of the run,
+/// one not yet arrived held at its arrival point and one gone held where it left, and `present`
+/// says who takes part in each step.
 struct Trajectories {
   std::vector<double> times;      ///< one time per step (not drawn; for the caller's bookkeeping)
   std::vector<Points> positions;  ///< positions[s][i]: agent i at step s, plane coordinates
+  /// present[s]: the agents (indices into positions[s], ascending) present at step s; empty:
+  /// every agent at every step.
+  std::vector<std::vector<int>> present;
 };
+
+/// The positions of the agents present at step s (all of positions[s] when `present` is empty).
+/// @throws InvalidInput  s out of range; present[s] not ascending or out of range.
+Points present_positions(const Trajectories& trajectories, std::size_t s);
 
 /// Values of a scalar field on a grid over the rectangle [lo, hi]: values[j * nx + i] at the
 /// centre of grid cell (i, j), i to the right, j upwards (row 0 at the bottom, lo.y()).

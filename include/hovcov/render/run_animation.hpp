@@ -4,8 +4,9 @@
 /// A run as an animation: one partition frame (the trail so far, title with t and H) every
 /// `every`-th step of the trajectories and at the last, encoded in memory (animation.hpp).
 /// Each frame is the partition picture of the diagram in Q itself (a region with holes: the
-/// cells cut by Q drawn from their pieces, the holes filled), with the heat map of phi at the
-/// frame's time when the density moves.
+/// cells cut by Q drawn from their pieces, the holes filled) of the agents present at its step
+/// (`Trajectories::present`, for runs with events), with the heat map of phi at the frame's
+/// time when the density moves.
 /// Thread-safety: as render_partition.
 #include <functional>
 #include <string>

@@ -60,6 +60,9 @@ TEST(EventsKeys, ValuesLibraryEventsAndRoundTrip) {
   EXPECT_TRUE(ev[3].kind == K::leave && ev[3].agent == 0 && ev[3].t == 4.0);
   EXPECT_TRUE(ev[4].kind == K::leave && ev[4].agent == 5);                   // leaves before id 6 arrives
   EXPECT_TRUE(ev[5].kind == K::arrive && ev[5].position == Vec2(0.9, 0.9));  // id 6
+  // Every id's first position, as the ids above number them.
+  EXPECT_EQ(first_positions(s), (Points{Vec2(0.2, 0.2), Vec2(0.8, 0.2), Vec2(0.8, 0.8), Vec2(0.2, 0.8),
+                                        Vec2(0.3, 0.7), Vec2(0.7, 0.3), Vec2(0.9, 0.9)}));
   const Scenario back = parse(scenario_yaml(s));
   ASSERT_EQ(back.events.size(), 3u);
   for (std::size_t e = 0; e < 3; ++e) {
@@ -94,7 +97,6 @@ TEST(EventsKeys, BrokenEventsAreLocated) {
   expect_error("events:\n  - {t: 1, arrive: [0.5]}\n", 9, 21, "events[0].arrive[0]: must be a point");
   // Order 1 needs 2 agents.
   expect_error("events:\n  - {t: 1, leave: [0, 1, 2]}\n", 9, 5, "events[0]: leaves 1 agents at t = 1, order 1 needs at least 2");
-  expect_error("events:\n  - {t: 1, leave: [0]}\noutput: {animation: {file: a.mp4}}\n", 9, 3, "output.animation");
 }
 
 TEST(EventsKeys, OverridesReplaceTheEvents) {

@@ -394,7 +394,7 @@ TEST_F(RunFiles, WritesTheFourFiguresAndFrames) {
   RunFigures run;
   run.initial = &d0;
   run.final = &d1;
-  run.trajectories = {{0.0, 1.0}, {p0, p1}};
+  run.trajectories = {{0.0, 1.0}, {p0, p1}, {}};
   run.cost = {{0.0, 1.0}, {2.0, 1.0}};
   FigureStyle style;
   style.width = style.height = 256;

@@ -89,6 +89,35 @@ TEST(RunAnimationFrame, RegionWithHolesIsDrawnFromTheCellsPieces) {
   EXPECT_THROW(run_animation_frame(Q, 2, run, cost, style, content, 2), InvalidInput);
 }
 
+// A run with events: agents 1 and 4 have left by step 1 (held where they were last), so the
+// frame is the partition of the four present, and a wrong team list is refused.
+TEST(RunAnimationFrame, ChangingTeamIsDrawnFromTheAgentsPresent) {
+  const Region Q({{0, 0}, {2, 0}, {2, 2}, {0, 2}});
+  Trajectories run = two_steps();
+  run.present = {{0, 1, 2, 3, 4, 5}, {0, 2, 3, 5}};
+  const CostSeries cost{{0.0, 1.0}, {0.5, 0.4}};
+  FigureStyle style;
+  style.width = 200;
+  const AnimationContent content;
+  const Image frame = run_animation_frame(Q, 2, run, cost, style, content, 1);
+  const Points& p = run.positions[1];
+  PartitionPicture picture;
+  picture.title = title_line(1.0, 0.4);
+  picture.trail = &run;
+  const Image four = render_partition(OrderKDiagram(Points{p[0], p[2], p[3], p[5]}, Q, 2), style, picture);
+  const Image six = render_partition(OrderKDiagram(p, Q, 2), style, picture);
+  EXPECT_TRUE(frame.pixels() == four.pixels());
+  EXPECT_FALSE(frame.pixels() == six.pixels());  // the check can tell the teams apart
+  for (const std::vector<std::vector<int>>& bad :
+       {std::vector<std::vector<int>>{{0, 1, 2, 3, 4, 5}},  // one list for two steps
+        std::vector<std::vector<int>>{{0, 1, 2, 3, 4, 5}, {0, 3, 2, 5}},  // not ascending
+        std::vector<std::vector<int>>{{0, 1, 2, 3, 4, 5}, {0, 2, 6}}}) {  // no agent 6
+    Trajectories broken = run;
+    broken.present = bad;
+    EXPECT_THROW(run_animation_frame(Q, 2, broken, cost, style, content, 1), InvalidInput);
+  }
+}
+
 TEST(RunAnimationFrame, MovingDensityIsDrawnAtTheFramesTime) {
   const Region Q(ConvexPolygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}));
   MovingGaussianComponent g;
