@@ -146,7 +146,8 @@ A scenario file, loaded and validated by the library (docs/scenario-reference.md
 source (the path), yaml (the scenario as run, overrides applied and every default written out,
 as a run directory's scenario.yaml), region (a Region, holes included), outer and holes (its rings as given),
 order, positions (n, 2) initial agents, num_agents, density and cost (the library objects it
-describes), controller, integrator and output (dicts of the file's values).
+describes), controller, integrator, quadrature and output (dicts of the file's values;
+quadrature["tolerance"] is the rel_tol hovcov-sim evaluates with).
 with_overrides({dotted key: value}) returns a new Scenario, validated like a file.)doc")
       .def_property_readonly("source", [](const PyScenario& s) { return s.value.source.string(); })
       .def_property_readonly("yaml", [](const PyScenario& s) { return io::scenario_yaml(s.value); })
@@ -178,6 +179,11 @@ with_overrides({dotted key: value}) returns a new Scenario, validated like a fil
         d["dt"] = in.dt;
         d["t_end"] = in.t_end;
         d["tolerance"] = in.tolerance;
+        return d;
+      })
+      .def_property_readonly("quadrature", [](const PyScenario& s) {
+        py::dict d;
+        d["tolerance"] = s.value.quadrature.tolerance;  // evaluate()'s rel_tol as hovcov-sim uses it
         return d;
       })
       .def_property_readonly("output", [](const PyScenario& s) {

@@ -40,7 +40,7 @@ def test_partition_equals_cli_json(hovcov_sim, scenarios, name):
     if isinstance(s.density, hovcov.Uniform):
         mass, mass_centroid = areas, centroids
     else:
-        e = hovcov.evaluate(d, s.density, hovcov.SumSq())
+        e = hovcov.evaluate(d, s.density, hovcov.SumSq(), rel_tol=s.quadrature["tolerance"])
         mass, mass_centroid = e.cell_mass, e.cell_mass_centroid
     assert [c["mass"] for c in doc["cells"]] == mass.tolist()
     assert [c["mass_centroid"] for c in doc["cells"]] == mass_centroid.tolist()
@@ -52,7 +52,8 @@ def test_evaluate_equals_cli_json(hovcov_sim, scenarios, name):
     doc = json.loads(cli(hovcov_sim, "evaluate", path, "--json", "-"))
     s = hovcov.load_scenario(path)
     d = hovcov.OrderKDiagram(s.positions, s.region, s.order)
-    e = hovcov.evaluate(d, density=s.density, cost=s.cost)
+    # The scenario's quadrature tolerance, as the command line uses (the radar's is 1e-8).
+    e = hovcov.evaluate(d, density=s.density, cost=s.cost, rel_tol=s.quadrature["tolerance"])
     assert doc["H"] == e.H
     agents = doc["agents"]
     assert [a["position"] for a in agents] == s.positions.tolist()
