@@ -2,7 +2,9 @@
 #include "hovcov/coverage/evaluate.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
@@ -21,6 +23,7 @@
 #include "hovcov/quadrature/raster_clipping.hpp"
 #include "hovcov/quadrature/raster_distance_moments.hpp"
 #include "hovcov/quadrature/raster_row_sums.hpp"
+#include "hovcov/quadrature/site_fan.hpp"
 #include "hovcov/quadrature/triangle_rule.hpp"
 #include "with_threads.hpp"
 
@@ -29,19 +32,58 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kTiny = std::numeric_limits<double>::min();
+constexpr std::size_t kMaxLineNodes = config::max_triangle_rule_degree / 2 + 2;
 
 // A quadrature element: the part s in [s0, s1], v in [v0, v1] of the fan triangle (a, b, c) in
 // its collapsed (Duffy) coordinates q = a + s ((1-v)(b-a) + v (c-a)), Jacobian 2|abc| s. A cone
 // singularity at a (a site) is smooth in (s, v), and refinement splits the (s, v) rectangle, so
 // every element keeps the singular apex as its collapsed corner. phi is the density's constant
 // value on it (uniform, or a raster pixel), NaN when phi must be evaluated per node.
+// Site-separated elements (Integrand::separated) carry the terms of one site, fanned from it:
+// `site` is its index t in T (-1: none), `coef` = df/dd_t on the piece; their jacobian is signed
+// (`site_fan`). The elements of one fan of the piece also carry mass and first moment
+// (`moments`) and the terms of the sites too far from the piece for a fan of their own
+// (`riders`, bit t for site t).
 struct Element {
   Vec2 a, e1, e2;  // apex, b - a, c - a
-  double jacobian; // 2 |abc|
+  double jacobian; // 2 |abc| (signed for site-separated elements)
   double s0, s1, v0, v1;
   double phi;
   int level = 1;   // its rules: Context::ladder[level] (kept), ladder[level - 1] (estimate)
+  int site = -1;
+  double coef = 0;
+  bool moments = true;
+  // mu > 0: [v0, v1] is in sigma, v = foot + mu sinh(sigma) (see sinh_map)
+  double foot = 0, mu = 0;
+  std::uint64_t riders = 0;
 };
+
+double bbox_diameter(const Points& p) {
+  if (p.empty()) return 0.0;
+  Vec2 lo = p[0], hi = p[0];
+  for (const Vec2& v : p) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  return (hi - lo).norm();
+}
+
+// A fan element whose apex p is close to its far edge's line (height h, edge length L): the
+// unit vector (p - q)/|p - q| and |q - p| along v vary like sqrt(h^2 + L^2 (v - foot)^2), nearly
+// singular at v = foot +- i h/L. With v = foot + (h/L) sinh(sigma) that is h cosh(sigma),
+// analytic in a strip of half-width pi/2 whatever h/L (the sinh transformation of nearly
+// singular integrals, Johnston and Elliott 2005); dv = (h/L) cosh(sigma) dsigma. For h/L
+// large the map is nearly linear and costs nothing in nodes.
+void sinh_map(Element& el) {
+  const Vec2 d = el.e2 - el.e1;
+  const double L2 = d.squaredNorm();
+  const double mu = std::abs(el.e1.x() * d.y() - el.e1.y() * d.x()) / L2;
+  if (!(mu > 0)) return;
+  el.foot = -el.e1.dot(d) / L2;
+  el.mu = mu;
+  el.v0 = std::asinh((0.0 - el.foot) / mu);
+  el.v1 = std::asinh((1.0 - el.foot) / mu);
+}
 
 // Gauss-Legendre on [0, 1] with n nodes (exact to degree 2n - 1), used as a tensor rule on the
 // (s, v) rectangles.
@@ -67,7 +109,11 @@ const LineRule& line_rule(int degree) {
 // What the adaptive path integrates over a cell (components, in this order):
 //   moments (sum_sq, smooth phi): H, mass, first moment about `origin` (x, y)
 //   general:                      the same, then for each t of T the gradient part (x, y)
-enum class Integrand { moments, general };
+//   separated (sum, max: f = sum_t c_t d_t on each piece, c_t constant): the general layout,
+//                each element holding c_t |q - p_t| and its gradient part for its own site t
+//                only (fanned from p_t: smooth in its coordinates), and mass and first moment
+//                on the elements of one site of the piece
+enum class Integrand { moments, general, separated };
 
 struct Context {
   const OrderKDiagram& diagram;
@@ -105,6 +151,41 @@ struct CellResult {
   bool converged = true;
 };
 
+// Adds wp c |q - p_t| and wp c (p_t - q)/|p_t - q| to out (site t's terms).
+inline void add_site_terms(const Vec2& p, std::size_t t, const Vec2& q, double wp, double c,
+                           double* out) {
+  const double d = (p - q).norm();
+  out[0] += wp * c * d;
+  if (!(d > 0)) return;  // q = p_t: the unit vector is taken as 0 (measure zero)
+  const Vec2 g = (wp * c / d) * (p - q);
+  out[4 + 2 * t] += g.x();
+  out[5 + 2 * t] += g.y();
+}
+
+// Adds w * phi(q) * (the element's terms at q) to out[0..m): site-separated elements.
+inline void accumulate_site(const Context& ctx, const CellFrame& frame, const Element& el,
+                            const Vec2& q, double phi, double w, double* out, Scratch& s) {
+  if (phi == 0) return;
+  const double wp = w * phi;
+  if (el.site >= 0)
+    add_site_terms(frame.sites[static_cast<std::size_t>(el.site)], static_cast<std::size_t>(el.site), q,
+                   wp, el.coef, out);
+  if (el.riders != 0) {
+    // The partials are constant on the piece; taken here rather than stored per element.
+    const auto K = static_cast<std::size_t>(ctx.k);
+    for (std::size_t t = 0; t < K; ++t) s.d[t] = (frame.sites[t] - q).norm();
+    ctx.cost.value_and_gradient(std::span<const double>(s.d.data(), K), std::span<double>(s.df.data(), K));
+    for (std::size_t t = 0; t < K && t < 64; ++t)
+      if (el.riders >> t & 1) add_site_terms(frame.sites[t], t, q, wp, s.df[t], out);
+  }
+  if (el.moments) {
+    const Vec2 r = q - frame.origin;
+    out[1] += wp;
+    out[2] += wp * r.x();
+    out[3] += wp * r.y();
+  }
+}
+
 // Adds w * phi(q) * integrand(q) to out[0..m).
 inline void accumulate(const Context& ctx, const CellFrame& frame, const Vec2& q, double phi,
                        double w, double* out, Scratch& s) {
@@ -141,13 +222,23 @@ void integrate_element(const Context& ctx, const CellFrame& frame, const LineRul
   const bool constant = !std::isnan(el.phi);
   const double hs = el.s1 - el.s0, hv = el.v1 - el.v0;
   const std::size_t n = rule.x.size();
+  std::array<double, kMaxLineNodes> vs, wv;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double sigma = el.v0 + hv * rule.x[j];
+    vs[j] = el.mu > 0 ? el.foot + el.mu * std::sinh(sigma) : sigma;
+    wv[j] = el.mu > 0 ? rule.w[j] * el.mu * std::cosh(sigma) : rule.w[j];
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const double sv = el.s0 + hs * rule.x[i];
     const double wi = rule.w[i] * sv;
     for (std::size_t j = 0; j < n; ++j) {
-      const double v = el.v0 + hv * rule.x[j];
+      const double v = vs[j];
       const Vec2 q = el.a + sv * ((1.0 - v) * el.e1 + v * el.e2);
-      accumulate(ctx, frame, q, constant ? el.phi : ctx.density.value(q), wi * rule.w[j], out, s);
+      const double phi = constant ? el.phi : ctx.density.value(q);
+      if (ctx.integrand == Integrand::separated)
+        accumulate_site(ctx, frame, el, q, phi, wi * wv[j], out, s);
+      else
+        accumulate(ctx, frame, q, phi, wi * wv[j], out, s);
     }
   }
   const double scale = el.jacobian * hs * hv;
@@ -194,6 +285,81 @@ std::vector<Points> convex_parts(const OrderKCell& cell) {
 
 // Narrower than the rounding: integrated as one point (see the header).
 bool one_point(const OrderKCell& cell) { return cell.triangles.empty() && cell.polygon.size() < 3; }
+
+// Distance from p to the convex piece (0 inside).
+double distance_to_piece(const Points& piece, const Vec2& p) {
+  if (convex_polygon_contains(piece, p)) return 0.0;
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < piece.size(); ++i) {
+    const Vec2 a = piece[i], e = piece[(i + 1) % piece.size()] - a;
+    const double len2 = e.squaredNorm();
+    const double u = len2 > 0 ? std::clamp((p - a).dot(e) / len2, 0.0, 1.0) : 0.0;
+    d = std::min(d, (a + u * e - p).norm());
+  }
+  return d;
+}
+
+// Site-separated start elements of one piece on which f = sum_t c_t d_t (c_t constant). Each
+// site with c_t != 0 near the piece (config::coverage_own_fan_max_distance) gets the piece's
+// signed fan from p_t (`site_fan`) holding t's terms. The moments, and the terms of the far
+// sites (riders), go on the fan of the first near site inside the piece, else of the first near
+// site, else on a plain fan from the piece's vertex average.
+void separated_piece(const Context& ctx, const CellFrame& frame, const Points& piece, double phi,
+                     Scratch& s, std::vector<Element>& out) {
+  const auto K = static_cast<std::size_t>(ctx.k);
+  Vec2 inside = Vec2::Zero();
+  for (const Vec2& v : piece) inside += v;
+  inside /= static_cast<double>(piece.size());
+  for (std::size_t t = 0; t < K; ++t) s.d[t] = (frame.sites[t] - inside).norm();
+  ctx.cost.value_and_gradient(std::span<const double>(s.d.data(), K), std::span<double>(s.df.data(), K));
+  const double reach = config::coverage_own_fan_max_distance * bbox_diameter(piece);
+  std::vector<char> own(K, 0);
+  std::uint64_t riders = 0;
+  int carrier = -1;  // the site whose fan carries moments and riders
+  for (std::size_t t = 0; t < K; ++t) {
+    if (s.df[t] == 0) continue;
+    const double dist = distance_to_piece(piece, frame.sites[t]);
+    own[t] = t >= 64 || dist <= reach;
+    if (!own[t]) riders |= std::uint64_t{1} << t;
+    if (own[t] && dist == 0 && carrier < 0) carrier = static_cast<int>(t);
+  }
+  for (std::size_t t = 0; t < K && carrier < 0; ++t)
+    if (own[t]) carrier = static_cast<int>(t);
+  if (carrier < 0)
+    for (const Triangle& t : fan_triangulation(piece, inside)) {
+      const Vec2 e1 = t[1] - t[0], e2 = t[2] - t[0];
+      out.push_back({t[0], e1, e2, std::abs(e1.x() * e2.y() - e1.y() * e2.x()), 0, 1, 0, 1, phi, 1,
+                     -1, 0, true, 0, 0, riders});
+    }
+  for (std::size_t t = 0; t < K; ++t) {
+    if (!own[t]) continue;
+    const bool carries = static_cast<int>(t) == carrier;
+    for (const SignedTriangle& st : site_fan(piece, frame.sites[t])) {
+      out.push_back({st.t[0], st.t[1] - st.t[0], st.t[2] - st.t[0], 2.0 * st.signed_area, 0, 1, 0, 1,
+                     phi, 1, static_cast<int>(t), s.df[t], carries, 0, 0, carries ? riders : 0});
+      sinh_map(out.back());
+    }
+  }
+}
+
+// The start elements of a site-separated cell: its convex parts, cut along the bisectors of its
+// sites where the partials change there (max).
+long separated_start(const Context& ctx, const OrderKCell& cell, const CellFrame& frame, Scratch& s,
+                     std::vector<Element>& out) {
+  long count = 0;
+  for (const Points& part : convex_parts(cell)) {
+    if (ctx.cost.linear_form() == CostFunction::LinearForm::between_bisectors) {
+      for (const Points& p : detail::cut_by_bisectors(part, frame.sites)) {
+        ++count;
+        separated_piece(ctx, frame, p, ctx.uniform_phi, s, out);
+      }
+    } else {
+      ++count;
+      separated_piece(ctx, frame, part, ctx.uniform_phi, s, out);
+    }
+  }
+  return count;
+}
 
 // The start triangles of a cell: bisector cuts (general integrand), pixel pieces (raster), fans.
 long start_triangles(const Context& ctx, const OrderKCell& cell, const CellFrame& frame,
@@ -287,7 +453,9 @@ void prepare_cell(const Context& ctx, const OrderKCell& cell, CellWork& work, do
   if (one_point(cell)) return;  // see integrate_cell
   // Fanned into the thread's buffer, then copied once at its final size (no growth per cell).
   b.tris.clear();
-  work.pieces = start_triangles(ctx, cell, b.frame, b.tris);
+  work.pieces = ctx.integrand == Integrand::separated
+                    ? separated_start(ctx, cell, b.frame, b.scratch, b.tris)
+                    : start_triangles(ctx, cell, b.frame, b.tris);
   work.tris.assign(b.tris.begin(), b.tris.end());
   work.high.resize(work.tris.size() * static_cast<std::size_t>(ctx.m));
   for (std::size_t i = 0; i < work.tris.size(); ++i) {
@@ -301,16 +469,6 @@ void prepare_cell(const Context& ctx, const OrderKCell& cell, CellWork& work, do
 struct Magnitudes {
   double H = 0, mass = 0, gradient = 0;
 };
-
-double bbox_diameter(const Points& p) {
-  if (p.empty()) return 0.0;
-  Vec2 lo = p[0], hi = p[0];
-  for (const Vec2& v : p) {
-    lo = lo.cwiseMin(v);
-    hi = hi.cwiseMax(v);
-  }
-  return (hi - lo).norm();
-}
 
 double cell_diameter(const OrderKCell& cell) {
   if (cell.triangles.empty()) return bbox_diameter(cell.polygon);
@@ -329,7 +487,7 @@ void cell_scales(const Context& ctx, const OrderKCell& cell, const double* P, co
   scale[0] = std::max({std::abs(P[0]), mag.H * share, kTiny});
   scale[1] = std::max({std::abs(P[1]), mag.mass * share, kTiny});
   scale[2] = scale[3] = std::max({std::abs(P[2]), std::abs(P[3]), scale[1] * L});
-  if (ctx.integrand == Integrand::general) {
+  if (ctx.integrand != Integrand::moments) {
     double g = 0;
     for (std::size_t j = 4; j < M; ++j) g = std::max(g, std::abs(P[j]));
     g = std::max({g, scale[0] / L, mag.gradient * share, kTiny});
@@ -430,10 +588,13 @@ void refine_cell(const Context& ctx, const CellFrame& frame, CellBuffers& b, Cel
     total -= keys[i];
     const Element t = tris[i];
     const double sm = 0.5 * (t.s0 + t.s1), vm = 0.5 * (t.v0 + t.v1);
-    for (const Element& child : {Element{t.a, t.e1, t.e2, t.jacobian, t.s0, sm, t.v0, vm, t.phi, top},
-                                 Element{t.a, t.e1, t.e2, t.jacobian, t.s0, sm, vm, t.v1, t.phi, top},
-                                 Element{t.a, t.e1, t.e2, t.jacobian, sm, t.s1, t.v0, vm, t.phi, top},
-                                 Element{t.a, t.e1, t.e2, t.jacobian, sm, t.s1, vm, t.v1, t.phi, top}}) {
+    const auto part = [&](double s0, double s1, double v0, double v1) {
+      Element child = t;
+      child.s0 = s0, child.s1 = s1, child.v0 = v0, child.v1 = v1, child.level = top;
+      return child;
+    };
+    for (const Element& child : {part(t.s0, sm, t.v0, vm), part(t.s0, sm, vm, t.v1),
+                                 part(sm, t.s1, t.v0, vm), part(sm, t.s1, vm, t.v1)}) {
       const std::size_t c = tris.size();
       tris.push_back(child);
       high.resize(high.size() + M);
@@ -503,7 +664,7 @@ void integrate_cell(const Context& ctx, const OrderKCell& cell, CellWork& work, 
   for (int t = 0; t < k; ++t) {
     Vec2& g = gradient[t];
     Vec2& ge = gradient_error[t];
-    if (ctx.integrand == Integrand::general) {
+    if (ctx.integrand != Integrand::moments) {
       g = Vec2(value[4 + 2 * t], value[5 + 2 * t]);
       ge = Vec2(err[4 + 2 * t], err[5 + 2 * t]);
     } else {
@@ -774,6 +935,17 @@ const char* to_string(Quadrature method) {
 
 namespace {
 
+// What the adaptive path integrates. Linear-form costs reach it under smooth densities only
+// (mixtures, callbacks; the rest are closed forms): their terms are integrated site by site,
+// each fanned from its site. closed_forms = false keeps the general integrand (the path the
+// tests compare with).
+Integrand adaptive_integrand(const CostFunction& cost, const EvaluateOptions& options, bool raster) {
+  if (cost.is_sum_sq()) return Integrand::moments;
+  if (options.closed_forms && !raster && cost.linear_form() != CostFunction::LinearForm::none)
+    return Integrand::separated;
+  return Integrand::general;
+}
+
 // W_i without mass: its area-weighted geometric centroid, or the agent itself.
 Vec2 geometric_centroid_W(const OrderKDiagram& diagram, int agent) {
   Vec2 geometric_W = Vec2::Zero();
@@ -818,7 +990,7 @@ Evaluation evaluate(const OrderKDiagram& diagram, const Density& density, const 
       (uniform || raster))
     method = Quadrature::distance_moments;
   const bool adaptive = method == Quadrature::adaptive;
-  const Integrand integrand = cost.is_sum_sq() ? Integrand::moments : Integrand::general;
+  const Integrand integrand = adaptive_integrand(cost, options, raster != nullptr);
   const Context ctx{diagram,
                     density,
                     cost,

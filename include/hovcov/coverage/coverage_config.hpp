@@ -26,6 +26,13 @@ inline constexpr int coverage_default_high_degree = 21;  ///< 11 x 11 nodes
 /// ring on a raster pixel) fooled its 2 x 2 / 3 x 3 pair in tests; 9 passes them all.
 inline constexpr int coverage_default_start_degree = 9;
 
+/// Site-separated integration (sum, max under a density with no closed form): a site of the
+/// cell gets a fan of its own (apex at the site, signed when it is outside the piece) when it
+/// lies within this many piece diameters of the piece; a farther site's terms are smooth over
+/// the piece and ride on the piece's plain fan instead, where long signed triangles would
+/// cancel (at rel_tol 1e-13 they left cells unconverged) and cost elements for nothing.
+inline constexpr double coverage_own_fan_max_distance = 0.5;
+
 /// Closed-form cells are cheap: below this many cells the evaluation runs on the calling thread
 /// (the results are the same either way).
 inline constexpr std::size_t coverage_parallel_min_closed_form_cells = 512;

@@ -42,6 +42,16 @@
 ///     (below). sum_sq with a smooth density skips
 ///     the cuts (its integrand is a polynomial times phi) and integrates H, mass and first
 ///     moment only; the gradient follows from M (p_t - C).
+///     sum and max (`CostFunction::linear_form`) under a density with no closed form (a
+///     mixture, a callback) are integrated site by site: on each piece where f = sum_t c_t d_t
+///     (the cell for sum, its bisector pieces for max), the terms c_t |q - p_t| and
+///     c_t (p_t - q)/|p_t - q| of each site are integrated over the piece's fan from p_t itself
+///     (`site_fan`: signed triangles when p_t is outside the piece), where they are smooth in
+///     (s, v) (the unit vector depends on v only), with v mapped by v = foot + (h/L) sinh(sigma)
+///     so that the edge's near singularity (a site close to an edge's line) is resolved too; a
+///     site farther than config::coverage_own_fan_max_distance piece diameters rides on
+///     another fan (smooth there). Same refinement and error estimates; closed_forms = false
+///     keeps the one-fan integrand above.
 ///
 /// Accuracy (adaptive). Per cell and per quantity q (H, mass, first moment, gradient parts), the
 /// estimated error is driven below rel_tol * s_q, s_q = the larger of the cell's own |q| and its
