@@ -303,7 +303,7 @@ double distance_to_piece(const Points& piece, const Vec2& p) {
 // site with c_t != 0 near the piece (config::coverage_own_fan_max_distance) gets the piece's
 // signed fan from p_t (`site_fan`) holding t's terms. The moments, and the terms of the far
 // sites (riders), go on the fan of the first near site inside the piece, else of the first near
-// site, else on a plain fan from the piece's vertex average.
+// site, else on a plain fan from the piece's first corner (as the one-fan path).
 void separated_piece(const Context& ctx, const CellFrame& frame, const Points& piece, double phi,
                      Scratch& s, std::vector<Element>& out) {
   const auto K = static_cast<std::size_t>(ctx.k);
@@ -326,7 +326,7 @@ void separated_piece(const Context& ctx, const CellFrame& frame, const Points& p
   for (std::size_t t = 0; t < K && carrier < 0; ++t)
     if (own[t]) carrier = static_cast<int>(t);
   if (carrier < 0)
-    for (const Triangle& t : fan_triangulation(piece, inside)) {
+    for (const Triangle& t : fan_triangulation(piece, piece[0])) {
       const Vec2 e1 = t[1] - t[0], e2 = t[2] - t[0];
       out.push_back({t[0], e1, e2, std::abs(e1.x() * e2.y() - e1.y() * e2.x()), 0, 1, 0, 1, phi, 1,
                      -1, 0, true, 0, 0, riders});
