@@ -313,18 +313,17 @@ void separated_piece(const Context& ctx, const CellFrame& frame, const Points& p
   for (std::size_t t = 0; t < K; ++t) s.d[t] = (frame.sites[t] - inside).norm();
   ctx.cost.value_and_gradient(std::span<const double>(s.d.data(), K), std::span<double>(s.df.data(), K));
   const double reach = config::coverage_own_fan_max_distance * bbox_diameter(piece);
-  std::vector<char> own(K, 0);
-  std::uint64_t riders = 0;
-  int carrier = -1;  // the site whose fan carries moments and riders
+  std::uint64_t riders = 0;  // bit t: site t rides (sites 64 and up always get their own fan)
+  int carrier = -1;          // the site whose fan carries moments and riders
   for (std::size_t t = 0; t < K; ++t) {
     if (s.df[t] == 0) continue;
     const double dist = distance_to_piece(piece, frame.sites[t]);
-    own[t] = t >= 64 || dist <= reach;
-    if (!own[t]) riders |= std::uint64_t{1} << t;
-    if (own[t] && dist == 0 && carrier < 0) carrier = static_cast<int>(t);
+    if (t < 64 && dist > reach) riders |= std::uint64_t{1} << t;
+    else if (dist == 0 && carrier < 0) carrier = static_cast<int>(t);
   }
+  const auto own = [&](std::size_t t) { return s.df[t] != 0 && !(t < 64 && (riders >> t & 1)); };
   for (std::size_t t = 0; t < K && carrier < 0; ++t)
-    if (own[t]) carrier = static_cast<int>(t);
+    if (own(t)) carrier = static_cast<int>(t);
   if (carrier < 0)
     for (const Triangle& t : fan_triangulation(piece, piece[0])) {
       const Vec2 e1 = t[1] - t[0], e2 = t[2] - t[0];
@@ -332,7 +331,7 @@ void separated_piece(const Context& ctx, const CellFrame& frame, const Points& p
                      -1, 0, true, 0, 0, riders});
     }
   for (std::size_t t = 0; t < K; ++t) {
-    if (!own[t]) continue;
+    if (!own(t)) continue;
     const bool carries = static_cast<int>(t) == carrier;
     for (const SignedTriangle& st : site_fan(piece, frame.sites[t])) {
       out.push_back({st.t[0], st.t[1] - st.t[0], st.t[2] - st.t[0], 2.0 * st.signed_area, 0, 1, 0, 1,
