@@ -10,10 +10,12 @@
 //   - central finite differences of H for the gradient.
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "coverage_test_helpers.hpp"
+#include "support/test_budget.hpp"
 #include "hovcov/coverage/evaluate.hpp"
 
 namespace hovcov::test {
@@ -52,7 +54,8 @@ TEST(SiteSeparated, AgreesWithTheOneFanPath) {
   const PNormCost pnorm1(1.0);
   for (DensityKind dk : {DensityKind::gaussian, DensityKind::function}) {
     const auto phi = make_density(dk);
-    for (int k = 1; k <= 3; ++k) {
+    // Sanitizer builds (support/test_budget.hpp): order 2 only.
+    for (int k = full_or_sanitized(1, 2); k <= full_or_sanitized(3, 2); ++k) {
       const OrderKDiagram diagram(delicate_agents(), unit_square(), k);
       EvaluateOptions o, forced;
       o.rel_tol = forced.rel_tol = 1e-12;
@@ -78,7 +81,10 @@ TEST(SiteSeparated, AgreesWithTheOneFanPath) {
 TEST(SiteSeparated, AgreesWithTheIndependentReference) {
   const auto phi = make_density(DensityKind::gaussian);
   const Points p = delicate_agents(false);
-  for (const CostKind ck : {CostKind::sum, CostKind::max}) {
+  // Sanitizer builds: max only (the reference's quadtree is the cost).
+  const std::vector<CostKind> costs = full_or_sanitized(std::vector<CostKind>{CostKind::sum, CostKind::max},
+                                                        std::vector<CostKind>{CostKind::max});
+  for (const CostKind ck : costs) {
     const auto cost = make_test_cost(ck);
     const auto ev = evaluate(OrderKDiagram(p, unit_square(), 2), *phi, *cost);
     const Reference ref = reference_integration(p, 2, [&](const Vec2& q) { return phi->value(q); }, *cost);
@@ -112,7 +118,11 @@ TEST(SiteSeparated, GradientMatchesCentralDifferencesNearSites) {
     const auto ev = evaluate(OrderKDiagram(p, unit_square(), 2), *phi, *cost, o);
     ASSERT_TRUE(ev.stats.converged());
     double worst = 0;
-    for (std::size_t i : {std::size_t{0}, std::size_t{2}, std::size_t{3}, std::size_t{5}, std::size_t{7}})
+    // The corner agent, the close pair, one of the pair about the bisector and the agent on it
+    // (sanitizer builds: the close pair only).
+    const std::vector<std::size_t> moved = full_or_sanitized(std::vector<std::size_t>{0, 2, 3, 5, 7},
+                                                             std::vector<std::size_t>{2, 3});
+    for (std::size_t i : moved)
       for (int c = 0; c < 2; ++c) {
         Points plus = p, minus = p;
         plus[i][c] += h;

@@ -20,6 +20,7 @@
 #include "hovcov/quadrature/polygon_moments.hpp"
 #include "hovcov/quadrature/triangle_rule.hpp"
 #include "random_convex.hpp"
+#include "support/test_budget.hpp"
 
 namespace hovcov {
 namespace {
@@ -88,7 +89,8 @@ TEST(SiteFan, ConeAndUnitVectorAtTheApexMatchExactDistanceIntegrals) {
   o.rel_tol = 0;  // an absolute target from the polygon's own integrals (below): the thin
                   // triangles of an apex just outside hold almost nothing
   o.max_triangles = 20000;
-  for (int trial = 0; trial < 8; ++trial) {
+  // Sanitizer builds (support/test_budget.hpp): 3 polygons.
+  for (int trial = 0; trial < test::full_or_sanitized(8, 3); ++trial) {
     const Points poly = random_convex(rng, 3 + trial % 5, Vec2(-0.1, 0.4), 0.5);
     for (const auto& [kind, p] : apexes(poly)) {
       if (kind == "far") continue;  // smooth there; cancellation of long triangles only
