@@ -18,7 +18,7 @@ controller:
   type: gradient
   gain: 1.0
 # The issue's accuracy is H to 1e-8 relative: at this tolerance the evaluation's true errors are
-# about 1e-13 (H) and 1e-10 (gradient), against a 1e-13 evaluation (scripts/radar-tolerance.py),
+# about 1e-13 (H) and 1e-10 (gradient), against a 1e-13 evaluation (scripts/cost-tolerance.py),
 # and a run takes about half the time it takes at the default 1e-10.
 quadrature:
   tolerance: 1.0e-8

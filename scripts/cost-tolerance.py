@@ -1,15 +1,17 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""What the radar's evaluation costs at each quadrature tolerance, against the diagram build.
+"""What an evaluation costs at each quadrature tolerance, against the diagram build.
 
-Loads a scenario (default: the shipped bistatic radar), builds its order-k diagram at the
-initial positions, and evaluates it on one thread at rel_tol 1e-2 .. 1e-10. Reports the best of
+Loads a scenario (default: the shipped bistatic radar), with KEY=VALUE overrides, each value
+in JSON (e.g. 'cost={"type": "pnorm", "p": 3}'), builds its order-k diagram at the initial
+positions, and evaluates it on one thread at rel_tol 1e-2 .. 1e-10. Reports the best of
 REPS process-CPU times, the ratio to the build (the issue's 10x budget), and the true errors of H
 and of the gradient against a rel_tol 1e-13 evaluation. The point: whether any tolerance, even
 one far looser than the required accuracy, brings the adaptive quadrature within the budget.
 
-    scripts/radar-tolerance.py build/release [SCENARIO] [REPS]
+    scripts/cost-tolerance.py build/release [SCENARIO [KEY=VALUE ...]]
 """
+import json
 import os
 import sys
 import time
@@ -27,19 +29,20 @@ def best_cpu(f, reps):
 def main():
     build = sys.argv[1]
     scenario = sys.argv[2] if len(sys.argv) > 2 else "data/scenarios/bistatic_radar_order2.yaml"
-    reps = int(sys.argv[3]) if len(sys.argv) > 3 else 3
+    overrides = {k: json.loads(v) for k, v in (a.split("=", 1) for a in sys.argv[3:])}
+    reps = 3
     sys.path.insert(0, os.path.join(build, "python"))
     import numpy as np
     import hovcov
 
-    s = hovcov.load_scenario(scenario)
+    s = hovcov.load_scenario(scenario, overrides)
     diagram = lambda: hovcov.OrderKDiagram(s.positions, s.region, s.order, threads=1)
     d = diagram()
     _, build_time = best_cpu(lambda: [diagram() for _ in range(50)], reps)
     build_time /= 50
     evaluate = lambda tol: hovcov.evaluate(d, s.density, s.cost, rel_tol=tol, threads=1)
     ref = evaluate(1e-13)
-    print(f"{scenario}: {s.num_agents} agents, order {s.order}, {d.num_cells} cells")
+    print(f"{scenario} {overrides or ''}: {s.num_agents} agents, order {s.order}, {d.num_cells} cells")
     print(f"build {build_time * 1e3:.3f} ms CPU; 10x budget {10 * build_time * 1e3:.2f} ms")
     print("| rel_tol | evaluate CPU | x build | rel. error of H | rel. error of the gradient |")
     print("|---|---|---|---|---|")
