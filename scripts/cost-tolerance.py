@@ -5,7 +5,7 @@
 Loads a scenario (default: the shipped bistatic radar), with KEY=VALUE overrides, each value
 in JSON (e.g. 'cost={"type": "pnorm", "p": 3}'), builds its order-k diagram at the initial
 positions, and evaluates it on one thread at rel_tol 1e-2 .. 1e-10. Reports the best of
-REPS process-CPU times, the ratio to the build (the issue's 10x budget), and the true errors of H
+3 process-CPU times, the ratio to the build (the issue's 10x budget), and the true errors of H
 and of the gradient against a rel_tol 1e-13 evaluation. The point: whether any tolerance, even
 one far looser than the required accuracy, brings the adaptive quadrature within the budget.
 
