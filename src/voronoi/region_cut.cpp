@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "epeck_power.hpp"
+#include "direct_clip.hpp"
 #include "for_chunks.hpp"
 
 namespace hovcov::detail {
@@ -43,6 +44,13 @@ Box box_of(const Points& p) {
   return b;
 }
 
+// An edge of Q's outer ring on C's boundary (no corner of C on its right).
+bool on_hull(const Vec2& a, const Vec2& b, const Points& hull) {
+  for (const Vec2& h : hull)
+    if (CGAL::orientation(exact(a), exact(b), exact(h)) == CGAL::RIGHT_TURN) return false;
+  return true;
+}
+
 // How a cell of C lies in Q: `inside` clear of Q's boundary (by the filter, so the closed cell
 // lies in Q's interior), `touching` in closed Q but perhaps touching its boundary (the exact cut
 // found the whole cell), `cut` by Q's boundary, `outside` with no interior in Q.
@@ -54,15 +62,10 @@ class Boundary {
  public:
   Boundary(const Region& q, const Box& extent) : extent_(extent) {
     const Points& hull = q.hull().vertices();
-    auto on_hull = [&](const Vec2& a, const Vec2& b) {
-      for (const Vec2& h : hull)
-        if (CGAL::orientation(exact(a), exact(b), exact(h)) == CGAL::RIGHT_TURN) return false;
-      return true;
-    };
     auto add_ring = [&](const Points& ring, bool outer) {
       for (std::size_t i = 0; i < ring.size(); ++i) {
         const Vec2 a = ring[i], b = ring[(i + 1) % ring.size()];
-        if (outer && on_hull(a, b)) continue;
+        if (outer && on_hull(a, b, hull)) continue;
         Box box;
         box.add(a), box.add(b);
         boxes_.push_back(box);
@@ -225,9 +228,20 @@ void clip_lined(LinedPolygon& poly, const Epeck::Line_2& line) {
   poly = std::move(out);
 }
 
+// The bisector of p and q, p on its positive side (as CGAL::bisector), its coefficients formed
+// from q - p and q + p: for nearby sites the difference is exact in doubles, so the lazy
+// intervals of the corners (and of the crossings formed from these lines) stay far tighter than
+// from |q|^2 - |p|^2, which cancels; rounding a piece's corner then rarely needs its exact value.
+Epeck::Line_2 bisector_of(const Vec2& p, const Vec2& q) {
+  const EFT dx = EFT(p.x()) - EFT(q.x()), dy = EFT(p.y()) - EFT(q.y());
+  const EFT sx = EFT(p.x()) + EFT(q.x()), sy = EFT(p.y()) + EFT(q.y());
+  return Epeck::Line_2(2 * dx, 2 * dy, -(dx * sx + dy * sy));
+}
+
 // V(T) ∩ C exactly: C clipped by the bisectors of each t in T with each member s of an adjacent
-// cell outside T (the cell across each edge of V(T) is adjacent, so these include every edge).
-std::vector<EPoint> exact_cell(const KSetResult& raw, int c, const Points& sites, const Points& hull) {
+// cell outside T (the cell across each edge of V(T) is adjacent, so these include every edge),
+// with the line of each edge.
+LinedPolygon exact_lined_cell(const KSetResult& raw, int c, const Points& sites, const Points& hull) {
   const std::vector<int>& T = raw.cells[static_cast<std::size_t>(c)].sites;
   std::vector<int> others;
   for (int d : raw.adjacency[static_cast<std::size_t>(c)])
@@ -244,14 +258,24 @@ std::vector<EPoint> exact_cell(const KSetResult& raw, int c, const Points& sites
     for (int s : others) {
       const Vec2 &pt = sites[static_cast<std::size_t>(t)], &ps = sites[static_cast<std::size_t>(s)];
       if (pt == ps) continue;  // coincident: the tie rule, decided by the build
-      clip_lined(poly, CGAL::bisector(exact(pt), exact(ps)));  // p_t on the positive side
+      clip_lined(poly, bisector_of(pt, ps));
       if (poly.corner.size() < 3) break;
     }
-  std::vector<EPoint> kept;  // a cell without interior can repeat a corner
-  for (const EPoint& p : poly.corner)
-    if (kept.empty() || kept.back() != p) kept.push_back(p);
-  while (kept.size() > 1 && kept.back() == kept.front()) kept.pop_back();
+  LinedPolygon kept;  // a cell without interior can repeat a corner: its edge then has no length
+  for (std::size_t i = 0; i < poly.corner.size(); ++i) {
+    if (!kept.corner.empty() && kept.corner.back() == poly.corner[i]) {
+      kept.edge.back() = poly.edge[i];
+      continue;
+    }
+    kept.corner.push_back(poly.corner[i]);
+    kept.edge.push_back(poly.edge[i]);
+  }
+  while (kept.corner.size() > 1 && kept.corner.back() == kept.corner.front()) kept.corner.pop_back(), kept.edge.pop_back();
   return kept;
+}
+
+std::vector<EPoint> exact_cell(const KSetResult& raw, int c, const Points& sites, const Points& hull) {
+  return exact_lined_cell(raw, c, sites, hull).corner;
 }
 
 EPolygon ccw_polygon(const Points& ring) {
@@ -283,28 +307,94 @@ void add_edges(const Range& ring, std::vector<ESegment>& edges) {
   for (auto v = begin; v != end; ++v) edges.emplace_back(*v, std::next(v) == end ? *begin : *std::next(v));
 }
 
-// The cut cell's pieces, triangles, moments and exact boundary edges (`edges`); false when
-// V(T) ∩ Q has no interior, or when it is the whole of V(T) ∩ C (then `wholly_inside`).
-bool cut_cell(KSetCell& cell, const std::vector<EPoint>& poly, const Region& q, const std::vector<Box>& hole_boxes,
-              double scale, bool& wholly_inside, std::vector<ESegment>& edges) {
-  wholly_inside = false;
-  EPolygon p(poly.begin(), poly.end());
-  if (poly.size() < 3 || p.area() <= 0) return false;
-  Box pbox;
-  for (const EPoint& v : poly) pbox.add(Vec2(CGAL::to_double(v.x()), CGAL::to_double(v.y())));
-  pbox = pbox.widened(1e-9 * scale);
+// What the cut needs of Q besides the filter: the holes and their boxes, and the outer ring
+// (when not convex) as the chains of the direct clip: its runs of edges off C's boundary, each
+// from one point of C's boundary to another, or the whole ring when no edge lies on C's
+// boundary. Doubles only: each cell forms its own exact points (no lazy object is shared by
+// threads).
+struct CutContext {
+  const Region& q;
+  double scale;
+  CutOptions options;
+  std::vector<Box> hole_boxes, run_boxes;
+  std::vector<Points> runs;
+  bool outer_closed = false;
+
+  CutContext(const Region& region, double s, const CutOptions& o) : q(region), scale(s), options(o) {
+    for (const Points& h : q.holes()) hole_boxes.push_back(box_of(h));
+    const Points &outer = q.outer(), &hull = q.hull().vertices();
+    if (outer.size() == hull.size()) return;
+    const std::size_t n = outer.size();
+    std::size_t first = n;  // an edge on C's boundary
+    for (std::size_t i = 0; i < n && first == n; ++i)
+      if (on_hull(outer[i], outer[(i + 1) % n], hull)) first = i;
+    if (first == n) {
+      runs.push_back(outer), outer_closed = true;
+    } else {
+      Points run;
+      for (std::size_t k = 1; k <= n; ++k) {
+        const std::size_t i = (first + k) % n;
+        if (k < n && !on_hull(outer[i], outer[(i + 1) % n], hull)) {
+          if (run.empty()) run.push_back(outer[i]);
+          run.push_back(outer[(i + 1) % n]);
+        } else if (!run.empty()) {
+          runs.push_back(std::move(run));
+          run.clear();
+        }
+      }
+    }
+    for (const Points& r : runs) run_boxes.push_back(box_of(r));
+  }
+  // The chains whose boxes meet `b`, exact.
+  std::vector<BoundaryChain> chains_near(const Box& b) const {
+    std::vector<BoundaryChain> out;
+    auto add = [&](const Points& ring, bool closed, bool hole) {
+      BoundaryChain& c = out.emplace_back();
+      c.closed = closed, c.hole = hole;
+      for (const Vec2& v : ring) c.points.push_back(exact(v));
+    };
+    for (std::size_t r = 0; r < runs.size(); ++r)
+      if (run_boxes[r].meets(b)) add(runs[r], outer_closed, false);
+    for (std::size_t h = 0; h < q.holes().size(); ++h)
+      if (hole_boxes[h].meets(b)) add(q.holes()[h], true, true);
+    return out;
+  }
+};
+
+// P ∩ Q by CGAL's regularised Boolean operations (the exact path for every configuration).
+std::vector<EPwh> boolean_parts(const EPolygon& p, const CutContext& ctx, const Box& pbox) {
   EPolygonSet set(p);
-  if (q.outer().size() != q.hull().size()) set.intersection(ccw_polygon(q.outer()));
-  for (std::size_t h = 0; h < q.holes().size(); ++h)
-    if (hole_boxes[h].meets(pbox)) set.difference(ccw_polygon(q.holes()[h]));
+  if (ctx.q.outer().size() != ctx.q.hull().size()) set.intersection(ccw_polygon(ctx.q.outer()));
+  for (std::size_t h = 0; h < ctx.q.holes().size(); ++h)
+    if (ctx.hole_boxes[h].meets(pbox)) set.difference(ccw_polygon(ctx.q.holes()[h]));
   std::vector<EPwh> parts;
   set.polygons_with_holes(std::back_inserter(parts));
-  if (parts.empty()) return false;
-  if (parts.size() == 1 && !parts[0].has_holes() && parts[0].outer_boundary().area() == p.area()) {
-    wholly_inside = true;
-    add_edges(poly, edges);
-    return false;
+  return parts;
+}
+
+bool lower(const EPoint& a, const EPoint& b) { return CGAL::compare_yx(a, b) == CGAL::SMALLER; }
+
+void start_lowest(EPolygon& p) {
+  auto& c = p.container();
+  std::rotate(c.begin(), std::min_element(c.begin(), c.end(), lower), c.end());
+}
+
+// Each ring started at its lowest (then leftmost) exact point, the holes and the pieces sorted
+// by theirs: the triangulation, and so the triangles and their order, then depends on the
+// pieces only, not on the path (direct clip or Boolean operations) that found them.
+void canonical_parts(std::vector<EPwh>& parts) {
+  for (EPwh& part : parts) {
+    start_lowest(part.outer_boundary());
+    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) start_lowest(*h);
+    std::sort(part.holes_begin(), part.holes_end(), [](const EPolygon& a, const EPolygon& b) { return lower(a[0], b[0]); });
   }
+  std::sort(parts.begin(), parts.end(),
+            [](const EPwh& a, const EPwh& b) { return lower(a.outer_boundary()[0], b.outer_boundary()[0]); });
+}
+
+// The cell's pieces, triangles, exact moments and (unless null) exact boundary edges from the
+// parts of P ∩ Q.
+void fill_cut_cell(KSetCell& cell, const std::vector<EPwh>& parts, double scale, std::vector<ESegment>* edges) {
   cell.polygon.clear();
   cell.pieces.clear();
   cell.triangles.clear();
@@ -313,10 +403,10 @@ bool cut_cell(KSetCell& cell, const std::vector<EPoint>& poly, const Region& q, 
   CGAL::Polygon_triangulation_decomposition_2<Epeck> triangulate;
   for (const EPwh& part : parts) {
     CellPiece piece{rounded_ring(part.outer_boundary(), scale), {}};
-    add_edges(part.outer_boundary().vertices(), edges);
+    if (edges) add_edges(part.outer_boundary().vertices(), *edges);
     for (auto h = part.holes_begin(); h != part.holes_end(); ++h) {
       piece.holes.push_back(rounded_ring(*h, scale));
-      add_edges(h->vertices(), edges);
+      if (edges) add_edges(h->vertices(), *edges);
     }
     cell.pieces.push_back(std::move(piece));
     std::vector<EPolygon> tris;
@@ -337,6 +427,45 @@ bool cut_cell(KSetCell& cell, const std::vector<EPoint>& poly, const Region& q, 
     return u.y() != v.y() ? u.y() < v.y() : u.x() < v.x();
   });
   cell.moments = std::make_pair(area, area > 0 ? Vec2(moment / area) : Vec2(cell.pieces[0].outer[0]));
+}
+
+// The cut cell's pieces, triangles, moments and exact boundary edges (`edges`); false when
+// V(T) ∩ Q has no interior, or when it is the whole of V(T) ∩ C (then `wholly_inside`). The
+// direct clip first; the Boolean operations when it declines (`how` says which and why).
+bool cut_cell(KSetCell& cell, const LinedPolygon& lined, const CutContext& ctx, bool& wholly_inside,
+              std::vector<ESegment>& edges, ClipOutcome& how) {
+  wholly_inside = false;
+  how = ClipOutcome::not_tried;
+  const std::vector<EPoint>& poly = lined.corner;
+  EPolygon p(poly.begin(), poly.end());
+  if (poly.size() < 3 || p.area() <= 0) return false;
+  Box pbox;
+  for (const EPoint& v : poly) pbox.add(Vec2(CGAL::to_double(v.x()), CGAL::to_double(v.y())));
+  pbox = pbox.widened(1e-9 * ctx.scale);
+  std::vector<EPwh> parts;
+  if (!ctx.options.boolean_operations_only) {
+    std::vector<EPoint> outer;
+    if (ctx.q.outer().size() != ctx.q.hull().size())
+      for (const Vec2& v : ctx.q.outer()) outer.push_back(exact(v));
+    DirectClip direct = clip_convex_cell(poly, lined.edge, ctx.chains_near(pbox), outer);
+    how = direct.outcome;
+    if (how == ClipOutcome::empty) return false;
+    wholly_inside = how == ClipOutcome::whole;
+    if (how == ClipOutcome::pieces || wholly_inside) {
+      parts = std::move(direct.parts);
+      edges = std::move(direct.cell_arcs);
+    }
+  }
+  const bool direct = how == ClipOutcome::pieces || wholly_inside;
+  if (!direct) {
+    parts = boolean_parts(p, ctx, pbox);
+    if (parts.empty()) return false;
+    wholly_inside = parts.size() == 1 && !parts[0].has_holes() && parts[0].outer_boundary().area() == p.area();
+    if (wholly_inside) add_edges(poly, edges);
+  }
+  if (wholly_inside) return false;
+  canonical_parts(parts);
+  fill_cut_cell(cell, parts, ctx.scale, direct ? nullptr : &edges);
   return true;
 }
 
@@ -369,9 +498,10 @@ bool share_segment(const std::vector<EPoint>& p, const std::vector<EPoint>& r) {
 }
 
 // Adjacency in Q (issue 20): a shared boundary segment of positive length inside Q. The pieces
-// of a cut or touching cell are regularised (CGAL's Boolean operations), so that where two
-// cells meet only inside an obstacle, across its corner or along its edge, their pieces share
-// no boundary segment. A cell clear of Q's boundary lies in Q's interior: with it, a segment
+// of a cut or touching cell are regularised (the direct clip or CGAL's Boolean operations), so
+// that where two cells meet only inside an obstacle, across its corner or along its edge, their
+// pieces share no boundary segment (the direct clip's cells keep only their edges along P's
+// boundary: a segment along Q's boundary is never shared, direct_clip.hpp). A cell clear of Q's boundary lies in Q's interior: with it, a segment
 // shared in C is one inside Q.
 class AdjacencyInRegion {
  public:
@@ -423,34 +553,40 @@ std::optional<Placement> clear_of_boundary(const std::vector<EPoint>& poly, cons
 
 }  // namespace
 
-void cut_to_region(KSetResult& raw, const Points& sites, const Region& region, const Parallelism& parallel) {
+void cut_to_region(KSetResult& raw, const Points& sites, const Region& region, const Parallelism& parallel,
+                   const CutOptions& options) {
   const int nc = static_cast<int>(raw.cells.size());
   const Points& hull = region.hull().vertices();
   const double scale = largest_abs_coordinate(hull);
   const double margin = 1e-11 * scale;  // ~1000 times the rounding of the cells' corners
   const Boundary boundary(region, box_of(hull));
-  std::vector<Box> hole_boxes;
-  for (const Points& h : region.holes()) hole_boxes.push_back(box_of(h));
+  const CutContext ctx(region, scale, options);
   std::vector<Placement> placement(static_cast<std::size_t>(nc));
   std::vector<std::vector<EPoint>> exact_polygon(static_cast<std::size_t>(nc));
   std::vector<std::vector<ESegment>> edges(static_cast<std::size_t>(nc));  // of the cut or touching cells
+  std::vector<ClipOutcome> how(static_cast<std::size_t>(nc), ClipOutcome::not_tried);
   for_chunks(parallel, nc, 64, [&](int begin, int end) {
     for (int c = begin; c < end; ++c) {
       KSetCell& cell = raw.cells[static_cast<std::size_t>(c)];
       Placement& where = placement[static_cast<std::size_t>(c)];
-      where = place_by_filter(cell.polygon, region, boundary, hole_boxes, margin);
+      where = place_by_filter(cell.polygon, region, boundary, ctx.hole_boxes, margin);
       if (where != Placement::cut) continue;
+      const LinedPolygon lined = exact_lined_cell(raw, c, sites, hull);
       std::vector<EPoint>& poly = exact_polygon[static_cast<std::size_t>(c)];
-      poly = exact_cell(raw, c, sites, hull);
+      poly = lined.corner;
       if (const auto clear = clear_of_boundary(poly, boundary)) {
         where = *clear;  // most cells the box filter sends here: exact and cheap
         continue;
       }
       bool wholly_inside = false;
-      if (!cut_cell(cell, poly, region, hole_boxes, scale, wholly_inside, edges[static_cast<std::size_t>(c)]))
+      if (!cut_cell(cell, lined, ctx, wholly_inside, edges[static_cast<std::size_t>(c)], how[static_cast<std::size_t>(c)]))
         where = wholly_inside ? Placement::touching : Placement::outside;
     }
   });
+  if (options.outcomes) {
+    options.outcomes->assign(static_cast<std::size_t>(ClipOutcome::not_tried) + 1, 0);
+    for (ClipOutcome o : how) ++(*options.outcomes)[static_cast<std::size_t>(o)];
+  }
   const AdjacencyInRegion adjacent(raw, placement, exact_polygon, edges);
   for_chunks(parallel, nc, 64, [&](int begin, int end) {
     for (int c = begin; c < end; ++c)
