@@ -3,7 +3,9 @@
 // oracle extended with holes (every k-subset clipped exactly, then cut by the outer ring and the
 // holes): the same T, adjacency (a shared boundary segment of positive length inside Q, issue
 // 20), P_i and N_i, areas and
-// centroids, on random and degenerate layouts, built whole and split.
+// centroids, on random and degenerate layouts, built whole and split; and which path of the cut
+// (the direct clip or, where the configuration is not in general position, CGAL's Boolean
+// operations) the layouts take.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +13,8 @@
 #include <random>
 #include <sstream>
 
+#include "../../../src/voronoi/k_set_construction.hpp"
+#include "../../../src/voronoi/region_cut.hpp"
 #include "diagram_vs_oracle.hpp"
 #include "hovcov/geometry/region.hpp"
 #include "hovcov/voronoi/order_k_diagram.hpp"
@@ -267,6 +271,84 @@ TEST(RegionWithHoles, PiecesHaveHolesAroundObstacles) {
   EXPECT_NEAR(c.area, 0.96, 1e-15);
   EXPECT_TRUE(c.polygon.empty());
   EXPECT_FALSE(c.triangles.empty());
+}
+
+// How many cells of the hull's order-k diagram took each outcome of the direct clip.
+std::vector<int> clip_outcomes(const Points& sites, const Region& q, int k) {
+  detail::KSetResult raw = detail::build_order_k(sites, q.hull().vertices(), k, detail::BuildSettings{});
+  std::vector<int> outcomes;
+  detail::cut_to_region(raw, sites, q, detail::Parallelism{}, detail::CutOptions{false, &outcomes});
+  return outcomes;
+}
+int count(const std::vector<int>& outcomes, detail::ClipOutcome o) { return outcomes[static_cast<std::size_t>(o)]; }
+
+// The direct clip, against the oracle, where its output has most structure: a hole inside a
+// cell, a cell cut in two by a wall, a notch of the outer ring cutting a cell in two.
+TEST(RegionWithHoles, DirectClipHoleInsideACell) {
+  const Points sites = {{0.25, 0.5}, {0.75, 0.5}, {0.5, 0.9}};
+  const std::vector<Points> holes = {rect(0.1, 0.3, 0.2, 0.45)};
+  const Region q(kSquare, holes);
+  const OrderKDiagram d(sites, q, 1);
+  ASSERT_EQ(d.cells()[0].pieces.size(), 1u);
+  EXPECT_EQ(d.cells()[0].pieces[0].holes.size(), 1u);
+  EXPECT_EQ(count(clip_outcomes(sites, q, 1), detail::ClipOutcome::pieces), 1);
+  for (int k = 1; k <= 2; ++k) expect_agrees(sites, kSquare, holes, k);
+}
+
+TEST(RegionWithHoles, DirectClipCellCutInTwoByAWall) {
+  const Points sites = {{0.2, 0.5}, {0.5, 0.5}, {0.8, 0.5}};
+  const std::vector<Points> holes = {rect(0.3, 0.45, 0.7, 0.55)};
+  const Region q(kSquare, holes);
+  const OrderKDiagram d(sites, q, 1);
+  EXPECT_EQ(d.cells()[1].pieces.size(), 2u);
+  const std::vector<int> o = clip_outcomes(sites, q, 1);
+  EXPECT_EQ(count(o, detail::ClipOutcome::pieces), 3);
+  EXPECT_EQ(count(o, detail::ClipOutcome::vertex_on_cell_boundary) + count(o, detail::ClipOutcome::corner_on_chain), 0);
+  for (int k = 1; k <= 2; ++k) expect_agrees(sites, kSquare, holes, k);
+}
+
+TEST(RegionWithHoles, DirectClipNotchCutsACellInTwo) {
+  // The notch's edges cross the middle cell's top and bottom edges, its tip below the cell;
+  // the cell at the notch's mouth has the notch's ends on its top edge (the Boolean operations).
+  const Points outer = {{0, 0}, {1, 0}, {1, 1}, {0.6, 1}, {0.5, 0.2}, {0.4, 1}, {0, 1}};
+  const Points sites = {{0.5, 0.5}, {0.5, 0.9}, {0.1, 0.5}, {0.9, 0.5}, {0.5, 0.1}};
+  const Region q(outer, {});
+  const OrderKDiagram d(sites, q, 1);
+  EXPECT_EQ(d.cells()[0].pieces.size(), 2u);
+  const std::vector<int> o = clip_outcomes(sites, q, 1);
+  EXPECT_GE(count(o, detail::ClipOutcome::pieces), 2);
+  EXPECT_EQ(count(o, detail::ClipOutcome::vertex_on_cell_boundary), 1);
+  for (int k = 1; k <= 3; ++k) expect_agrees(sites, outer, {}, k);
+}
+
+// Layouts not in general position, each in one of the ways the direct clip checks: the cells
+// go to the Boolean operations, and the diagram agrees with the oracle.
+TEST(RegionWithHoles, DirectClipLeavesAnObstacleCornerOnACellEdge) {
+  const Points sites = {{0.25, 0.5}, {0.75, 0.5}};
+  const std::vector<Points> holes = {{{0.5, 0.3}, {0.625, 0.25}, {0.625, 0.375}}};  // (0.5, 0.3) on x = 0.5
+  const std::vector<int> o = clip_outcomes(sites, Region(kSquare, holes), 1);
+  EXPECT_EQ(count(o, detail::ClipOutcome::vertex_on_cell_boundary), 2);
+  EXPECT_EQ(count(o, detail::ClipOutcome::pieces), 0);
+  expect_agrees(sites, kSquare, holes, 1);
+}
+
+TEST(RegionWithHoles, DirectClipLeavesACellCornerOnAnObstacleEdge) {
+  // The four cells meet at (0.5, 0.5), the middle of the hole's edge (0.375, 0.4375)-(0.625, 0.5625).
+  const Points sites = {{0.25, 0.25}, {0.75, 0.25}, {0.75, 0.75}, {0.25, 0.75}};
+  const std::vector<Points> holes = {{{0.375, 0.4375}, {0.625, 0.5625}, {0.4375, 0.625}}};
+  const std::vector<int> o = clip_outcomes(sites, Region(kSquare, holes), 1);
+  EXPECT_EQ(count(o, detail::ClipOutcome::corner_on_chain), 4);
+  for (int k = 1; k <= 3; ++k) expect_agrees(sites, kSquare, holes, k);
+}
+
+TEST(RegionWithHoles, DirectClipLeavesAnObstacleEdgeAlongACellEdge) {
+  // The hole's left edge, x = 0.5 from y = 0.3125 to 0.6875, holds the edge between the cells
+  // of the left and right sites and overshoots it at both ends.
+  const Points sites = {{0.25, 0.5}, {0.75, 0.5}, {0.5, 0.875}, {0.5, 0.125}};
+  const std::vector<Points> holes = {rect(0.5, 0.3125, 0.5625, 0.6875)};
+  const std::vector<int> o = clip_outcomes(sites, Region(kSquare, holes), 1);
+  EXPECT_GE(count(o, detail::ClipOutcome::corner_on_chain), 1);
+  for (int k = 1; k <= 3; ++k) expect_agrees(sites, kSquare, holes, k);
 }
 
 }  // namespace
