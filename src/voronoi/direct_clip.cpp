@@ -168,7 +168,9 @@ std::optional<Links> link(const std::vector<Crossing>& x, const std::vector<Boun
 std::optional<std::vector<std::vector<EPoint>>> trace_rings(const std::vector<Crossing>& x, const Links& l,
                                                             const std::vector<BoundaryChain>& chains,
                                                             const std::vector<EPoint>& corner,
-                                                            std::vector<Epeck::Segment_2>& arcs) {
+                                                            const std::vector<LineLabel>& label,
+                                                            std::vector<Epeck::Segment_2>& arcs,
+                                                            std::vector<LineLabel>& arc_lines) {
   std::vector<std::vector<EPoint>> rings;
   std::vector<char> done(x.size(), 0);
   for (std::size_t start = 0; start < x.size(); ++start) {
@@ -187,8 +189,12 @@ std::optional<std::vector<std::vector<EPoint>>> trace_rings(const std::vector<Cr
       const auto next = static_cast<std::size_t>(l.enter_after[out]);
       const std::size_t arc = ring.size() - 1;
       append_run(corner, ex.p_edge, x[next].p_edge, l.pos_cell[next] < l.pos_cell[out], ring);
-      for (std::size_t v = arc; v + 1 < ring.size(); ++v) arcs.emplace_back(ring[v], ring[v + 1]);
-      arcs.emplace_back(ring.back(), x[next].x);
+      ring.push_back(x[next].x);  // (taken off again below: the loop adds it as the next start)
+      for (std::size_t v = arc; v + 1 < ring.size(); ++v) {  // along P's edges ex.p_edge, ex.p_edge + 1, ...
+        arcs.emplace_back(ring[v], ring[v + 1]);
+        arc_lines.push_back(label[(static_cast<std::size_t>(ex.p_edge) + v - arc) % corner.size()]);
+      }
+      ring.pop_back();
       e = next;
     } while (e != start);
   }
@@ -198,7 +204,8 @@ std::optional<std::vector<std::vector<EPoint>>> trace_rings(const std::vector<Cr
 // P ∩ Q when no chain crosses P's boundary: P with the holes inside it, or nothing, as corner
 // 0 (on no chain) lies in Q or not. It may lie on C's boundary, and so on an edge of the outer
 // ring that is no chain: that is inside the outer ring locally, so inside it.
-DirectClip without_crossings(const std::vector<EPoint>& corner, const std::vector<BoundaryChain>& chains,
+DirectClip without_crossings(const std::vector<EPoint>& corner, const std::vector<LineLabel>& label,
+                             const std::vector<BoundaryChain>& chains,
                              const std::vector<char>& inside_cell, const std::vector<EPoint>& outer_ring) {
   DirectClip out;
   if (!outer_ring.empty() &&
@@ -215,6 +222,7 @@ DirectClip without_crossings(const std::vector<EPoint>& corner, const std::vecto
     }
   }
   for (std::size_t i = 0; i < corner.size(); ++i) out.cell_arcs.emplace_back(corner[i], corner[(i + 1) % corner.size()]);
+  out.arc_lines = label;
   out.outcome = part.has_holes() ? ClipOutcome::pieces : ClipOutcome::whole;
   if (part.has_holes()) out.parts.push_back(std::move(part));
   return out;
@@ -223,26 +231,27 @@ DirectClip without_crossings(const std::vector<EPoint>& corner, const std::vecto
 }  // namespace
 
 DirectClip clip_convex_cell(const std::vector<EPoint>& corner, const std::vector<Epeck::Line_2>& edge,
-                            const std::vector<BoundaryChain>& chains, const std::vector<EPoint>& outer_ring) {
+                            const std::vector<LineLabel>& label, const std::vector<BoundaryChain>& chains,
+                            const std::vector<EPoint>& outer_ring) {
   const std::size_t m = corner.size();
   for (std::size_t i = 0; i < m; ++i)
     if (CGAL::orientation(corner[(i + m - 1) % m], corner[i], corner[(i + 1) % m]) != CGAL::LEFT_TURN)
-      return {ClipOutcome::straight_corner, {}, {}};
+      return {ClipOutcome::straight_corner, {}, {}, {}};
   const ChainSides sides = sides_of_chains(edge, chains);
-  if (sides.on_cell_boundary) return {ClipOutcome::vertex_on_cell_boundary, {}, {}};
+  if (sides.on_cell_boundary) return {ClipOutcome::vertex_on_cell_boundary, {}, {}, {}};
   const auto x = crossings(corner, edge, chains, sides);
-  if (!x) return {ClipOutcome::corner_on_chain, {}, {}};
+  if (!x) return {ClipOutcome::corner_on_chain, {}, {}, {}};
   // A hole without crossings lies wholly inside P or outside it (its vertex 0 says).
   std::vector<char> crossed(chains.size(), 0), inside_cell(chains.size(), 0);
   for (const Crossing& c : *x) crossed[static_cast<std::size_t>(c.chain)] = 1;
   for (std::size_t c = 0; c < chains.size(); ++c)
     inside_cell[c] = !crossed[c] && chains[c].hole && strictly_inside(sides, c, 0, m);
-  if (x->empty()) return without_crossings(corner, chains, inside_cell, outer_ring);
+  if (x->empty()) return without_crossings(corner, label, chains, inside_cell, outer_ring);
   const auto links = link(*x, chains, corner);
-  if (!links) return {ClipOutcome::unpaired_crossings, {}, {}};
-  DirectClip out{ClipOutcome::pieces, {}, {}};
-  const auto rings = trace_rings(*x, *links, chains, corner, out.cell_arcs);
-  if (!rings) return {ClipOutcome::unpaired_crossings, {}, {}};
+  if (!links) return {ClipOutcome::unpaired_crossings, {}, {}, {}};
+  DirectClip out{ClipOutcome::pieces, {}, {}, {}};
+  const auto rings = trace_rings(*x, *links, chains, corner, label, out.cell_arcs, out.arc_lines);
+  if (!rings) return {ClipOutcome::unpaired_crossings, {}, {}, {}};
   for (const std::vector<EPoint>& r : *rings) out.parts.emplace_back(EPolygon(r.begin(), r.end()));
   // Each hole inside P lies in one piece (it meets no piece's boundary): the one around its
   // vertex 0, or none when it lies in the part of P outside Q.

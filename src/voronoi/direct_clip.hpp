@@ -12,11 +12,19 @@
 // of a line of P with a chain edge's line, so that its lazy value stays shallow.
 #include <CGAL/Polygon_with_holes_2.h>
 
+#include <array>
+#include <climits>
 #include <vector>
 
 #include "epeck_power.hpp"
 
 namespace hovcov::detail {
+
+// The line an edge lies on, as the pair of sites whose bisector it is (ascending), {-1 - i,
+// -1 - i} for C's edge i, or unknown (an edge the Boolean operations made): two edges with the
+// same known label are collinear by construction.
+using LineLabel = std::array<int, 2>;
+inline constexpr LineLabel kUnknownLine = {INT_MIN, INT_MIN};
 
 struct BoundaryChain {
   std::vector<EPoint> points;
@@ -46,12 +54,14 @@ struct DirectClip {
   // along Q's boundary, where two cells' pieces (both on Q's side of it, interiors disjoint)
   // never share a segment of positive length: the adjacency test needs only these.
   std::vector<Epeck::Segment_2> cell_arcs;
+  std::vector<LineLabel> arc_lines;  // the label of each arc's line (P's edge's)
 };
 
 // `corner` (>= 3, ccw, positive area) and `edge` (edge i, from corner i to corner i + 1, with P
-// on its positive side) are P; `chains` are Q's boundary near P (every chain that meets P);
+// on its positive side, labelled `label[i]`) are P; `chains` are Q's boundary near P (every chain that meets P);
 // `outer_ring` is Q's outer ring (ccw), empty when it is convex.
 DirectClip clip_convex_cell(const std::vector<EPoint>& corner, const std::vector<Epeck::Line_2>& edge,
-                            const std::vector<BoundaryChain>& chains, const std::vector<EPoint>& outer_ring);
+                            const std::vector<LineLabel>& label, const std::vector<BoundaryChain>& chains,
+                            const std::vector<EPoint>& outer_ring);
 
 }  // namespace hovcov::detail

@@ -192,20 +192,33 @@ Placement place_by_filter(const Points& polygon, const Region& q, const Boundary
 struct LinedPolygon {
   std::vector<EPoint> corner;
   std::vector<Epeck::Line_2> edge;
+  std::vector<LineLabel> label;
+  void push(const EPoint& p, const Epeck::Line_2& e, const LineLabel& l) {
+    corner.push_back(p), edge.push_back(e), label.push_back(l);
+  }
 };
 
-EPoint meet(const Epeck::Line_2& l, const Epeck::Line_2& m) {
-  const EFT d = l.a() * m.b() - m.a() * l.b();
-  return EPoint((l.b() * m.c() - m.b() * l.c()) / d, (m.a() * l.c() - l.a() * m.c()) / d);
+// The corner between lines `e0` and `e1`, the bisectors of {a, b} and {a, c}, is equidistant
+// from a, b and c, so the bisector `l` of two of them passes through it: known without
+// arithmetic. (Every Voronoi vertex is such a corner; the exact test would evaluate it exactly.)
+bool passes_through_corner(const LineLabel& e0, const LineLabel& e1, const LineLabel& l) {
+  if (e0[0] < 0 || e1[0] < 0 || e0 == e1) return false;
+  std::array<int, 4> u = {e0[0], e0[1], e1[0], e1[1]};
+  std::sort(u.begin(), u.end());
+  const auto end = std::unique(u.begin(), u.end());
+  if (end - u.begin() != 3) return false;
+  return std::find(u.begin(), end, l[0]) != end && std::find(u.begin(), end, l[1]) != end;
 }
 
 // `poly` becomes its part on the closed positive side of `line`.
-void clip_lined(LinedPolygon& poly, const Epeck::Line_2& line) {
+void clip_lined(LinedPolygon& poly, const Epeck::Line_2& line, const LineLabel& label) {
   const std::size_t m = poly.corner.size();
   std::vector<CGAL::Oriented_side> side(m);
   bool any_out = false;
   for (std::size_t i = 0; i < m; ++i) {
-    side[i] = line.oriented_side(poly.corner[i]);
+    side[i] = passes_through_corner(poly.label[(i + m - 1) % m], poly.label[i], label)
+                  ? CGAL::ON_ORIENTED_BOUNDARY
+                  : line.oriented_side(poly.corner[i]);
     any_out |= side[i] == CGAL::ON_NEGATIVE_SIDE;
   }
   if (!any_out) return;
@@ -214,16 +227,13 @@ void clip_lined(LinedPolygon& poly, const Epeck::Line_2& line) {
     const std::size_t i1 = (i + 1) % m;
     const bool in = side[i] != CGAL::ON_NEGATIVE_SIDE, next_out = side[i1] == CGAL::ON_NEGATIVE_SIDE;
     if (in) {
-      out.corner.push_back(poly.corner[i]);
-      out.edge.push_back(side[i] == CGAL::ON_ORIENTED_BOUNDARY && next_out ? line : poly.edge[i]);
+      const bool turn = side[i] == CGAL::ON_ORIENTED_BOUNDARY && next_out;
+      out.push(poly.corner[i], turn ? line : poly.edge[i], turn ? label : poly.label[i]);
     }
-    if (side[i] == CGAL::ON_POSITIVE_SIDE && next_out) {
-      out.corner.push_back(meet(poly.edge[i], line));
-      out.edge.push_back(line);
-    } else if (!in && side[i1] == CGAL::ON_POSITIVE_SIDE) {
-      out.corner.push_back(meet(poly.edge[i], line));
-      out.edge.push_back(poly.edge[i]);
-    }
+    if (side[i] == CGAL::ON_POSITIVE_SIDE && next_out)
+      out.push(crossing_point(poly.edge[i], line), line, label);
+    else if (!in && side[i1] == CGAL::ON_POSITIVE_SIDE)
+      out.push(crossing_point(poly.edge[i], line), poly.edge[i], poly.label[i]);
   }
   poly = std::move(out);
 }
@@ -250,32 +260,27 @@ LinedPolygon exact_lined_cell(const KSetResult& raw, int c, const Points& sites,
   std::sort(others.begin(), others.end());
   others.erase(std::unique(others.begin(), others.end()), others.end());
   LinedPolygon poly;
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    poly.corner.push_back(exact(hull[i]));
-    poly.edge.emplace_back(exact(hull[i]), exact(hull[(i + 1) % hull.size()]));
-  }
+  for (std::size_t i = 0; i < hull.size(); ++i)
+    poly.push(exact(hull[i]), Epeck::Line_2(exact(hull[i]), exact(hull[(i + 1) % hull.size()])),
+              {-1 - static_cast<int>(i), -1 - static_cast<int>(i)});
   for (int t : T)
     for (int s : others) {
       const Vec2 &pt = sites[static_cast<std::size_t>(t)], &ps = sites[static_cast<std::size_t>(s)];
       if (pt == ps) continue;  // coincident: the tie rule, decided by the build
-      clip_lined(poly, bisector_of(pt, ps));
+      clip_lined(poly, bisector_of(pt, ps), {std::min(t, s), std::max(t, s)});
       if (poly.corner.size() < 3) break;
     }
   LinedPolygon kept;  // a cell without interior can repeat a corner: its edge then has no length
   for (std::size_t i = 0; i < poly.corner.size(); ++i) {
     if (!kept.corner.empty() && kept.corner.back() == poly.corner[i]) {
-      kept.edge.back() = poly.edge[i];
+      kept.edge.back() = poly.edge[i], kept.label.back() = poly.label[i];
       continue;
     }
-    kept.corner.push_back(poly.corner[i]);
-    kept.edge.push_back(poly.edge[i]);
+    kept.push(poly.corner[i], poly.edge[i], poly.label[i]);
   }
-  while (kept.corner.size() > 1 && kept.corner.back() == kept.corner.front()) kept.corner.pop_back(), kept.edge.pop_back();
+  while (kept.corner.size() > 1 && kept.corner.back() == kept.corner.front())
+    kept.corner.pop_back(), kept.edge.pop_back(), kept.label.pop_back();
   return kept;
-}
-
-std::vector<EPoint> exact_cell(const KSetResult& raw, int c, const Points& sites, const Points& hull) {
-  return exact_lined_cell(raw, c, sites, hull).corner;
 }
 
 EPolygon ccw_polygon(const Points& ring) {
@@ -300,11 +305,20 @@ Points rounded_ring(const Range& ring, double scale) {
   return out;
 }
 
-// The exact edges of a ring (no closing repeat).
+// A cell's exact boundary edges, each with the label of its line (direct_clip.hpp).
+struct BoundaryEdges {
+  std::vector<ESegment> segment;
+  std::vector<LineLabel> line;
+};
+
+// The exact edges of a ring (no closing repeat), their lines unknown.
 template <class Range>
-void add_edges(const Range& ring, std::vector<ESegment>& edges) {
+void add_edges(const Range& ring, BoundaryEdges& edges) {
   const auto begin = std::begin(ring), end = std::end(ring);
-  for (auto v = begin; v != end; ++v) edges.emplace_back(*v, std::next(v) == end ? *begin : *std::next(v));
+  for (auto v = begin; v != end; ++v) {
+    edges.segment.emplace_back(*v, std::next(v) == end ? *begin : *std::next(v));
+    edges.line.push_back(kUnknownLine);
+  }
 }
 
 // What the cut needs of Q besides the filter: the holes and their boxes, and the outer ring
@@ -394,7 +408,7 @@ void canonical_parts(std::vector<EPwh>& parts) {
 
 // The cell's pieces, triangles, exact moments and (unless null) exact boundary edges from the
 // parts of P ∩ Q.
-void fill_cut_cell(KSetCell& cell, const std::vector<EPwh>& parts, double scale, std::vector<ESegment>* edges) {
+void fill_cut_cell(KSetCell& cell, const std::vector<EPwh>& parts, double scale, BoundaryEdges* edges) {
   cell.polygon.clear();
   cell.pieces.clear();
   cell.triangles.clear();
@@ -433,7 +447,7 @@ void fill_cut_cell(KSetCell& cell, const std::vector<EPwh>& parts, double scale,
 // V(T) ∩ Q has no interior, or when it is the whole of V(T) ∩ C (then `wholly_inside`). The
 // direct clip first; the Boolean operations when it declines (`how` says which and why).
 bool cut_cell(KSetCell& cell, const LinedPolygon& lined, const CutContext& ctx, bool& wholly_inside,
-              std::vector<ESegment>& edges, ClipOutcome& how) {
+              BoundaryEdges& edges, ClipOutcome& how) {
   wholly_inside = false;
   how = ClipOutcome::not_tried;
   const std::vector<EPoint>& poly = lined.corner;
@@ -447,13 +461,13 @@ bool cut_cell(KSetCell& cell, const LinedPolygon& lined, const CutContext& ctx, 
     std::vector<EPoint> outer;
     if (ctx.q.outer().size() != ctx.q.hull().size())
       for (const Vec2& v : ctx.q.outer()) outer.push_back(exact(v));
-    DirectClip direct = clip_convex_cell(poly, lined.edge, ctx.chains_near(pbox), outer);
+    DirectClip direct = clip_convex_cell(poly, lined.edge, lined.label, ctx.chains_near(pbox), outer);
     how = direct.outcome;
     if (how == ClipOutcome::empty) return false;
     wholly_inside = how == ClipOutcome::whole;
     if (how == ClipOutcome::pieces || wholly_inside) {
       parts = std::move(direct.parts);
-      edges = std::move(direct.cell_arcs);
+      edges = {std::move(direct.cell_arcs), std::move(direct.arc_lines)};
     }
   }
   const bool direct = how == ClipOutcome::pieces || wholly_inside;
@@ -469,32 +483,111 @@ bool cut_cell(KSetCell& cell, const LinedPolygon& lined, const CutContext& ctx, 
   return true;
 }
 
-// Two regularised cells whose boundaries (exact edges) share a segment of positive length:
-// two collinear edges that overlap in more than a point.
-bool share_boundary_segment(const std::vector<ESegment>& a, const std::vector<ESegment>& b) {
-  for (const ESegment& e : a) {
+// The sign of orientation(a, b, c) when the lazy intervals decide it.
+std::optional<CGAL::Orientation> orientation_by_intervals(const EPoint& a, const EPoint& b, const EPoint& c) {
+  using I = CGAL::Interval_nt<true>;
+  auto in = [](const EFT& v) {
+    const CGAL::Interval_nt<false> i = CGAL::approx(v);
+    return I(i.inf(), i.sup());
+  };
+  const CGAL::Uncertain<CGAL::Orientation> o =
+      CGAL::orientationC2(in(a.x()), in(a.y()), in(b.x()), in(b.y()), in(c.x()), in(c.y()));
+  if (CGAL::is_certain(o)) return CGAL::get_certain(o);
+  return std::nullopt;
+}
+
+// Two collinear segments overlap in more than a point, as the intervals of their ends show (an
+// overlap of positive length in x or in y is one along the line); false when they do not show it.
+bool overlap_by_intervals(const ESegment& e, const ESegment& f) {
+  for (int axis = 0; axis < 2; ++axis) {
+    auto range = [axis](const ESegment& s) {  // {an upper bound of the low end, a lower bound of the high end}
+      // copies: x() and y() are temporaries
+      const CGAL::Interval_nt<false> a = CGAL::approx(axis ? s.source().y() : s.source().x());
+      const CGAL::Interval_nt<false> b = CGAL::approx(axis ? s.target().y() : s.target().x());
+      return std::make_pair(std::min(a.sup(), b.sup()), std::max(a.inf(), b.inf()));
+    };
+    const auto u = range(e), v = range(f);
+    if (std::min(u.second, v.second) > std::max(u.first, v.first)) return true;
+  }
+  return false;
+}
+
+// Two collinear segments overlap in more than a point, exactly (lexicographic order is the
+// order along the line).
+bool collinear_overlap(const ESegment& e, const ESegment& f) {
+  if (overlap_by_intervals(e, f)) return true;
+  const EPoint lo = std::max(std::min(e.source(), e.target()), std::min(f.source(), f.target()));
+  const EPoint hi = std::min(std::max(e.source(), e.target()), std::max(f.source(), f.target()));
+  return lo < hi;
+}
+
+// Two regularised cells (T = `ta`, `tb`) whose boundaries (exact edges) share a segment of
+// positive length: two collinear edges that overlap in more than a point. Edges on the same
+// labelled line are collinear by construction, and share nothing when both cells lie on the
+// same side of it (interiors disjoint; a bisector's side is that of its site in T; C's edges
+// have all cells on one side); others that the intervals show apart are skipped; the rest are
+// decided exactly.
+bool share_boundary_segment(const BoundaryEdges& a, const std::vector<int>& ta, const BoundaryEdges& b,
+                            const std::vector<int>& tb) {
+  auto side = [](const std::vector<int>& t, const LineLabel& l) { return std::binary_search(t.begin(), t.end(), l[0]); };
+  // 1: same line, opposite sides; 0: same line, same side; -1: not known to be the same line
+  auto facing = [&](std::size_t i, std::size_t j) {
+    if (a.line[i] == kUnknownLine || a.line[i] != b.line[j]) return -1;
+    return a.line[i][0] >= 0 && side(ta, a.line[i]) != side(tb, b.line[j]) ? 1 : 0;
+  };
+  // First the facing pairs whose overlap the intervals show (an adjacent pair's shared edge,
+  // as a rule): no exact evaluation; then every pair, exactly.
+  for (std::size_t i = 0; i < a.segment.size(); ++i)
+    for (std::size_t j = 0; j < b.segment.size(); ++j)
+      if (facing(i, j) == 1 && overlap_by_intervals(a.segment[i], b.segment[j])) return true;
+  for (std::size_t i = 0; i < a.segment.size(); ++i) {
+    const ESegment& e = a.segment[i];
     const CGAL::Bbox_2 eb = e.bbox();
-    for (const ESegment& f : b) {
+    for (std::size_t j = 0; j < b.segment.size(); ++j) {
+      const ESegment& f = b.segment[j];
       if (!CGAL::do_overlap(eb, f.bbox())) continue;
-      if (CGAL::orientation(e.source(), e.target(), f.source()) != CGAL::COLLINEAR ||
-          CGAL::orientation(e.source(), e.target(), f.target()) != CGAL::COLLINEAR)
+      if (const int on_line = facing(i, j); on_line >= 0) {
+        if (on_line == 1 && collinear_overlap(e, f)) return true;
         continue;
-      // Collinear: lexicographic order is the order along the line.
-      const EPoint lo = std::max(std::min(e.source(), e.target()), std::min(f.source(), f.target()));
-      const EPoint hi = std::min(std::max(e.source(), e.target()), std::max(f.source(), f.target()));
-      if (lo < hi) return true;
+      }
+      auto apart = [&](const EPoint& p) {
+        const auto o = orientation_by_intervals(e.source(), e.target(), p);
+        return o && *o != CGAL::COLLINEAR;
+      };
+      if (apart(f.source()) || apart(f.target())) continue;
+      if (CGAL::orientation(e.source(), e.target(), f.source()) == CGAL::COLLINEAR &&
+          CGAL::orientation(e.source(), e.target(), f.target()) == CGAL::COLLINEAR && collinear_overlap(e, f))
+        return true;
     }
   }
   return false;
 }
 
-// The closed convex cells P and R (exact, ccw, disjoint interiors) share a segment of positive
-// length: it lies along an edge of each (predicates only: no point is constructed).
-bool share_segment(const std::vector<EPoint>& p, const std::vector<EPoint>& r) {
-  std::vector<ESegment> a, b;
+// The closed convex cells P and R (exact, ccw, disjoint interiors, their edges' lines labelled)
+// share a segment of positive length: it lies along an edge of each (predicates only: no
+// point is constructed).
+bool share_segment(const std::vector<EPoint>& p, const std::vector<LineLabel>& lp, const std::vector<int>& tp,
+                   const std::vector<EPoint>& r, const std::vector<LineLabel>& lr, const std::vector<int>& tr) {
+  BoundaryEdges a, b;
   add_edges(p, a);
   add_edges(r, b);
-  return share_boundary_segment(a, b);
+  a.line = lp, b.line = lr;
+  return share_boundary_segment(a, tp, b, tr);
+}
+
+// Closed cells V(T) and V(T') meet in a point at most when T △ T' holds three sites at
+// distinct places: a common point is equidistant from all of them (each site of T \ T' is no
+// farther from it than each of T' \ T, and the reverse), so it is their circumcentre, if any.
+bool meet_in_a_point_at_most(const std::vector<int>& a, const std::vector<int>& b, const Points& sites) {
+  std::vector<int> diff;
+  std::set_symmetric_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(diff));
+  Points at;
+  for (int s : diff) {
+    const Vec2& p = sites[static_cast<std::size_t>(s)];
+    if (std::find(at.begin(), at.end(), p) == at.end()) at.push_back(p);
+    if (at.size() == 3) return true;
+  }
+  return false;
 }
 
 // Adjacency in Q (issue 20): a shared boundary segment of positive length inside Q. The pieces
@@ -505,9 +598,11 @@ bool share_segment(const std::vector<EPoint>& p, const std::vector<EPoint>& r) {
 // shared in C is one inside Q.
 class AdjacencyInRegion {
  public:
-  AdjacencyInRegion(const KSetResult& raw, const std::vector<Placement>& placement,
-                    const std::vector<std::vector<EPoint>>& exact_polygon, const std::vector<std::vector<ESegment>>& edges)
-      : raw_(raw), placement_(placement), exact_polygon_(exact_polygon), edges_(edges) {}
+  AdjacencyInRegion(const KSetResult& raw, const Points& sites, const std::vector<Placement>& placement,
+                    const std::vector<std::vector<EPoint>>& exact_polygon,
+                    const std::vector<std::vector<LineLabel>>& exact_lines, const std::vector<BoundaryEdges>& edges)
+      : raw_(raw), sites_(sites), placement_(placement), exact_polygon_(exact_polygon), exact_lines_(exact_lines),
+        edges_(edges) {}
   // The cells (indices into raw) whose exact polygon the test of a pair will need beyond those
   // the cut computed: a cell clear of Q's boundary with a neighbour, neither certified.
   bool needs_exact_polygon(int c) const {
@@ -522,16 +617,21 @@ class AdjacencyInRegion {
     const auto uc = static_cast<std::size_t>(c), ud = static_cast<std::size_t>(d);
     if (placement_[uc] == Placement::inside || placement_[ud] == Placement::inside) {
       if (raw_.cells[uc].edges_certified || raw_.cells[ud].edges_certified) return true;
-      return share_segment(exact_polygon_[uc], exact_polygon_[ud]);
+      if (meet_in_a_point_at_most(raw_.cells[uc].sites, raw_.cells[ud].sites, sites_)) return false;
+      return share_segment(exact_polygon_[uc], exact_lines_[uc], raw_.cells[uc].sites, exact_polygon_[ud],
+                           exact_lines_[ud], raw_.cells[ud].sites);
     }
-    return share_boundary_segment(edges_[uc], edges_[ud]);
+    if (meet_in_a_point_at_most(raw_.cells[uc].sites, raw_.cells[ud].sites, sites_)) return false;
+    return share_boundary_segment(edges_[uc], raw_.cells[uc].sites, edges_[ud], raw_.cells[ud].sites);
   }
 
  private:
   const KSetResult& raw_;
+  const Points& sites_;
   const std::vector<Placement>& placement_;
   const std::vector<std::vector<EPoint>>& exact_polygon_;
-  const std::vector<std::vector<ESegment>>& edges_;
+  const std::vector<std::vector<LineLabel>>& exact_lines_;
+  const std::vector<BoundaryEdges>& edges_;
 };
 
 // A cell of C (exact, convex, ccw) that Q's boundary does not meet lies in Q's interior or
@@ -563,7 +663,8 @@ void cut_to_region(KSetResult& raw, const Points& sites, const Region& region, c
   const CutContext ctx(region, scale, options);
   std::vector<Placement> placement(static_cast<std::size_t>(nc));
   std::vector<std::vector<EPoint>> exact_polygon(static_cast<std::size_t>(nc));
-  std::vector<std::vector<ESegment>> edges(static_cast<std::size_t>(nc));  // of the cut or touching cells
+  std::vector<std::vector<LineLabel>> exact_lines(static_cast<std::size_t>(nc));  // of exact_polygon's edges
+  std::vector<BoundaryEdges> edges(static_cast<std::size_t>(nc));  // of the cut or touching cells
   std::vector<ClipOutcome> how(static_cast<std::size_t>(nc), ClipOutcome::not_tried);
   for_chunks(parallel, nc, 64, [&](int begin, int end) {
     for (int c = begin; c < end; ++c) {
@@ -574,6 +675,7 @@ void cut_to_region(KSetResult& raw, const Points& sites, const Region& region, c
       const LinedPolygon lined = exact_lined_cell(raw, c, sites, hull);
       std::vector<EPoint>& poly = exact_polygon[static_cast<std::size_t>(c)];
       poly = lined.corner;
+      exact_lines[static_cast<std::size_t>(c)] = lined.label;
       if (const auto clear = clear_of_boundary(poly, boundary)) {
         where = *clear;  // most cells the box filter sends here: exact and cheap
         continue;
@@ -587,10 +689,14 @@ void cut_to_region(KSetResult& raw, const Points& sites, const Region& region, c
     options.outcomes->assign(static_cast<std::size_t>(ClipOutcome::not_tried) + 1, 0);
     for (ClipOutcome o : how) ++(*options.outcomes)[static_cast<std::size_t>(o)];
   }
-  const AdjacencyInRegion adjacent(raw, placement, exact_polygon, edges);
+  const AdjacencyInRegion adjacent(raw, sites, placement, exact_polygon, exact_lines, edges);
   for_chunks(parallel, nc, 64, [&](int begin, int end) {
     for (int c = begin; c < end; ++c)
-      if (adjacent.needs_exact_polygon(c)) exact_polygon[static_cast<std::size_t>(c)] = exact_cell(raw, c, sites, hull);
+      if (adjacent.needs_exact_polygon(c)) {
+        LinedPolygon lined = exact_lined_cell(raw, c, sites, hull);
+        exact_polygon[static_cast<std::size_t>(c)] = std::move(lined.corner);
+        exact_lines[static_cast<std::size_t>(c)] = std::move(lined.label);
+      }
   });
   // Renumber the kept cells (still sorted by T) and decide their adjacency in Q.
   std::vector<int> renumber(static_cast<std::size_t>(nc), -1);
