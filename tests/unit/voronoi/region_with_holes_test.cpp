@@ -321,6 +321,26 @@ TEST(RegionWithHoles, DirectClipNotchCutsACellInTwo) {
   for (int k = 1; k <= 3; ++k) expect_agrees(sites, outer, {}, k);
 }
 
+// Grid sites: many bisectors coincide (the line x = 3/8 is that of several pairs), so two cells'
+// edges along the same line can carry different pairs; small obstacles in general position cut
+// the cells around them by the direct clip, and their adjacency must still be found exactly.
+TEST(RegionWithHoles, DirectClipOnGridSitesWithCoincidentBisectors) {
+  Points grid;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) grid.emplace_back((i + 0.5) / 4, (j + 0.5) / 4);
+  const std::vector<Points> holes = {{{0.31, 0.29}, {0.43, 0.33}, {0.36, 0.41}}, {{0.61, 0.58}, {0.7, 0.66}, {0.6, 0.71}}};
+  const Region q(kSquare, holes);
+  std::mt19937 rng(16);
+  for (int shuffle = 0; shuffle < 3; ++shuffle) {  // the order of the sites decides which pair labels a line
+    Points sites = grid;
+    std::shuffle(sites.begin(), sites.end(), rng);
+    for (int k = 2; k <= 3; ++k) {
+      EXPECT_GT(count(clip_outcomes(sites, q, k), detail::ClipOutcome::pieces), 0) << "k = " << k;
+      expect_agrees(sites, kSquare, holes, k);
+    }
+  }
+}
+
 // Layouts not in general position, each in one of the ways the direct clip checks: the cells
 // go to the Boolean operations, and the diagram agrees with the oracle.
 TEST(RegionWithHoles, DirectClipLeavesAnObstacleCornerOnACellEdge) {
