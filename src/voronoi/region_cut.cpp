@@ -475,7 +475,10 @@ bool cut_cell(KSetCell& cell, const LinedPolygon& lined, const CutContext& ctx, 
     parts = boolean_parts(p, ctx, pbox);
     if (parts.empty()) return false;
     wholly_inside = parts.size() == 1 && !parts[0].has_holes() && parts[0].outer_boundary().area() == p.area();
-    if (wholly_inside) add_edges(poly, edges);
+    if (wholly_inside) {
+      add_edges(poly, edges);
+      edges.line = lined.label;  // P's own edges: their lines are known
+    }
   }
   if (wholly_inside) return false;
   canonical_parts(parts);

@@ -6,8 +6,9 @@
 // beyond the rounding, meets none of Q's boundary edges off C's boundary) proves a cell wholly
 // inside Q (kept as it is) or wholly outside (dropped) by one exact point test; every other cell
 // is rebuilt exactly (Epeck: C clipped by the bisectors with the members of its adjacent cells)
-// and intersected with Q exactly (CGAL's regularised Boolean operations), so that which cells
-// have positive area in Q is exact for the given doubles. Two cells are adjacent in Q when they
+// and intersected with Q exactly (the direct clip of direct_clip.hpp in general position, CGAL's
+// regularised Boolean operations otherwise), so that which cells have positive area in Q is
+// exact for the given doubles. Two cells are adjacent in Q when they
 // share a boundary segment of positive length inside Q (issue 20), decided exactly.
 #include <vector>
 
