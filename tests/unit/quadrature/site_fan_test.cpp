@@ -92,8 +92,9 @@ TEST(SiteFan, ConeAndUnitVectorAtTheApexMatchExactDistanceIntegrals) {
   // Sanitizer builds (support/test_budget.hpp): 3 polygons.
   for (int trial = 0; trial < test::full_or_sanitized(8, 3); ++trial) {
     const Points poly = random_convex(rng, 3 + trial % 5, Vec2(-0.1, 0.4), 0.5);
-    for (const auto& [kind, p] : apexes(poly)) {
+    for (const auto& [kind, apex] : apexes(poly)) {
       if (kind == "far") continue;  // smooth there; cancellation of long triangles only
+      const Vec2 p = apex;  // a variable the lambdas can capture (clang 14: not a binding)
       SCOPED_TRACE(kind + " trial " + std::to_string(trial));
       const DistanceMoments exact = distance_moments(poly, p);
       const double scale = std::abs(exact.distance) + exact.towards.norm();
