@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "coverage_test_helpers.hpp"
+#include "evaluation_checks.hpp"
 #include "hovcov/cost/max.hpp"
 #include "hovcov/cost/pnorm.hpp"
 #include "hovcov/cost/sum.hpp"
@@ -14,13 +15,6 @@
 
 namespace hovcov::test {
 namespace {
-
-void expect_same(const coverage::Evaluation& a, const coverage::Evaluation& b, double tol) {
-  EXPECT_NEAR(a.H, b.H, tol * std::abs(b.H));
-  EXPECT_LT(max_abs_diff(a.gradient, b.gradient), tol * max_abs(b.gradient));
-  EXPECT_LT(max_abs_diff(a.centroid_W, b.centroid_W), tol);
-  for (std::size_t i = 0; i < a.mass_W.size(); ++i) EXPECT_NEAR(a.mass_W[i], b.mass_W[i], tol);
-}
 
 TEST(DistanceForm, AgreesWithAdaptiveQuadrature) {
   const SumCost sum;

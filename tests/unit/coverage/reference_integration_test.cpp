@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "coverage_test_helpers.hpp"
+#include "evaluation_checks.hpp"
 #include "hovcov/coverage/evaluate.hpp"
 
 namespace hovcov::test {
@@ -30,20 +31,14 @@ TEST_P(AgainstReference, HMassAndGradient) {
   const auto ev = coverage::evaluate(OrderKDiagram(p, unit_square(), k), *phi, *cost);
   const Reference ref = reference_integration(
       p, k, [&](const Vec2& q) { return phi->value(q); }, *cost);
-  const double h_rel = std::abs(ev.H - ref.H) / std::abs(ref.H);
-  double m_err = 0, m_scale = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    m_err = std::max(m_err, std::abs(ev.mass_W[i] - ref.mass_W[i]));
-    m_scale = std::max(m_scale, ref.mass_W[i]);
-  }
-  const double g_rel = max_abs_diff(ev.gradient, ref.gradient) / max_abs(ref.gradient);
+  const ReferenceErrors rel = reference_errors(ev, ref);
   std::printf("[ reference ] cost=%-14s density=%-8s k=%d  H=%.12f  rel(H)=%.2e  rel(M_W)=%.2e  "
               "rel(grad)=%.2e  (reference squares %ld)\n",
-              to_string(cost_kind).c_str(), to_string(density_kind).c_str(), k, ev.H, h_rel,
-              m_err / m_scale, g_rel, ref.leaves);
-  EXPECT_LT(h_rel, 1e-7);
-  EXPECT_LT(m_err / m_scale, 1e-6);   // the indicator of W_i jumps at the cell edges
-  EXPECT_LT(g_rel, 1e-5);             // and so does the gradient integrand
+              to_string(cost_kind).c_str(), to_string(density_kind).c_str(), k, ev.H, rel.H,
+              rel.mass_W, rel.gradient, ref.leaves);
+  EXPECT_LT(rel.H, 1e-7);
+  EXPECT_LT(rel.mass_W, 1e-6);    // the indicator of W_i jumps at the cell edges
+  EXPECT_LT(rel.gradient, 1e-5);  // and so does the gradient integrand
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "coverage_test_helpers.hpp"
+#include "evaluation_checks.hpp"
 #include "support/test_budget.hpp"
 #include "hovcov/coverage/evaluate.hpp"
 
@@ -39,15 +40,6 @@ Points delicate_agents(bool with_ties = true) {
   return p;
 }
 
-void expect_same(const coverage::Evaluation& a, const coverage::Evaluation& b, double tol) {
-  EXPECT_NEAR(a.H, b.H, tol * std::abs(b.H));
-  EXPECT_LT(max_abs_diff(a.gradient, b.gradient), tol * max_abs(b.gradient));
-  EXPECT_LT(max_abs_diff(a.centroid_W, b.centroid_W), tol);
-  for (std::size_t i = 0; i < a.mass_W.size(); ++i) EXPECT_NEAR(a.mass_W[i], b.mass_W[i], tol);
-  for (std::size_t c = 0; c < a.cell_H.size(); ++c)
-    EXPECT_NEAR(a.cell_H[c], b.cell_H[c], tol * std::abs(b.H));
-}
-
 TEST(SiteSeparated, AgreesWithTheOneFanPath) {
   const SumCost sum;
   const MaxCost max;
@@ -69,7 +61,7 @@ TEST(SiteSeparated, AgreesWithTheOneFanPath) {
         EXPECT_EQ(a.stats.method, coverage::Quadrature::adaptive);
         ASSERT_TRUE(a.stats.converged());
         ASSERT_TRUE(b.stats.converged());
-        expect_same(a, b, 1e-10);
+        expect_same(a, b, 1e-10, /*cells=*/true);
       }
     }
   }
@@ -88,19 +80,13 @@ TEST(SiteSeparated, AgreesWithTheIndependentReference) {
     const auto cost = make_test_cost(ck);
     const auto ev = evaluate(OrderKDiagram(p, unit_square(), 2), *phi, *cost);
     const Reference ref = reference_integration(p, 2, [&](const Vec2& q) { return phi->value(q); }, *cost);
-    const double h_rel = std::abs(ev.H - ref.H) / std::abs(ref.H);
-    double m_err = 0, m_scale = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      m_err = std::max(m_err, std::abs(ev.mass_W[i] - ref.mass_W[i]));
-      m_scale = std::max(m_scale, ref.mass_W[i]);
-    }
-    const double g_rel = max_abs_diff(ev.gradient, ref.gradient) / max_abs(ref.gradient);
+    const ReferenceErrors rel = reference_errors(ev, ref);
     std::printf("[ reference ] cost=%s rel(H)=%.2e rel(M_W)=%.2e rel(grad)=%.2e\n", to_string(ck).c_str(),
-                h_rel, m_err / m_scale, g_rel);
+                rel.H, rel.mass_W, rel.gradient);
     // The reference's own accuracy (reference_integration_test.cpp).
-    EXPECT_LT(h_rel, 1e-7) << to_string(ck);
-    EXPECT_LT(m_err / m_scale, 1e-6) << to_string(ck);
-    EXPECT_LT(g_rel, 1e-5) << to_string(ck);
+    EXPECT_LT(rel.H, 1e-7) << to_string(ck);
+    EXPECT_LT(rel.mass_W, 1e-6) << to_string(ck);
+    EXPECT_LT(rel.gradient, 1e-5) << to_string(ck);
   }
 }
 
